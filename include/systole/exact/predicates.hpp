@@ -1,0 +1,57 @@
+// Filtered, certified sign decisions on Expr values (DESIGN.md, Numbers §3-4).
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "systole/exact/expr.hpp"
+
+namespace systole::exact {
+
+/// How a sign was decided. Every method is a proof except kModular, which is
+/// a probabilistic zero test and is counted separately.
+enum class Method : std::uint8_t {
+  kRational,   // the value folded to a rational number: exact
+  kIdentical,  // both sides are the same graph node
+  kInterval,   // double interval excluded zero
+  kBall,       // Arb ball excluded zero at some precision
+  kCalcium,    // Calcium proved the value is zero
+  kModular,    // zero in several prime fields: declared a tie, probabilistic
+};
+const char* method_name(Method m);
+
+struct Decision {
+  int sign = 0;           // -1, 0, +1
+  Method method = Method::kRational;
+  long bits = 0;          // Arb precision used (0 when not used)
+  bool probabilistic() const { return method == Method::kModular; }
+};
+
+/// Counts of decisions by method since the last reset (process-wide).
+struct DecisionCounters {
+  std::uint64_t by_method[6] = {0, 0, 0, 0, 0, 0};
+  std::uint64_t total() const;
+  std::uint64_t probabilistic() const { return by_method[static_cast<int>(Method::kModular)]; }
+  std::uint64_t escalated() const;  // decisions that needed more than doubles
+};
+DecisionCounters& decision_counters();
+void reset_decision_counters();
+
+/// Tuning of the filter. Defaults follow DESIGN.md.
+struct FilterOptions {
+  long min_bits = 64;          // first Arb precision (plus the node depth)
+  long cap_bits = 4096;        // precision after which a tie is suspected
+  long hard_cap_bits = 1L << 22;  // refining a proven non-zero stops here (NumericLimit)
+  int calcium_max_radicals = 8;   // "small rank" for Calcium
+  int modular_primes = 4;
+  bool allow_probabilistic = true;  // if false, an undecided tie throws NumericLimit
+};
+FilterOptions& filter_options();
+
+/// Certified sign of x.
+Decision decide_sign(const Expr& x);
+inline int sign(const Expr& x) { return decide_sign(x).sign; }
+/// Certified sign of a - b.
+Decision decide_compare(const Expr& a, const Expr& b);
+inline int compare(const Expr& a, const Expr& b) { return decide_compare(a, b).sign; }
+
+}  // namespace systole::exact

@@ -1,0 +1,27 @@
+# The library: one target, sources grouped by layer (DESIGN.md).
+add_library(systole
+  exact/integer.cpp
+  exact/rational.cpp
+  exact/expr.cpp
+  exact/expr_arb.cpp
+  exact/expr_calcium.cpp
+  exact/expr_modular.cpp
+  exact/expr_text.cpp
+)
+add_library(systole::systole ALIAS systole)
+target_include_directories(systole PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(systole PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
+target_compile_options(systole PRIVATE ${SYSTOLE_WARNINGS})
+# Calcium 0.4's headers are not valid C++ without -fpermissive: that flag is
+# confined to the one file that includes them (DESIGN.md, Numbers).
+set_source_files_properties(exact/expr_calcium.cpp PROPERTIES COMPILE_OPTIONS "-fpermissive;-w")
+target_link_libraries(systole PUBLIC gmpxx gmp PRIVATE calcium flint-arb flint mpfr)
+set_target_properties(systole PROPERTIES EXPORT_NAME systole)
+
+add_executable(systole_cli cli/main.cpp)
+target_link_libraries(systole_cli PRIVATE systole)
+target_include_directories(systole_cli PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
+target_compile_options(systole_cli PRIVATE ${SYSTOLE_WARNINGS})
+set_target_properties(systole_cli PROPERTIES OUTPUT_NAME systole RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,301 @@
+// Hash-consed expression graph: construction, folding, double intervals.
+#include <CGAL/Interval_nt.h>
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "expr_node.hpp"
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+
+namespace systole::exact {
+namespace detail {
+namespace {
+
+using Interval = CGAL::Interval_nt<true>;
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h;
+}
+
+struct NodeHash {
+  std::size_t operator()(const Node* n) const { return n->hash; }
+};
+struct NodeEq {
+  bool operator()(const Node* x, const Node* y) const {
+    if (x->op != y->op || x->hash != y->hash) return false;
+    if (x->op == Op::kRational) return x->q == y->q;
+    return x->a == y->a && x->b == y->b;
+  }
+};
+
+struct Table {
+  std::mutex mu;
+  std::unordered_set<Node*, NodeHash, NodeEq> nodes;
+  std::uint64_t next_serial = 1;
+};
+Table& table() {
+  static Table* t = new Table();  // never destroyed: Expr statics may outlive it
+  return *t;
+}
+
+std::uint64_t hash_rational(const Rational& q) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto limbs = [&](const mpz_class& z) {
+    std::size_t n = mpz_size(z.get_mpz_t());
+    for (std::size_t i = 0; i < n; ++i) h = mix(h, mpz_getlimbn(z.get_mpz_t(), i));
+    h = mix(h, static_cast<std::uint64_t>(sgn(z) + 2));
+  };
+  limbs(q.get_num());
+  limbs(q.get_den());
+  return h;
+}
+
+void rational_interval(const Rational& q, double& lo, double& hi) {
+  double d = q.get_d();  // truncates toward zero
+  if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<double>::max()) {
+    lo = -std::numeric_limits<double>::infinity();
+    hi = std::numeric_limits<double>::infinity();
+    return;
+  }
+  Rational back;
+  mpq_set_d(back.get_mpq_t(), d);
+  if (back == q) {
+    lo = hi = d;
+    return;
+  }
+  lo = std::nextafter(d, -std::numeric_limits<double>::infinity());
+  hi = std::nextafter(d, std::numeric_limits<double>::infinity());
+}
+
+Interval interval_of(const Node* n) { return Interval(n->lo, n->hi); }
+
+void compute_interval(Node* n) {
+  if (n->op == Op::kRational) {
+    rational_interval(n->q, n->lo, n->hi);
+    return;
+  }
+  Interval r;
+  Interval a = interval_of(n->a);
+  switch (n->op) {
+    case Op::kAdd: r = a + interval_of(n->b); break;
+    case Op::kSub: r = a - interval_of(n->b); break;
+    case Op::kMul: r = a * interval_of(n->b); break;
+    case Op::kDiv: {
+      Interval b = interval_of(n->b);
+      if (b.inf() <= 0 && b.sup() >= 0)
+        r = Interval(-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+      else
+        r = a / b;
+      break;
+    }
+    case Op::kNeg: r = -a; break;
+    case Op::kSqrt: r = CGAL::sqrt(Interval((std::max)(0.0, a.inf()), (std::max)(0.0, a.sup()))); break;
+    default: break;
+  }
+  n->lo = r.inf();
+  n->hi = r.sup();
+  if (std::isnan(n->lo) || std::isnan(n->hi)) {
+    n->lo = -std::numeric_limits<double>::infinity();
+    n->hi = std::numeric_limits<double>::infinity();
+  }
+}
+
+// Returns the canonical node for (op, a, b) or the rational q, with one new
+// reference owned by the caller.
+const Node* intern(Op op, const Node* a, const Node* b, const Rational* q) {
+  Node probe;
+  probe.op = op;
+  probe.a = a;
+  probe.b = b;
+  if (q) probe.q = *q;
+  std::uint64_t h = static_cast<std::uint64_t>(op) * 0x100000001b3ULL;
+  if (q)
+    h = mix(h, hash_rational(*q));
+  else
+    h = mix(mix(h, a ? a->serial : 0), b ? b->serial : 0);
+  probe.hash = h;
+  Table& t = table();
+  {
+    std::lock_guard<std::mutex> lock(t.mu);
+    auto it = t.nodes.find(&probe);
+    if (it != t.nodes.end()) {
+      ++(*it)->refs;
+      return *it;
+    }
+  }
+  Node* n = new Node();
+  n->op = op;
+  n->a = a;
+  n->b = b;
+  if (q) n->q = *q;
+  n->hash = h;
+  n->depth = 1 + (std::max)(a ? a->depth : 0u, b ? b->depth : 0u);
+  if (a) retain(a);
+  if (b) retain(b);
+  compute_interval(n);
+  n->refs = 1;
+  std::lock_guard<std::mutex> lock(t.mu);
+  n->serial = t.next_serial++;
+  t.nodes.insert(n);
+  return n;
+}
+
+const Node* make_rational(const Rational& q) { return intern(Op::kRational, nullptr, nullptr, &q); }
+
+}  // namespace
+
+void retain(const Node* n) { ++n->refs; }
+
+void release(const Node* n) {
+  // Iterative, so that freeing a 10^6-deep chain does not overflow the stack.
+  std::vector<const Node*> work{n};
+  while (!work.empty()) {
+    const Node* x = work.back();
+    work.pop_back();
+    if (--x->refs != 0) continue;
+    Table& t = table();
+    {
+      std::lock_guard<std::mutex> lock(t.mu);
+      t.nodes.erase(const_cast<Node*>(x));
+    }
+    if (x->a) work.push_back(x->a);
+    if (x->b) work.push_back(x->b);
+    free_arb_cache(x->arb);
+    delete x;
+  }
+}
+
+std::vector<const Node*> topological_order(const Node* root) {
+  std::vector<const Node*> order;
+  std::unordered_set<const Node*> seen;
+  std::vector<std::pair<const Node*, bool>> stack{{root, false}};
+  while (!stack.empty()) {
+    auto [n, expanded] = stack.back();
+    stack.pop_back();
+    if (expanded) {
+      order.push_back(n);
+      continue;
+    }
+    if (!seen.insert(n).second) continue;
+    stack.push_back({n, true});
+    if (n->b && !seen.count(n->b)) stack.push_back({n->b, false});
+    if (n->a && !seen.count(n->a)) stack.push_back({n->a, false});
+  }
+  return order;
+}
+
+}  // namespace detail
+
+using detail::Node;
+using detail::Op;
+
+namespace {
+Expr adopt(const Node* n) {
+  Expr e(n);  // takes a reference
+  detail::release(n);
+  return e;
+}
+Expr make(Op op, const Expr& a, const Expr* b) {
+  const Node* x = a.node();
+  const Node* y = b ? b->node() : nullptr;
+  // Commutative operations: order operands by serial so a+b and b+a share a node.
+  if ((op == Op::kAdd || op == Op::kMul) && y && y->serial < x->serial) std::swap(x, y);
+  return adopt(detail::intern(op, x, y, nullptr));
+}
+}  // namespace
+
+Expr::Expr() : Expr(Rational(0)) {}
+Expr::Expr(long v) : Expr(Rational(v)) {}
+Expr::Expr(const Rational& q) : node_(detail::make_rational(q)) {}
+Expr::Expr(const Node* n) : node_(n) { detail::retain(n); }
+Expr::Expr(const Expr& o) : node_(o.node_) { detail::retain(node_); }
+Expr::Expr(Expr&& o) noexcept : node_(o.node_) { detail::retain(node_); }
+Expr& Expr::operator=(const Expr& o) {
+  if (node_ != o.node_) {
+    detail::retain(o.node_);
+    detail::release(node_);
+    node_ = o.node_;
+  }
+  return *this;
+}
+Expr& Expr::operator=(Expr&& o) noexcept { return *this = static_cast<const Expr&>(o); }
+Expr::~Expr() { detail::release(node_); }
+
+bool Expr::is_rational() const { return node_->op == Op::kRational; }
+const Rational& Expr::rational() const { return node_->q; }
+std::uint64_t Expr::node_id() const { return node_->serial; }
+std::uint32_t Expr::depth() const { return node_->depth; }
+double Expr::lo() const { return node_->lo; }
+double Expr::hi() const { return node_->hi; }
+
+std::size_t live_expr_nodes() {
+  auto& t = detail::table();
+  std::lock_guard<std::mutex> lock(t.mu);
+  return t.nodes.size();
+}
+
+Expr operator+(const Expr& a, const Expr& b) {
+  if (a.is_rational() && b.is_rational()) return Expr(Rational(a.rational() + b.rational()));
+  if (a.is_rational() && sgn(a.rational()) == 0) return b;
+  if (b.is_rational() && sgn(b.rational()) == 0) return a;
+  return make(Op::kAdd, a, &b);
+}
+
+Expr operator-(const Expr& a, const Expr& b) {
+  if (a.same_node(b)) return Expr(0L);
+  if (a.is_rational() && b.is_rational()) return Expr(Rational(a.rational() - b.rational()));
+  if (b.is_rational() && sgn(b.rational()) == 0) return a;
+  if (a.is_rational() && sgn(a.rational()) == 0) return -b;
+  return make(Op::kSub, a, &b);
+}
+
+Expr operator*(const Expr& a, const Expr& b) {
+  if (a.is_rational() && b.is_rational()) return Expr(Rational(a.rational() * b.rational()));
+  for (const Expr* r : {&a, &b}) {
+    if (r->is_rational() && sgn(r->rational()) == 0) return Expr(0L);
+  }
+  if (a.is_rational() && a.rational() == 1) return b;
+  if (b.is_rational() && b.rational() == 1) return a;
+  // √x·√x = x
+  if (a.same_node(b) && a.node()->op == Op::kSqrt) return Expr(a.node()->a);
+  return make(Op::kMul, a, &b);
+}
+
+Expr operator/(const Expr& a, const Expr& b) {
+  if (b.is_rational()) {
+    if (sgn(b.rational()) == 0) throw NumericLimit("division by zero in an exact expression");
+    if (a.is_rational()) return Expr(Rational(a.rational() / b.rational()));
+    if (b.rational() == 1) return a;
+  } else if (sign(b) == 0) {
+    throw NumericLimit("division by an expression that is exactly zero: " + b.to_string());
+  }
+  if (a.is_rational() && sgn(a.rational()) == 0) return Expr(0L);
+  if (a.same_node(b)) return Expr(1L);
+  return make(Op::kDiv, a, &b);
+}
+
+Expr operator-(const Expr& a) {
+  if (a.is_rational()) return Expr(Rational(-a.rational()));
+  if (a.node()->op == Op::kNeg) return Expr(a.node()->a);
+  return make(Op::kNeg, a, nullptr);
+}
+
+Expr sqrt(const Expr& x) {
+  if (x.is_rational()) {
+    if (sgn(x.rational()) < 0) throw InvalidInput("square root of a negative number: " + x.rational().get_str());
+    Rational r;
+    if (rational_sqrt(x.rational(), &r)) return Expr(r);
+  } else if (x.lo() < 0) {
+    int s = sign(x);
+    if (s < 0) throw InvalidInput("square root of a negative number: " + x.to_string());
+    if (s == 0) return Expr(0L);
+  }
+  return make(Op::kSqrt, x, nullptr);
+}
+
+}  // namespace systole::exact

@@ -1,0 +1,204 @@
+// Filtered sign decisions: double interval, then Arb balls with precision
+// doubling, then the tie procedure (DESIGN.md, Numbers §3-4).
+#include "expr_arb.hpp"
+
+#include <flint/fmpq.h>
+
+#include <cmath>
+#include <memory>
+
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+
+namespace systole::exact {
+namespace detail {
+
+void free_arb_cache(ArbCache* c) {
+  if (!c) return;
+  arb_clear(c->value);
+  delete c;
+}
+
+namespace {
+bool ready(const Node* n, slong prec) { return n->arb && n->arb->prec >= prec; }
+
+void compute(const Node* n, slong prec) {
+  if (!n->arb) {
+    n->arb = new ArbCache();
+    arb_init(n->arb->value);
+  }
+  arb_ptr r = n->arb->value;
+  switch (n->op) {
+    case Op::kRational: {
+      fmpq_t f;
+      fmpq_init(f);
+      fmpq_set_mpq(f, n->q.get_mpq_t());
+      arb_set_fmpq(r, f, prec);
+      fmpq_clear(f);
+      break;
+    }
+    case Op::kAdd: arb_add(r, n->a->arb->value, n->b->arb->value, prec); break;
+    case Op::kSub: arb_sub(r, n->a->arb->value, n->b->arb->value, prec); break;
+    case Op::kMul: arb_mul(r, n->a->arb->value, n->b->arb->value, prec); break;
+    case Op::kDiv: arb_div(r, n->a->arb->value, n->b->arb->value, prec); break;
+    case Op::kNeg: arb_neg(r, n->a->arb->value); break;
+    case Op::kSqrt: {
+      // The radicand is proven ≥ 0; clip a ball that straddles zero.
+      arb_t t;
+      arb_init(t);
+      arb_set(t, n->a->arb->value);
+      if (!arb_is_nonnegative(t) && !arb_is_negative(t)) {
+        arb_t zero;
+        arb_init(zero);
+        arb_nonnegative_part(t, t);
+        arb_clear(zero);
+      }
+      arb_sqrt(r, t, prec);
+      arb_clear(t);
+      break;
+    }
+  }
+  n->arb->prec = prec;
+}
+}  // namespace
+
+const arb_struct* eval_arb(const Node* root, slong prec) {
+  if (ready(root, prec)) return root->arb->value;
+  std::vector<const Node*> stack{root};
+  while (!stack.empty()) {
+    const Node* n = stack.back();
+    if (ready(n, prec)) {
+      stack.pop_back();
+      continue;
+    }
+    bool wait = false;
+    for (const Node* c : {n->a, n->b}) {
+      if (c && !ready(c, prec)) {
+        stack.push_back(c);
+        wait = true;
+      }
+    }
+    if (wait) continue;
+    compute(n, prec);
+    stack.pop_back();
+  }
+  return root->arb->value;
+}
+
+}  // namespace detail
+
+using detail::Node;
+using detail::Op;
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::kRational: return "rational";
+    case Method::kIdentical: return "identical";
+    case Method::kInterval: return "interval";
+    case Method::kBall: return "ball";
+    case Method::kCalcium: return "calcium";
+    case Method::kModular: return "modular";
+  }
+  return "?";
+}
+
+std::uint64_t DecisionCounters::total() const {
+  std::uint64_t t = 0;
+  for (auto v : by_method) t += v;
+  return t;
+}
+std::uint64_t DecisionCounters::escalated() const {
+  return by_method[static_cast<int>(Method::kBall)] + by_method[static_cast<int>(Method::kCalcium)] +
+         by_method[static_cast<int>(Method::kModular)];
+}
+DecisionCounters& decision_counters() {
+  static DecisionCounters c;
+  return c;
+}
+void reset_decision_counters() { decision_counters() = DecisionCounters(); }
+FilterOptions& filter_options() {
+  static FilterOptions o;
+  return o;
+}
+
+namespace {
+Decision record(Decision d) {
+  ++decision_counters().by_method[static_cast<int>(d.method)];
+  return d;
+}
+
+int ball_sign(const arb_struct* b) {
+  if (arb_is_positive(b)) return 1;
+  if (arb_is_negative(b)) return -1;
+  return 2;  // undecided
+}
+
+// Doubles the precision from `from` until the ball excludes zero or `cap`.
+Decision refine(const Node* n, slong from, slong cap) {
+  for (slong prec = from; prec <= cap; prec *= 2) {
+    int s = ball_sign(detail::eval_arb(n, prec));
+    if (s != 2) return {s, Method::kBall, prec};
+  }
+  return {2, Method::kBall, cap};
+}
+}  // namespace
+
+Decision decide_sign(const Expr& x) {
+  const Node* n = x.node();
+  if (n->op == Op::kRational) return record({sgn(n->q), Method::kRational, 0});
+  if (n->lo > 0) return record({1, Method::kInterval, 0});
+  if (n->hi < 0) return record({-1, Method::kInterval, 0});
+  const FilterOptions& opt = filter_options();
+  slong start = opt.min_bits + static_cast<slong>(n->depth);
+  slong cap = (std::max)(static_cast<slong>(opt.cap_bits), 8 * start);
+  Decision d = refine(n, start, cap);
+  if (d.sign != 2) return record(d);
+  // Tie suspected: the graded procedure.
+  detail::ZeroTest z = detail::calcium_zero_test(n, opt.calcium_max_radicals);
+  Method zero_method = Method::kCalcium;
+  if (z == detail::ZeroTest::kUnknown && opt.allow_probabilistic) {
+    z = detail::modular_zero_test(n, opt.modular_primes);
+    zero_method = Method::kModular;
+  }
+  if (z == detail::ZeroTest::kZero) return record({0, zero_method, cap});
+  if (z == detail::ZeroTest::kNonzero) {
+    d = refine(n, 2 * cap, opt.hard_cap_bits);
+    if (d.sign != 2) return record(d);
+    throw NumericLimit("a proven non-zero value needs more than " + std::to_string(opt.hard_cap_bits) +
+                       " bits to decide its sign");
+  }
+  throw NumericLimit("could not decide whether an expression of depth " + std::to_string(n->depth) +
+                     " is zero (tie undecided; too many independent radicals for Calcium)");
+}
+
+Decision decide_compare(const Expr& a, const Expr& b) {
+  if (a.same_node(b)) return record({0, Method::kIdentical, 0});
+  return decide_sign(a - b);
+}
+
+double Expr::to_double() const {
+  if (is_rational()) return exact::to_double(rational());
+  if (node_->lo == node_->hi) return node_->lo;
+  const arb_struct* b = detail::eval_arb(node_, 128 + node_->depth);
+  return arf_get_d(arb_midref(b), ARF_RND_NEAR);
+}
+
+std::string Expr::decimal(int digits) const {
+  if (digits < 1) digits = 1;
+  slong want = static_cast<slong>(std::ceil(digits * 3.3219280948873623)) + 16;
+  const FilterOptions& opt = filter_options();
+  for (slong prec = want + 64 + node_->depth; prec <= opt.hard_cap_bits; prec *= 2) {
+    const arb_struct* b = detail::eval_arb(node_, prec);
+    if (arb_is_exact(b) || arb_rel_accuracy_bits(b) >= want) {
+      char* s = arb_get_str(b, digits, ARB_STR_NO_RADIUS);
+      std::string out(s);
+      flint_free(s);
+      return out;
+    }
+    // An exact zero never reaches relative accuracy: decide it.
+    if (arb_contains_zero(b) && prec >= 4 * want && sign(*this) == 0) return "0";
+  }
+  throw NumericLimit("could not print " + std::to_string(digits) + " correct digits");
+}
+
+}  // namespace systole::exact

@@ -1,0 +1,218 @@
+// Modular zero test for expressions whose radicals are square roots of
+// rationals (DESIGN.md, Numbers §4).
+//
+// Why it is sound when it says "non-zero": the radicands are rewritten over a
+// coprime base b_1..b_k (pairwise coprime, none a perfect square), whose
+// square roots are multiplicatively independent modulo squares, so K =
+// Q(√b_1..√b_k) has degree 2^k and *every* choice of square roots of the b_j
+// in F_{p²} (p ≡ 3 mod 4, where every element of F_p has a square root) is
+// the reduction of K modulo some prime above p. A value that is zero in K is
+// zero under every such reduction; so one non-zero image proves ≠ 0.
+// Zero images for several primes and random root choices declare a tie,
+// flagged probabilistic by the caller.
+#include <unordered_map>
+
+#include "expr_arb.hpp"
+
+namespace systole::exact::detail {
+
+namespace {
+using u64 = unsigned long long;
+using u128 = unsigned __int128;
+
+struct Fp2 {
+  u64 a = 0, b = 0;  // a + b·i, i² = -1
+};
+
+struct Field {
+  u64 p;
+  u64 add(u64 x, u64 y) const { u64 s = x + y; return s >= p ? s - p : s; }
+  u64 sub(u64 x, u64 y) const { return x >= y ? x - y : x + p - y; }
+  u64 mul(u64 x, u64 y) const { return static_cast<u64>(static_cast<u128>(x) * y % p); }
+  u64 pow(u64 x, u64 e) const {
+    u64 r = 1;
+    while (e) {
+      if (e & 1) r = mul(r, x);
+      x = mul(x, x);
+      e >>= 1;
+    }
+    return r;
+  }
+  u64 inv(u64 x) const { return pow(x, p - 2); }
+  Fp2 add(Fp2 x, Fp2 y) const { return {add(x.a, y.a), add(x.b, y.b)}; }
+  Fp2 sub(Fp2 x, Fp2 y) const { return {sub(x.a, y.a), sub(x.b, y.b)}; }
+  Fp2 mul(Fp2 x, Fp2 y) const {
+    return {sub(mul(x.a, y.a), mul(x.b, y.b)), add(mul(x.a, y.b), mul(x.b, y.a))};
+  }
+  bool zero(Fp2 x) const { return x.a == 0 && x.b == 0; }
+  // (a+bi)^-1 = (a-bi)/(a²+b²); a²+b² ≠ 0 for x ≠ 0 because -1 is a non-residue.
+  Fp2 inv(Fp2 x) const {
+    u64 n = add(mul(x.a, x.a), mul(x.b, x.b));
+    u64 ni = inv(n);
+    return {mul(x.a, ni), mul(sub(0, x.b), ni)};
+  }
+  // A square root of x ∈ F_p inside F_{p²}.
+  Fp2 sqrt_fp(u64 x) const {
+    u64 r = pow(x, (p + 1) / 4);
+    if (mul(r, r) == x) return {r, 0};
+    u64 s = pow(sub(0, x), (p + 1) / 4);  // -x is a residue
+    return {0, s};
+  }
+  bool reduce(const mpz_class& z, u64& out) const {
+    mpz_class m;
+    mpz_fdiv_r_ui(m.get_mpz_t(), z.get_mpz_t(), p);
+    out = mpz_get_ui(m.get_mpz_t());
+    return true;
+  }
+  bool reduce(const Rational& q, u64& out) const {
+    u64 n, d;
+    reduce(q.get_num(), n);
+    reduce(q.get_den(), d);
+    if (d == 0) return false;
+    out = mul(n, inv(d));
+    return true;
+  }
+};
+
+const std::vector<u64>& primes_3_mod_4() {
+  static std::vector<u64> ps = [] {
+    std::vector<u64> out;
+    mpz_class c = (mpz_class(1) << 61) - 1;
+    while (out.size() < 16) {
+      if (mpz_fdiv_ui(c.get_mpz_t(), 4) == 3 && mpz_probab_prime_p(c.get_mpz_t(), 40))
+        out.push_back(mpz_get_ui(c.get_mpz_t()));
+      c -= 2;
+    }
+    return out;
+  }();
+  return ps;
+}
+
+// Splits a set of positive integers into a coprime base: pairwise coprime
+// factors (> 1) such that every input is a product of powers of them.
+std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs) {
+  std::vector<mpz_class> base;
+  while (!xs.empty()) {
+    mpz_class x = xs.back();
+    xs.pop_back();
+    if (x == 1) continue;
+    bool split = false;
+    for (size_t i = 0; i < base.size(); ++i) {
+      mpz_class g = gcd(x, base[i]);
+      if (g == 1) continue;
+      mpz_class b = base[i];
+      base.erase(base.begin() + static_cast<long>(i));
+      xs.push_back(g);
+      xs.push_back(b / g);
+      xs.push_back(x / g);
+      split = true;
+      break;
+    }
+    if (!split) base.push_back(x);
+  }
+  // A perfect square base element is replaced by its root (exponents double).
+  for (auto& b : base) {
+    while (mpz_perfect_square_p(b.get_mpz_t()) && b > 1) mpz_sqrt(b.get_mpz_t(), b.get_mpz_t());
+  }
+  return base;
+}
+
+// √(n/d) = √(n·d)/d = c · Π √b_j over the odd exponents.
+struct RadicalForm {
+  Rational c;
+  std::vector<int> odd;  // indices into the base
+};
+
+RadicalForm factor_radical(const Rational& q, const std::vector<mpz_class>& base) {
+  mpz_class n = q.get_num() * q.get_den();
+  mpz_class square_part = 1;
+  RadicalForm f;
+  for (size_t j = 0; j < base.size(); ++j) {
+    int e = 0;
+    while (mpz_divisible_p(n.get_mpz_t(), base[j].get_mpz_t())) {
+      n /= base[j];
+      ++e;
+    }
+    for (int k = 0; k < e / 2; ++k) square_part *= base[j];
+    if (e % 2) f.odd.push_back(static_cast<int>(j));
+  }
+  // n == 1 now (every factor came from the base)
+  f.c = Rational(square_part, q.get_den());
+  f.c.canonicalize();
+  return f;
+}
+}  // namespace
+
+ZeroTest modular_zero_test(const Node* root, int primes) {
+  std::vector<const Node*> order = topological_order(root);
+  std::vector<mpz_class> radicands;
+  for (const Node* n : order) {
+    if (n->op != Op::kSqrt) continue;
+    if (n->a->op != Op::kRational) return ZeroTest::kUnknown;  // nested radical
+    radicands.push_back(n->a->q.get_num() * n->a->q.get_den());
+  }
+  std::vector<mpz_class> base = coprime_base(radicands);
+  std::unordered_map<const Node*, RadicalForm> forms;
+  for (const Node* n : order)
+    if (n->op == Op::kSqrt) forms[n] = factor_radical(n->a->q, base);
+
+  const auto& ps = primes_3_mod_4();
+  u64 rng = 0x243f6a8885a308d3ULL ^ root->serial;
+  int used = 0;
+  for (size_t pi = 0; pi < ps.size() && used < primes; ++pi) {
+    Field F{ps[pi]};
+    std::vector<Fp2> roots(base.size());
+    bool ok = true;
+    for (size_t j = 0; j < base.size() && ok; ++j) {
+      u64 bj;
+      F.reduce(base[j], bj);
+      roots[j] = F.sqrt_fp(bj);
+      rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
+      if (rng & 1) roots[j] = F.sub(Fp2{}, roots[j]);
+    }
+    std::unordered_map<const Node*, Fp2> val;
+    for (const Node* n : order) {
+      Fp2 r;
+      switch (n->op) {
+        case Op::kRational: {
+          u64 v;
+          if (!F.reduce(n->q, v)) ok = false;
+          r = {v, 0};
+          break;
+        }
+        case Op::kAdd: r = F.add(val[n->a], val[n->b]); break;
+        case Op::kSub: r = F.sub(val[n->a], val[n->b]); break;
+        case Op::kMul: r = F.mul(val[n->a], val[n->b]); break;
+        case Op::kDiv: {
+          Fp2 d = val[n->b];
+          if (F.zero(d)) {
+            ok = false;
+            break;
+          }
+          r = F.mul(val[n->a], F.inv(d));
+          break;
+        }
+        case Op::kNeg: r = F.sub(Fp2{}, val[n->a]); break;
+        case Op::kSqrt: {
+          const RadicalForm& f = forms[n];
+          u64 c;
+          if (!F.reduce(f.c, c)) {
+            ok = false;
+            break;
+          }
+          r = {c, 0};
+          for (int j : f.odd) r = F.mul(r, roots[static_cast<size_t>(j)]);
+          break;
+        }
+      }
+      if (!ok) break;
+      val[n] = r;
+    }
+    if (!ok) continue;  // this prime divides a denominator: try the next one
+    ++used;
+    if (!F.zero(val[root])) return ZeroTest::kNonzero;
+  }
+  return used > 0 ? ZeroTest::kZero : ZeroTest::kUnknown;
+}
+
+}  // namespace systole::exact::detail

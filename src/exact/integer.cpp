@@ -1,0 +1,85 @@
+#include "systole/exact/integer.hpp"
+
+#include <limits>
+
+namespace systole::exact {
+
+namespace {
+mpz_class from_int64(std::int64_t v) {
+  mpz_class r;
+  // mpz_set_si takes long, which is 64-bit on every platform we build for.
+  static_assert(sizeof(long) == 8, "systole assumes LP64");
+  mpz_set_si(r.get_mpz_t(), static_cast<long>(v));
+  return r;
+}
+}  // namespace
+
+Integer::Integer(const mpz_class& v) : big_(v) { normalize(); }
+
+void Integer::normalize() {
+  if (big_ && mpz_fits_slong_p(big_->get_mpz_t())) {
+    small_ = mpz_get_si(big_->get_mpz_t());
+    big_.reset();
+  }
+}
+
+std::optional<std::int64_t> Integer::to_int64() const {
+  if (!big_) return small_;
+  return std::nullopt;
+}
+
+mpz_class Integer::to_mpz() const { return big_ ? *big_ : from_int64(small_); }
+
+std::string Integer::to_string() const { return big_ ? big_->get_str() : std::to_string(small_); }
+
+int Integer::sign() const {
+  if (big_) return sgn(*big_);
+  return (small_ > 0) - (small_ < 0);
+}
+
+Integer& Integer::operator+=(const Integer& o) {
+  std::int64_t r;
+  if (!big_ && !o.big_ && !__builtin_add_overflow(small_, o.small_, &r)) {
+    small_ = r;
+    return *this;
+  }
+  big_ = to_mpz() + o.to_mpz();
+  normalize();
+  return *this;
+}
+
+Integer& Integer::operator-=(const Integer& o) {
+  std::int64_t r;
+  if (!big_ && !o.big_ && !__builtin_sub_overflow(small_, o.small_, &r)) {
+    small_ = r;
+    return *this;
+  }
+  big_ = to_mpz() - o.to_mpz();
+  normalize();
+  return *this;
+}
+
+Integer& Integer::operator*=(const Integer& o) {
+  std::int64_t r;
+  if (!big_ && !o.big_ && !__builtin_mul_overflow(small_, o.small_, &r)) {
+    small_ = r;
+    return *this;
+  }
+  big_ = to_mpz() * o.to_mpz();
+  normalize();
+  return *this;
+}
+
+Integer Integer::operator-() const { return Integer(0) - *this; }
+
+bool operator==(const Integer& a, const Integer& b) {
+  if (!a.big_ && !b.big_) return a.small_ == b.small_;
+  return a.to_mpz() == b.to_mpz();
+}
+
+bool operator<(const Integer& a, const Integer& b) {
+  if (!a.big_ && !b.big_) return a.small_ < b.small_;
+  return a.to_mpz() < b.to_mpz();
+}
+
+}  // namespace systole::exact

@@ -1,0 +1,137 @@
+#include <gtest/gtest.h>
+#include <mpfr.h>
+
+#include <chrono>
+
+#include "systole/errors.hpp"
+#include "systole/exact/expr.hpp"
+#include "systole/exact/predicates.hpp"
+
+using namespace systole::exact;
+
+namespace {
+struct RestoreOptions {
+  FilterOptions saved = filter_options();
+  ~RestoreOptions() { filter_options() = saved; }
+};
+}  // namespace
+
+TEST(Expr, RationalFoldingAndHashConsing) {
+  Expr a = Expr(1) / Expr(3) + Expr(1) / Expr(6);
+  ASSERT_TRUE(a.is_rational());
+  EXPECT_EQ(a.rational(), Rational(1, 2));
+  Expr s = sqrt(Expr(2));
+  EXPECT_FALSE(s.is_rational());
+  EXPECT_TRUE(s.same_node(sqrt(Expr(2))));
+  EXPECT_TRUE((s + Expr(1)).same_node(Expr(1) + s));  // commutative canonical order
+  EXPECT_TRUE((s - s).is_rational());
+  EXPECT_EQ((s * s).rational(), Rational(2));
+  EXPECT_TRUE(sqrt(Expr(Rational(9, 16))).is_rational());
+  EXPECT_THROW(sqrt(Expr(-1)), systole::InvalidInput);
+  EXPECT_THROW(s / (s - s), systole::NumericLimit);
+}
+
+TEST(Expr, ExactTextRoundTrips) {
+  Expr e = sqrt(Expr(2)) + Expr(Rational(1, 3));
+  EXPECT_EQ(e.to_string(), "sqrt(2)+1/3");
+  Expr p = parse_expr(e.to_string());
+  EXPECT_TRUE(p.same_node(e));
+  Expr n = parse_expr("sqrt(2+sqrt(2)) - (1 - 3)/7");
+  EXPECT_TRUE(parse_expr(n.to_string()).same_node(n));
+  EXPECT_TRUE(parse_expr("0.25").same_node(Expr(Rational(1, 4))));
+  EXPECT_TRUE(parse_expr("2e-3").same_node(Expr(Rational(1, 500))));
+  EXPECT_EQ(compare(parse_expr("-(3*2)/7"), Expr(Rational(-6, 7))), 0);
+}
+
+TEST(Expr, ParserErrorsNameThePosition) {
+  for (const char* bad : {"", "1+", "sqrt 2", "(1", "2/0", "sqrt(-4)", "1..2", "abc", "1 2", "nan"}) {
+    try {
+      parse_expr(bad);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const systole::InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("character"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Expr, LargeSharedGraphsPrintWithBindings) {
+  Expr x = sqrt(Expr(2));
+  for (int i = 0; i < 40; ++i) x = x * x + x;  // tree size 2^40, graph size ~120
+  std::string s = x.to_string();
+  EXPECT_LT(s.size(), 20000u);
+  EXPECT_NE(s.find("let t1 = "), std::string::npos);
+}
+
+TEST(Predicates, IntervalDecidesEasyCases) {
+  reset_decision_counters();
+  Decision d = decide_compare(sqrt(Expr(2)), Expr(Rational(141, 100)));
+  EXPECT_EQ(d.sign, 1);
+  EXPECT_EQ(d.method, Method::kInterval);
+  EXPECT_EQ(decision_counters().by_method[static_cast<int>(Method::kInterval)], 1u);
+}
+
+TEST(Predicates, NearTieOrderedCorrectly) {
+  // √2 vs √2 + 1e-40, and vs √2 - 1e-40: double intervals cannot tell.
+  Expr s = sqrt(Expr(2));
+  Expr eps = parse_expr("1e-40");
+  Decision up = decide_compare(s + eps, s * Expr(1) + Expr(0));
+  EXPECT_EQ(up.method, Method::kBall);
+  EXPECT_EQ(up.sign, 1);
+  // An independent construction of the same value: √8/2 is a different node.
+  Expr s2 = sqrt(Expr(8)) / Expr(2);
+  ASSERT_FALSE(s2.same_node(s));
+  EXPECT_EQ(compare(s2 + eps, s), 1);
+  EXPECT_EQ(compare(s2 - eps, s), -1);
+  EXPECT_EQ(compare(s, s2 - eps), 1);
+}
+
+TEST(Predicates, TrueTiesDecidedByCalcium) {
+  // √2·√3 = √6 and √(2+√3) = (√6+√2)/2: different nodes, equal values.
+  Decision d = decide_compare(sqrt(Expr(2)) * sqrt(Expr(3)), sqrt(Expr(6)));
+  EXPECT_EQ(d.sign, 0);
+  EXPECT_EQ(d.method, Method::kCalcium);
+  Decision n = decide_compare(sqrt(Expr(2) + sqrt(Expr(3))), (sqrt(Expr(6)) + sqrt(Expr(2))) / Expr(2));
+  EXPECT_EQ(n.sign, 0);
+  EXPECT_FALSE(n.probabilistic());
+}
+
+TEST(Predicates, ModularTestWhenRankIsLarge) {
+  RestoreOptions keep;
+  filter_options().calcium_max_radicals = 0;  // force the modular path
+  // √8 - 2√2 = 0: the coprime base must make the two radicals consistent.
+  Decision z = decide_sign(sqrt(Expr(8)) - Expr(2) * sqrt(Expr(2)));
+  EXPECT_EQ(z.sign, 0);
+  EXPECT_TRUE(z.probabilistic());
+  // √12·√3 - 6 is rational after all but built from radicals.
+  EXPECT_EQ(decide_sign(sqrt(Expr(12)) * sqrt(Expr(3)) - Expr(6)).sign, 0);
+  // A non-zero value close to zero: proven non-zero modularly, sign by Arb.
+  Expr near = sqrt(Expr(2)) * sqrt(Expr(3)) - sqrt(Expr(6)) + parse_expr("1e-1300");
+  Decision nz = decide_sign(near);
+  EXPECT_EQ(nz.sign, 1);
+  EXPECT_EQ(nz.method, Method::kBall);
+  filter_options().allow_probabilistic = false;
+  EXPECT_THROW(decide_sign(sqrt(Expr(8)) - Expr(2) * sqrt(Expr(2))), systole::NumericLimit);
+}
+
+TEST(Predicates, DigitsAgreeWithMpfr) {
+  Expr e = sqrt(Expr(2)) + sqrt(Expr(3)) / Expr(7);
+  std::string ours = e.decimal(60);
+  mpfr_t a, b;
+  mpfr_inits2(400, a, b, (mpfr_ptr) nullptr);
+  mpfr_set_ui(a, 2, MPFR_RNDN);
+  mpfr_sqrt(a, a, MPFR_RNDN);
+  mpfr_set_ui(b, 3, MPFR_RNDN);
+  mpfr_sqrt(b, b, MPFR_RNDN);
+  mpfr_div_ui(b, b, 7, MPFR_RNDN);
+  mpfr_add(a, a, b, MPFR_RNDN);
+  // |ours - true| must be below one unit of the 60th digit.
+  mpfr_set_str(b, ours.c_str(), 10, MPFR_RNDN);
+  mpfr_sub(b, b, a, MPFR_RNDN);
+  mpfr_abs(b, b, MPFR_RNDN);
+  double err = mpfr_get_d(b, MPFR_RNDU);
+  mpfr_clears(a, b, (mpfr_ptr) nullptr);
+  EXPECT_LT(err, 1e-59);
+  EXPECT_EQ(ours.substr(0, 12), "1.6616493920");
+  EXPECT_EQ(Expr(Rational(1, 4)).decimal(5).substr(0, 4), "0.25");
+  EXPECT_EQ((sqrt(Expr(2)) - sqrt(Expr(2)) * Expr(1)).decimal(10), "0");
+}
