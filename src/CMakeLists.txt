@@ -7,6 +7,13 @@ add_library(systole
   exact/expr_calcium.cpp
   exact/expr_modular.cpp
   exact/expr_text.cpp
+  exact/real_functions.cpp
+  mesh/halfedge_mesh.cpp
+  mesh/soup_analysis.cpp
+  geometry/surface.cpp
+  geometry/angles.cpp
+  geometry/layout.cpp
+  geometry/surface_point.cpp
 )
 add_library(systole::systole ALIAS systole)
 target_include_directories(systole PUBLIC

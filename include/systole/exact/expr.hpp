@@ -79,6 +79,9 @@ class Expr {
   const detail::Node* node_;
 };
 
+/// √x (namespace-scope declaration so exact::sqrt can be named).
+Expr sqrt(const Expr& x);
+
 /// Parses "sqrt(2+sqrt(2))", "1/3", "0.25", "-(3*2)/7", "2e-3".
 /// Throws InvalidInput naming the position of the error.
 Expr parse_expr(std::string_view text);

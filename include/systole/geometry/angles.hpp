@@ -1,0 +1,36 @@
+// Corner angles, cone angles and curvature, certified (DESIGN.md: geometry/).
+//
+// Angles are transcendental, so they are reported as certified enclosures;
+// but the questions algorithms ask — is this vertex flat, a saddle, convex?
+// is this sum of angles at most π? — are decided exactly: the product of the
+// complex numbers (b²+c²-a²) + i·√h over the corners at a vertex has argument
+// equal to the cone angle, so "angle sum = 2πk" is "the product is a
+// positive real", an exact sign test on field elements.
+#pragma once
+#include <string>
+
+#include "systole/geometry/surface.hpp"
+
+namespace systole::geometry {
+
+struct AngleEnclosure {
+  double lo = 0, hi = 0;  // certified bounds, radians
+  double mid() const { return 0.5 * (lo + hi); }
+};
+
+/// Angle at the corner where halfedge h starts (between h and prev(h)).
+AngleEnclosure corner_angle(const Surface& s, Index h);
+/// Sum of corner angles at v.
+AngleEnclosure cone_angle(const Surface& s, Index v);
+
+enum class Curvature { kFlat, kPositive, kNegative };
+/// Exact classification of the cone angle at v against 2π (interior) or π
+/// (boundary): kFlat when equal, kPositive when smaller (convex vertex),
+/// kNegative when larger (saddle).
+Curvature classify_vertex(const Surface& s, Index v);
+
+/// Certified digits of an angle sum, e.g. for reports: the cone angle at v
+/// divided by π, to `digits` correct digits.
+std::string cone_angle_over_pi(const Surface& s, Index v, int digits);
+
+}  // namespace systole::geometry

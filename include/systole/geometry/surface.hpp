@@ -1,0 +1,62 @@
+// A PL surface: halfedge connectivity plus exact geometry. The metric is
+// given by the squared length of every edge (an exact Expr; rational for
+// meshes with rational coordinates). Embedded meshes also keep their exact
+// 3D vertex coordinates.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "systole/exact/expr.hpp"
+#include "systole/mesh/halfedge_mesh.hpp"
+
+namespace systole::geometry {
+
+using exact::Expr;
+using exact::Rational;
+using mesh::Index;
+using Point3 = std::array<Rational, 3>;
+
+class Surface {
+ public:
+  Surface() = default;
+  /// Embedded surface: squared lengths are computed from the coordinates.
+  Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions);
+  /// Intrinsic surface: one squared length per edge. Throws InvalidInput
+  /// naming the face if a triangle violates the triangle inequality
+  /// strictly (equality gives a degenerate, zero-area face, which is kept
+  /// and reported).
+  Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths);
+
+  const mesh::HalfedgeMesh& mesh() const { return mesh_; }
+  mesh::HalfedgeMesh& mutable_mesh() { return mesh_; }
+  bool embedded() const { return !positions_.empty(); }
+  const std::vector<Point3>& positions() const { return positions_; }
+  const Expr& squared_length(Index e) const { return sq_len_[static_cast<size_t>(e)]; }
+  std::vector<Expr>& squared_lengths() { return sq_len_; }
+  /// Length of edge e (sqrt of the squared length; rational when a square).
+  Expr length(Index e) const { return exact::sqrt(squared_length(e)); }
+
+  /// h_f = 16·area(f)², from the squared lengths (Heron). Non-negative.
+  Expr heron16(Index f) const;
+  /// Twice the area of face f: √h_f / 2.
+  Expr area(Index f) const;
+  /// Total area (exact expression).
+  Expr total_area() const;
+
+  /// Optional names of vertices (intrinsic inputs) and the input name.
+  std::vector<std::string> vertex_names;
+  std::string name;
+
+ private:
+  void check_triangles() const;
+  mesh::HalfedgeMesh mesh_;
+  std::vector<Point3> positions_;
+  std::vector<Expr> sq_len_;
+};
+
+/// Squared distance between two exact points.
+Rational squared_distance(const Point3& a, const Point3& b);
+
+}  // namespace systole::geometry

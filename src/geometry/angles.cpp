@@ -1,0 +1,71 @@
+#include "systole/geometry/angles.hpp"
+
+#include <cmath>
+
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+#include "systole/exact/real_functions.hpp"
+
+namespace systole::geometry {
+
+namespace {
+// (x, y) with atan2(y, x) the corner angle at origin(h): x = B + A' - C,
+// y = √h_f, from the squared lengths of the two sides at the corner (B, A')
+// and of the opposite side (C).
+std::pair<Expr, Expr> corner_vector(const Surface& s, Index h) {
+  const auto& m = s.mesh();
+  const Expr& b = s.squared_length(m.edge(h));
+  const Expr& a = s.squared_length(m.edge(m.prev(h)));
+  const Expr& c = s.squared_length(m.edge(m.next(h)));
+  return {exact::sqrt(s.heron16(m.face(h))), b + a - c};
+}
+
+std::vector<std::pair<Expr, Expr>> corners_at(const Surface& s, Index v) {
+  std::vector<std::pair<Expr, Expr>> out;
+  for (Index h : s.mesh().outgoing(v))
+    if (!s.mesh().is_boundary(h)) out.push_back(corner_vector(s, h));
+  return out;
+}
+}  // namespace
+
+AngleEnclosure corner_angle(const Surface& s, Index h) {
+  auto e = exact::atan2_sum({corner_vector(s, h)});
+  return {e.lo, e.hi};
+}
+
+AngleEnclosure cone_angle(const Surface& s, Index v) {
+  auto e = exact::atan2_sum(corners_at(s, v));
+  return {e.lo, e.hi};
+}
+
+std::string cone_angle_over_pi(const Surface& s, Index v, int digits) {
+  return exact::atan2_sum_over_pi(corners_at(s, v), digits);
+}
+
+Curvature classify_vertex(const Surface& s, Index v) {
+  auto corners = corners_at(s, v);
+  const bool boundary = s.mesh().is_boundary_vertex(v);
+  const double target = boundary ? M_PI : 2 * M_PI;
+  auto e = exact::atan2_sum(corners);
+  // Clear cases first (the enclosure is certified; M_PI is within 1 ulp of π,
+  // so keep a margin of a few ulps).
+  const double margin = 1e-12;
+  if (e.hi < target - margin) return Curvature::kPositive;
+  if (e.lo > target + margin) return Curvature::kNegative;
+  // Near the target: the product of the corner vectors has argument equal to
+  // the cone angle; its imaginary part decides the sign of (angle - 2π),
+  // and of -(angle - π) at the boundary.
+  Expr re = 1, im = 0;
+  for (const auto& [y, x] : corners) {
+    Expr r = re * x - im * y;
+    Expr i = re * y + im * x;
+    re = r;
+    im = i;
+  }
+  int sg = exact::sign(im);
+  if (boundary) sg = -sg;
+  if (sg == 0) return Curvature::kFlat;
+  return sg > 0 ? Curvature::kNegative : Curvature::kPositive;
+}
+
+}  // namespace systole::geometry

@@ -1,0 +1,70 @@
+#include "systole/geometry/surface.hpp"
+
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+
+namespace systole::geometry {
+
+Rational squared_distance(const Point3& a, const Point3& b) {
+  Rational s = 0;
+  for (int i = 0; i < 3; ++i) {
+    Rational d = a[static_cast<size_t>(i)] - b[static_cast<size_t>(i)];
+    s += d * d;
+  }
+  return s;
+}
+
+Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions)
+    : mesh_(std::move(m)), positions_(std::move(positions)) {
+  sq_len_.reserve(static_cast<size_t>(mesh_.num_edges()));
+  for (Index e = 0; e < mesh_.num_edges(); ++e) {
+    Index h = mesh::HalfedgeMesh::halfedge(e);
+    sq_len_.emplace_back(squared_distance(positions_[static_cast<size_t>(mesh_.origin(h))],
+                                          positions_[static_cast<size_t>(mesh_.tip(h))]));
+  }
+}
+
+Surface::Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths)
+    : mesh_(std::move(m)), sq_len_(std::move(squared_lengths)) {
+  if (static_cast<Index>(sq_len_.size()) != mesh_.num_edges())
+    throw InvalidInput("expected " + std::to_string(mesh_.num_edges()) + " edge lengths, got " +
+                       std::to_string(sq_len_.size()));
+  for (Index e = 0; e < mesh_.num_edges(); ++e)
+    if (exact::sign(sq_len_[static_cast<size_t>(e)]) <= 0)
+      throw InvalidInput("edge " + std::to_string(e) + " has a non-positive length");
+  check_triangles();
+}
+
+void Surface::check_triangles() const {
+  for (Index f = 0; f < mesh_.num_faces(); ++f) {
+    // 16·area² < 0 exactly when one side exceeds the sum of the other two.
+    if (exact::sign(heron16(f)) < 0) {
+      Index h = mesh_.face_halfedge(f);
+      throw InvalidInput("face " + std::to_string(f) + " (edges " + std::to_string(mesh_.edge(h)) + ", " +
+                         std::to_string(mesh_.edge(mesh_.next(h))) + ", " + std::to_string(mesh_.edge(mesh_.prev(h))) +
+                         ") violates the triangle inequality");
+    }
+  }
+}
+
+Expr Surface::heron16(Index f) const {
+  Index h = mesh_.face_halfedge(f);
+  const Expr& a = squared_length(mesh_.edge(h));
+  const Expr& b = squared_length(mesh_.edge(mesh_.next(h)));
+  const Expr& c = squared_length(mesh_.edge(mesh_.prev(h)));
+  if (a.is_rational() && b.is_rational() && c.is_rational()) {
+    const Rational &A = a.rational(), &B = b.rational(), &C = c.rational();
+    return Expr(Rational(2 * (A * B + B * C + C * A) - A * A - B * B - C * C));
+  }
+  return Expr(2) * (a * b + b * c + c * a) - a * a - b * b - c * c;
+}
+
+Expr Surface::area(Index f) const { return exact::sqrt(heron16(f)) / Expr(4); }
+
+Expr Surface::total_area() const {
+  Expr s;
+  for (Index f = 0; f < mesh_.num_faces(); ++f) s += area(f);
+  return s;
+}
+
+}  // namespace systole::geometry
