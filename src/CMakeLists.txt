@@ -14,6 +14,17 @@ add_library(systole
   geometry/angles.cpp
   geometry/layout.cpp
   geometry/surface_point.cpp
+  mesh/gluing.cpp
+  io/read_off.cpp
+  io/read_obj.cpp
+  io/read_ply.cpp
+  io/read_stl.cpp
+  io/read_intrinsic.cpp
+  io/triangulate.cpp
+  io/input.cpp
+  io/writers.cpp
+  io/info.cpp
+  builtin/surfaces.cpp
 )
 add_library(systole::systole ALIAS systole)
 target_include_directories(systole PUBLIC
@@ -27,7 +38,7 @@ set_source_files_properties(exact/expr_calcium.cpp PROPERTIES COMPILE_OPTIONS "-
 target_link_libraries(systole PUBLIC gmpxx gmp PRIVATE calcium flint-arb flint mpfr)
 set_target_properties(systole PROPERTIES EXPORT_NAME systole)
 
-add_executable(systole_cli cli/main.cpp)
+add_executable(systole_cli cli/main.cpp cli/cmd_info.cpp cli/cmd_make.cpp)
 target_link_libraries(systole_cli PRIVATE systole)
 target_include_directories(systole_cli PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
 target_compile_options(systole_cli PRIVATE ${SYSTOLE_WARNINGS})

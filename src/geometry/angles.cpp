@@ -1,6 +1,7 @@
 #include "systole/geometry/angles.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
@@ -25,6 +26,33 @@ std::vector<std::pair<Expr, Expr>> corners_at(const Surface& s, Index v) {
   for (Index h : s.mesh().outgoing(v))
     if (!s.mesh().is_boundary(h)) out.push_back(corner_vector(s, h));
   return out;
+}
+
+Point3 face_normal(const Surface& s, Index h) {
+  const auto& m = s.mesh();
+  const auto& X = s.positions();
+  const Point3& a = X[static_cast<size_t>(m.origin(h))];
+  const Point3& b = X[static_cast<size_t>(m.tip(h))];
+  const Point3& c = X[static_cast<size_t>(m.origin(m.prev(h)))];
+  Rational u[3], w[3];
+  for (size_t k = 0; k < 3; ++k) u[k] = b[k] - a[k], w[k] = c[k] - a[k];
+  return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+}
+
+bool coplanar_star(const Surface& s, Index v) {
+  std::optional<Point3> n0;
+  for (Index h : s.mesh().outgoing(v)) {
+    if (s.mesh().is_boundary(h)) continue;
+    Point3 n = face_normal(s, h);
+    if (!n0) {
+      n0 = n;
+      continue;
+    }
+    const Point3& a = *n0;
+    if (a[1] * n[2] != a[2] * n[1] || a[2] * n[0] != a[0] * n[2] || a[0] * n[1] != a[1] * n[0]) return false;
+    if (sgn(a[0] * n[0] + a[1] * n[1] + a[2] * n[2]) <= 0) return false;
+  }
+  return n0.has_value();
 }
 }  // namespace
 
@@ -52,6 +80,11 @@ Curvature classify_vertex(const Surface& s, Index v) {
   const double margin = 1e-12;
   if (e.hi < target - margin) return Curvature::kPositive;
   if (e.lo > target + margin) return Curvature::kNegative;
+  // Embedded fast path, all in Q: if every face at an interior vertex lies in
+  // one plane with the same orientation, the faces turn around v by exactly
+  // 2πk, and the enclosure — within `margin` of 2π — says k = 1. (At the
+  // boundary coplanarity says nothing about the angle sum.)
+  if (!boundary && s.embedded() && coplanar_star(s, v)) return Curvature::kFlat;
   // Near the target: the product of the corner vectors has argument equal to
   // the cone angle; its imaginary part decides the sign of (angle - 2π),
   // and of -(angle - π) at the boundary.

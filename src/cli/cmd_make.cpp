@@ -1,0 +1,68 @@
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "systole/builtin/surfaces.hpp"
+#include "systole/errors.hpp"
+#include "systole/io/writers.hpp"
+
+namespace systole::cli {
+
+Runner add_make(CLI::App& app) {
+  auto* sub = app.add_subcommand("make", "Write a built-in surface with known exact quantities");
+  auto kind = std::make_shared<std::string>();
+  auto params = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  auto list = std::make_shared<bool>(false);
+  auto json = std::make_shared<bool>(false);
+  sub->add_option("KIND", *kind, "surface kind (see --list)");
+  sub->add_option("PARAMS", *params, "parameters as name=value");
+  sub->add_option("-o,--output", *out, "output file: .json for intrinsic kinds, .off/.obj/.ply for meshes");
+  sub->add_flag("--list", *list, "list the kinds, their parameters and defaults");
+  sub->add_flag("--json", *json, "print the known quantities as JSON");
+  return [=]() {
+    if (*list || kind->empty()) {
+      for (auto& k : builtin::kinds()) {
+        std::cout << k.name << ": " << k.summary << "\n   ";
+        for (auto& [n, d] : k.params) std::cout << " " << n << "=" << d;
+        std::cout << "\n";
+      }
+      return kind->empty() && !*list ? 2 : 0;
+    }
+    builtin::Params p;
+    for (auto& s : *params) {
+      auto eq = s.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        std::cerr << "systole make: parameter \"" << s << "\" must be name=value\n";
+        return 2;
+      }
+      p[s.substr(0, eq)] = s.substr(eq + 1);
+    }
+    builtin::Generated g = builtin::make(*kind, p);
+    if (out->empty()) {
+      std::cerr << "systole make: -o FILE is required\n";
+      return 2;
+    }
+    std::string ext = io::extension(*out);
+    if (g.input.kind == io::Input::Kind::kIntrinsic) {
+      if (ext != "json") throw InvalidInput(*out + ": " + *kind + " is an intrinsic surface; write it as .json");
+      io::write_intrinsic(*out, g.input.intrinsic);
+    } else {
+      if (ext == "json") throw InvalidInput(*out + ": " + *kind + " is a mesh; write it as .off, .obj or .ply");
+      io::write_mesh(*out, io::mesh_output(g.input.mesh, g.input.soup));
+    }
+    if (*json) {
+      nlohmann::ordered_json j;
+      j["kind"] = *kind;
+      j["output"] = *out;
+      j["known"] = g.known;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << "wrote " << *out << " (" << *kind << ")\n";
+      for (auto& [k, v] : g.known) std::cout << "  " << k << ": " << v << "\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace systole::cli

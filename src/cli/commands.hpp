@@ -1,0 +1,23 @@
+// Subcommands of the `systole` CLI: each registers its options on the app and
+// returns the function that runs it. Thin over the library.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+#include "systole/io/input.hpp"
+
+namespace systole::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_info(CLI::App& app);
+Runner add_make(CLI::App& app);
+
+/// A FILE argument: a path, or builtin:KIND[:k=v,...].
+io::Input read_any(const std::string& spec);
+
+/// The default surface when a command is run without a FILE.
+inline const char* kDefaultSurface = "builtin:polygon:sides=8";
+
+}  // namespace systole::cli

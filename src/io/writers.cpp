@@ -1,0 +1,132 @@
+#include "systole/io/writers.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "systole/errors.hpp"
+#include "systole/io/input.hpp"
+
+namespace systole::io {
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  std::string tmpl = path + ".tmp-XXXXXX";
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  int fd = mkstemp(name.data());
+  if (fd < 0) throw IoError(path + ": cannot create a temporary file next to it: " + std::strerror(errno));
+  // mkstemp creates 0600; give the file the mode a plain open() would.
+  mode_t um = ::umask(0);
+  ::umask(um);
+  ::fchmod(fd, 0666 & ~um);
+  size_t done = 0;
+  while (done < content.size()) {
+    ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w <= 0) {
+      int err = errno;
+      ::close(fd);
+      std::remove(name.data());
+      throw IoError(path + ": write failed: " + std::strerror(err));
+    }
+    done += static_cast<size_t>(w);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    std::remove(name.data());
+    throw IoError(path + ": could not finish writing");
+  }
+  if (std::rename(name.data(), path.c_str()) != 0) {
+    int err = errno;
+    std::remove(name.data());
+    throw IoError(path + ": cannot rename the temporary file into place: " + std::strerror(err));
+  }
+}
+
+namespace {
+std::string num(double d) { return exact::double_text(d); }
+
+void put_le(std::string& out, const void* p, size_t n) { out.append(static_cast<const char*>(p), n); }
+}  // namespace
+
+void write_mesh(const std::string& path, const MeshOutput& m) {
+  std::string ext = extension(path);
+  std::ostringstream o;
+  if (ext == "off") {
+    o << "OFF\n" << m.positions.size() << " " << m.triangles.size() << " 0\n";
+    for (auto& p : m.positions) o << num(p[0]) << " " << num(p[1]) << " " << num(p[2]) << "\n";
+    for (auto& t : m.triangles) o << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    write_file_atomic(path, o.str());
+  } else if (ext == "obj") {
+    o << "# written by systole\n";
+    for (auto& p : m.positions) o << "v " << num(p[0]) << " " << num(p[1]) << " " << num(p[2]) << "\n";
+    for (auto& t : m.triangles) o << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+    size_t base = m.positions.size();
+    for (auto& line : m.polylines) {
+      for (auto& p : line) o << "v " << num(p[0]) << " " << num(p[1]) << " " << num(p[2]) << "\n";
+      o << "l";
+      for (size_t i = 0; i < line.size(); ++i) o << " " << base + i + 1;
+      o << "\n";
+      base += line.size();
+    }
+    write_file_atomic(path, o.str());
+  } else if (ext == "ply") {
+    for (auto& [name, values] : m.vertex_scalars)
+      if (values.size() != m.positions.size())
+        throw InvalidInput("PLY property \"" + name + "\" has " + std::to_string(values.size()) + " values for " +
+                           std::to_string(m.positions.size()) + " vertices");
+    o << "ply\nformat binary_little_endian 1.0\ncomment written by systole\nelement vertex " << m.positions.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\n";
+    for (auto& [name, values] : m.vertex_scalars) o << "property double " << name << "\n";
+    o << "element face " << m.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+    std::string out = o.str();
+    for (size_t v = 0; v < m.positions.size(); ++v) {
+      put_le(out, m.positions[v].data(), 24);
+      for (auto& [name, values] : m.vertex_scalars) put_le(out, &values[v], 8);
+    }
+    for (auto& t : m.triangles) {
+      unsigned char n = 3;
+      put_le(out, &n, 1);
+      for (Index i : t) put_le(out, &i, 4);
+    }
+    write_file_atomic(path, out);
+  } else {
+    throw InvalidInput(path + ": cannot write format \"." + ext + "\" (use .off, .obj or .ply)");
+  }
+}
+
+MeshOutput mesh_output(const MeshData& m, const mesh::TriangleSoup& soup) {
+  MeshOutput out;
+  for (auto& p : m.positions) out.positions.push_back({exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])});
+  out.triangles = soup.triangles;
+  for (auto& line : m.polylines) {
+    std::vector<std::array<double, 3>> pl;
+    for (Index v : line) pl.push_back(out.positions[static_cast<size_t>(v)]);
+    out.polylines.push_back(pl);
+  }
+  return out;
+}
+
+std::string intrinsic_json(const IntrinsicData& d) {
+  nlohmann::ordered_json j;
+  j["format"] = "systole-intrinsic";
+  if (!d.name.empty()) j["name"] = d.name;
+  auto tris = nlohmann::ordered_json::array();
+  for (auto& t : d.triangles) {
+    auto row = nlohmann::ordered_json::array();
+    for (Index l : t) row.push_back(l >= 0 ? std::to_string(l) : "~" + std::to_string(-l - 1));
+    tris.push_back(row);
+  }
+  j["triangles"] = tris;
+  auto sq = nlohmann::ordered_json::array();
+  for (auto& e : d.squared_lengths) sq.push_back(e.to_string());
+  j["squared_lengths"] = sq;
+  if (!d.corner_names.empty()) j["vertex_names"] = d.corner_names;
+  return j.dump(1) + "\n";
+}
+
+void write_intrinsic(const std::string& path, const IntrinsicData& d) { write_file_atomic(path, intrinsic_json(d)); }
+
+}  // namespace systole::io
