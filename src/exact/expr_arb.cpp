@@ -149,7 +149,9 @@ Decision decide_sign(const Expr& x) {
   if (n->lo > 0) return record({1, Method::kInterval, 0});
   if (n->hi < 0) return record({-1, Method::kInterval, 0});
   const FilterOptions& opt = filter_options();
-  slong start = opt.min_bits + static_cast<slong>(n->depth);
+  // Depth over-estimates the bits a value needs (sums are deep but benign);
+  // doubling from a modest start costs at most twice the final evaluation.
+  slong start = opt.min_bits + static_cast<slong>(n->depth / 8);
   slong cap = (std::max)(static_cast<slong>(opt.cap_bits), 8 * start);
   Decision d = refine(n, start, cap);
   if (d.sign != 2) return record(d);
@@ -179,7 +181,7 @@ Decision decide_compare(const Expr& a, const Expr& b) {
 double Expr::to_double() const {
   if (is_rational()) return exact::to_double(rational());
   if (node_->lo == node_->hi) return node_->lo;
-  const arb_struct* b = detail::eval_arb(node_, 128 + node_->depth);
+  const arb_struct* b = detail::eval_arb(node_, 128 + node_->depth / 8);
   return arf_get_d(arb_midref(b), ARF_RND_NEAR);
 }
 
@@ -187,7 +189,7 @@ std::string Expr::decimal(int digits) const {
   if (digits < 1) digits = 1;
   slong want = static_cast<slong>(std::ceil(digits * 3.3219280948873623)) + 16;
   const FilterOptions& opt = filter_options();
-  for (slong prec = want + 64 + node_->depth; prec <= opt.hard_cap_bits; prec *= 2) {
+  for (slong prec = want + 32 + node_->depth / 8; prec <= opt.hard_cap_bits; prec *= 2) {
     const arb_struct* b = detail::eval_arb(node_, prec);
     if (arb_is_exact(b) || arb_rel_accuracy_bits(b) >= want) {
       char* s = arb_get_str(b, digits, ARB_STR_NO_RADIUS);

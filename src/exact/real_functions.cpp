@@ -25,7 +25,7 @@ void sum_atan2(arb_t out, const std::vector<std::pair<Expr, Expr>>& yx, slong pr
   arb_t t;
   arb_init(t);
   for (const auto& [y, x] : yx) {
-    slong p = prec + static_cast<slong>((std::max)(x.depth(), y.depth()));
+    slong p = prec + static_cast<slong>((std::max)(x.depth(), y.depth()) / 8);
     arb_atan2(t, detail::eval_arb(y.node(), p), detail::eval_arb(x.node(), p), prec);
     arb_add(out, out, t, prec);
   }
@@ -34,9 +34,9 @@ void sum_atan2(arb_t out, const std::vector<std::pair<Expr, Expr>>& yx, slong pr
 }  // namespace
 
 Enclosure enclose(const Expr& x, long bits) {
-  for (slong prec = bits + x.depth(); prec < (1L << 20); prec *= 2) {
+  for (slong prec = bits + x.depth() / 8; prec < (1L << 20); prec *= 2) {
     const arb_struct* b = detail::eval_arb(x.node(), prec);
-    if (arb_rel_accuracy_bits(b) >= bits || arb_is_exact(b) || prec > 16 * (bits + x.depth()))
+    if (arb_rel_accuracy_bits(b) >= bits || arb_is_exact(b) || prec > 16 * (bits + x.depth() / 8))
       return to_enclosure(b);
   }
   return {x.lo(), x.hi()};

@@ -70,6 +70,35 @@ std::string cone_angle_over_pi(const Surface& s, Index v, int digits) {
   return exact::atan2_sum_over_pi(corners_at(s, v), digits);
 }
 
+namespace {
+// Π (x_k + i·y_k) over the corners at v: its argument is the cone angle.
+std::pair<Expr, Expr> corner_product(const std::vector<std::pair<Expr, Expr>>& corners) {
+  Expr re = 1, im = 0;
+  for (const auto& [y, x] : corners) {
+    Expr r = re * x - im * y;
+    Expr i = re * y + im * x;
+    re = r;
+    im = i;
+  }
+  return {re, im};
+}
+}  // namespace
+
+std::optional<long> cone_angle_in_pi(const Surface& s, Index v) {
+  auto corners = corners_at(s, v);
+  auto e = exact::atan2_sum(corners);
+  double k = std::round(e.lo / M_PI);
+  // The enclosure must pin down a unique candidate kπ.
+  if (!(e.lo > (k - 0.5) * M_PI && e.hi < (k + 0.5) * M_PI)) return std::nullopt;
+  auto [re, im] = corner_product(corners);
+  if (exact::sign(im) != 0) return std::nullopt;
+  // The product is real; its sign tells even (positive) or odd (negative) k.
+  int sr = exact::sign(re);
+  long kk = static_cast<long>(k);
+  if ((kk % 2 == 0) != (sr > 0)) return std::nullopt;
+  return kk;
+}
+
 Curvature classify_vertex(const Surface& s, Index v) {
   auto corners = corners_at(s, v);
   const bool boundary = s.mesh().is_boundary_vertex(v);
@@ -88,13 +117,7 @@ Curvature classify_vertex(const Surface& s, Index v) {
   // Near the target: the product of the corner vectors has argument equal to
   // the cone angle; its imaginary part decides the sign of (angle - 2π),
   // and of -(angle - π) at the boundary.
-  Expr re = 1, im = 0;
-  for (const auto& [y, x] : corners) {
-    Expr r = re * x - im * y;
-    Expr i = re * y + im * x;
-    re = r;
-    im = i;
-  }
+  Expr im = corner_product(corners).second;
   int sg = exact::sign(im);
   if (boundary) sg = -sg;
   if (sg == 0) return Curvature::kFlat;

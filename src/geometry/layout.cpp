@@ -27,6 +27,7 @@ Unfolding layout_face(const Surface& s, Index h) {
   Point2 p2 = apex(p0, p1, u.scale2, s.squared_length(m.edge(m.prev(h))), s.squared_length(m.edge(m.next(h))),
                    s.heron16(m.face(h)));
   u.points = {p0, p1, p2};
+  u.vertices = {m.origin(h), m.tip(h), m.origin(m.prev(h))};
   u.faces = {m.face(h)};
   return u;
 }
@@ -48,6 +49,7 @@ Unfolding unfold_strip(const Surface& s, Index h, const std::vector<Index>& cros
     Point2 r = apex(u.points[pb], u.points[pa], s.squared_length(m.edge(t)), s.squared_length(m.edge(m.prev(t))),
                     s.squared_length(m.edge(m.next(t))), s.heron16(m.face(t)));
     u.points.push_back(r);
+    u.vertices.push_back(m.origin(m.prev(t)));
     u.faces.push_back(m.face(t));
     cur[0] = t;
     cur[1] = m.next(t);

@@ -62,9 +62,19 @@ Expr Surface::heron16(Index f) const {
 Expr Surface::area(Index f) const { return exact::sqrt(heron16(f)) / Expr(4); }
 
 Expr Surface::total_area() const {
-  Expr s;
-  for (Index f = 0; f < mesh_.num_faces(); ++f) s += area(f);
-  return s;
+  // Pairwise summation keeps the graph shallow (depth log F, not F).
+  std::vector<Expr> terms;
+  terms.reserve(static_cast<size_t>(mesh_.num_faces()));
+  for (Index f = 0; f < mesh_.num_faces(); ++f) terms.push_back(area(f));
+  if (terms.empty()) return Expr(0);
+  while (terms.size() > 1) {
+    std::vector<Expr> next;
+    next.reserve(terms.size() / 2 + 1);
+    for (size_t i = 0; i + 1 < terms.size(); i += 2) next.push_back(terms[i] + terms[i + 1]);
+    if (terms.size() % 2) next.push_back(terms.back());
+    terms = std::move(next);
+  }
+  return terms[0];
 }
 
 }  // namespace systole::geometry

@@ -7,6 +7,7 @@
 // equal to the cone angle, so "angle sum = 2πk" is "the product is a
 // positive real", an exact sign test on field elements.
 #pragma once
+#include <optional>
 #include <string>
 
 #include "systole/geometry/surface.hpp"
@@ -28,6 +29,9 @@ enum class Curvature { kFlat, kPositive, kNegative };
 /// (boundary): kFlat when equal, kPositive when smaller (convex vertex),
 /// kNegative when larger (saddle).
 Curvature classify_vertex(const Surface& s, Index v);
+
+/// k if the cone angle at v is exactly kπ (decided exactly), else nullopt.
+std::optional<long> cone_angle_in_pi(const Surface& s, Index v);
 
 /// Certified digits of an angle sum, e.g. for reports: the cone angle at v
 /// divided by π, to `digits` correct digits.

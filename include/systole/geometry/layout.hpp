@@ -24,6 +24,8 @@ struct Unfolding {
   /// Positions of the vertices met, in order: the first face's three corners,
   /// then one new corner per face crossed.
   std::vector<Point2> points;
+  /// The mesh vertex at each point (a vertex may appear at several points).
+  std::vector<Index> vertices;
   /// Faces crossed, in order.
   std::vector<Index> faces;
   /// Real squared distance between points i and j.

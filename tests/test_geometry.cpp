@@ -1,0 +1,292 @@
+#include <gtest/gtest.h>
+#include <mpfr.h>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "systole/builtin/surfaces.hpp"
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+#include "systole/geometry/angles.hpp"
+#include "systole/geometry/layout.hpp"
+#include "systole/geometry/surface_point.hpp"
+#include "systole/io/input.hpp"
+#include "test_support.hpp"
+
+using namespace systole;
+using exact::Expr;
+using exact::Rational;
+using geometry::Surface;
+using mesh::Index;
+
+namespace {
+Surface make(const std::string& kind, builtin::Params p = {}) { return io::to_surface(builtin::make(kind, p).input); }
+
+// Halfedges to cross for a strip of `faces` faces starting at face_halfedge(f0):
+// from each face leave through an edge not yet used, alternating sides, never
+// revisiting a face. Returns the crossings.
+std::vector<Index> strip(const Surface& s, Index h0, int faces) {
+  const auto& m = s.mesh();
+  std::set<Index> seen{m.face(h0)};
+  std::vector<Index> crossed;
+  Index entry = h0;  // halfedge of the current face we entered by (or start)
+  bool left = true;
+  while (static_cast<int>(crossed.size()) + 1 < faces) {
+    Index a = left ? m.next(entry) : m.prev(entry), b = left ? m.prev(entry) : m.next(entry);
+    Index pick = mesh::kNone;
+    for (Index c : {a, b}) {
+      Index t = mesh::HalfedgeMesh::twin(c);
+      if (!m.is_boundary(t) && !seen.count(m.face(t))) {
+        pick = c;
+        break;
+      }
+    }
+    if (pick == mesh::kNone) break;
+    crossed.push_back(pick);
+    entry = mesh::HalfedgeMesh::twin(pick);
+    seen.insert(m.face(entry));
+    left = !left;
+  }
+  return crossed;
+}
+
+// Reverse strip: start in the last face (at the halfedge we entered it by)
+// and cross back to the first.
+std::vector<Index> reversed(const std::vector<Index>& crossed) {
+  std::vector<Index> r;
+  for (size_t i = crossed.size(); i-- > 0;) r.push_back(mesh::HalfedgeMesh::twin(crossed[i]));
+  return r;
+}
+
+// Squared distance, forward and backward, between the first corner of the
+// first face and the last apex: the same two points of the same development.
+std::pair<Expr, Expr> both_ways(const Surface& s, Index h0, const std::vector<Index>& crossed) {
+  geometry::Unfolding fw = geometry::unfold_strip(s, h0, crossed);
+  geometry::Unfolding bw = geometry::unfold_strip(s, mesh::HalfedgeMesh::twin(crossed.back()), reversed(crossed));
+  EXPECT_EQ(bw.faces.front(), fw.faces.back());
+  EXPECT_EQ(bw.faces.back(), fw.faces.front());
+  Index a = fw.vertices.front(), b = fw.vertices.back();
+  size_t ia = 0, ib = 0;
+  for (size_t i = 0; i < 3; ++i)
+    if (bw.vertices[i] == b) ib = i;
+  for (size_t i = bw.points.size() - 3; i < bw.points.size(); ++i)
+    if (bw.vertices[i] == a) ia = i;
+  EXPECT_EQ(bw.vertices[ia], a);
+  EXPECT_EQ(bw.vertices[ib], b);
+  return {fw.squared_distance(0, fw.points.size() - 1), bw.squared_distance(ia, ib)};
+}
+
+Rational embedded_sq(const Surface& s, Index a, Index b) {
+  return geometry::squared_distance(s.positions()[static_cast<size_t>(a)], s.positions()[static_cast<size_t>(b)]);
+}
+}  // namespace
+
+TEST(Geometry, FlatTorusIsFlatWithExactArea) {
+  Surface s = make("flat-torus", {{"basis", "2,1/3;sqrt(2),3"}});
+  EXPECT_EQ(s.mesh().num_vertices(), 1);
+  EXPECT_EQ(geometry::classify_vertex(s, 0), geometry::Curvature::kFlat);
+  EXPECT_EQ(geometry::cone_angle_in_pi(s, 0), 2);
+  // area = |det| = 6 - sqrt(2)/3
+  EXPECT_EQ(exact::compare(s.total_area(), Expr(6) - exact::sqrt(Expr(2)) / Expr(3)), 0);
+}
+
+TEST(Geometry, OctagonHasOneConePointOfAngleSixPi) {
+  Surface s = make("polygon", {{"sides", "8"}});
+  ASSERT_EQ(s.mesh().num_vertices(), 1);
+  EXPECT_EQ(geometry::cone_angle_in_pi(s, 0), 6);
+  EXPECT_EQ(geometry::cone_angle_over_pi(s, 0, 15).substr(0, 8), "6.000000");
+  EXPECT_EQ(geometry::classify_vertex(s, 0), geometry::Curvature::kNegative);
+  // Regular octagon of circumradius 1: area 2√2, a tie of nested radicals.
+  exact::Decision d = exact::decide_compare(s.total_area(), Expr(2) * exact::sqrt(Expr(2)));
+  EXPECT_EQ(d.sign, 0);
+  EXPECT_FALSE(d.probabilistic());
+}
+
+TEST(Geometry, CornerAnglesOfTheUnitRightTriangle) {
+  Surface s = make("grid", {{"nx", "1"}, {"ny", "1"}});
+  // Face 0 = (0,0),(1,0),(1,1): angle at (1,0) is π/2.
+  Index h = s.mesh().face_halfedge(0);
+  auto a = geometry::corner_angle(s, s.mesh().next(h));
+  EXPECT_LE(a.lo, M_PI / 2 + 1e-15);
+  EXPECT_GE(a.hi, M_PI / 2 - 1e-15);
+  EXPECT_LT(a.hi - a.lo, 1e-14);
+}
+
+TEST(Geometry, GridVerticesClassifiedExactly) {
+  for (const char* slope : {"0", "1", "1/3"}) {
+    Surface s = make("grid", {{"nx", "3"}, {"ny", "2"}, {"slope", slope}});
+    int flat = 0, convex = 0;
+    for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
+      auto c = geometry::classify_vertex(s, v);
+      flat += c == geometry::Curvature::kFlat;
+      convex += c == geometry::Curvature::kPositive;
+    }
+    // 4 corners are convex (angle π/2 < π); every other vertex is flat.
+    EXPECT_EQ(convex, 4) << slope;
+    EXPECT_EQ(flat, 12 - 4) << slope;
+  }
+}
+
+TEST(Geometry, IcosphereIsConvexEverywhere) {
+  Surface s = make("icosphere", {{"subdivisions", "1"}});
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v)
+    EXPECT_EQ(geometry::classify_vertex(s, v), geometry::Curvature::kPositive);
+}
+
+TEST(Geometry, StripTieOnFlatGridIsExact) {
+  // A 100-face strip of the flat integer grid: h_f = 4 is a square, so the
+  // unfolding never leaves Q and the tie is decided by rational arithmetic.
+  Surface s = make("grid", {{"nx", "50"}, {"ny", "1"}});
+  Index h0 = s.mesh().face_halfedge(0);
+  auto crossed = strip(s, h0, 100);
+  ASSERT_GE(crossed.size(), 97u);
+  auto [fw, bw] = both_ways(s, h0, crossed);
+  EXPECT_TRUE(fw.is_rational());
+  exact::Decision d = exact::decide_compare(fw, bw);
+  EXPECT_EQ(d.sign, 0);
+  geometry::Unfolding u = geometry::unfold_strip(s, h0, crossed);
+  EXPECT_EQ(exact::compare(fw, Expr(embedded_sq(s, u.vertices.front(), u.vertices.back()))), 0);
+}
+
+TEST(Geometry, StripTieOnInclinedGridDecidedQuickly) {
+  // On the plane z = x + y, h_f = 12 for every face: the field is Q(√3), and
+  // the unfolded distance equals the 3D distance (the strip is planar).
+  Surface s = make("grid", {{"nx", "50"}, {"ny", "1"}, {"slope", "1"}});
+  Index h0 = s.mesh().face_halfedge(0);
+  auto crossed = strip(s, h0, 100);
+  ASSERT_GE(crossed.size(), 97u);
+  auto t0 = std::chrono::steady_clock::now();
+  auto [fw, bw] = both_ways(s, h0, crossed);
+  EXPECT_FALSE(fw.is_rational());
+  exact::Decision tie = exact::decide_compare(fw, bw);
+  EXPECT_EQ(tie.sign, 0);
+  EXPECT_FALSE(tie.probabilistic());
+  geometry::Unfolding u = geometry::unfold_strip(s, h0, crossed);
+  exact::Decision emb = exact::decide_compare(fw, Expr(embedded_sq(s, u.vertices.front(), u.vertices.back())));
+  EXPECT_EQ(emb.sign, 0);
+  EXPECT_FALSE(emb.probabilistic());
+  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  RecordProperty("inclined_strip_tie_ms", std::to_string(ms));
+}
+
+namespace {
+// Independent high-precision computation of an unfolding (MPFR, 2000 bits),
+// from the same squared lengths but without the expression graph.
+struct MP {
+  mpfr_t v;
+  MP() { mpfr_init2(v, 2000); }
+  explicit MP(const Rational& q) : MP() { mpfr_set_q(v, q.get_mpq_t(), MPFR_RNDN); }
+  MP(const MP& o) : MP() { mpfr_set(v, o.v, MPFR_RNDN); }
+  MP& operator=(const MP& o) { mpfr_set(v, o.v, MPFR_RNDN); return *this; }
+  ~MP() { mpfr_clear(v); }
+};
+MP op(const MP& a, const MP& b, int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t)) {
+  MP r;
+  f(r.v, a.v, b.v, MPFR_RNDN);
+  return r;
+}
+MP add(const MP& a, const MP& b) { return op(a, b, mpfr_add); }
+MP sub(const MP& a, const MP& b) { return op(a, b, mpfr_sub); }
+MP mul(const MP& a, const MP& b) { return op(a, b, mpfr_mul); }
+MP dvd(const MP& a, const MP& b) { return op(a, b, mpfr_div); }
+MP msqrt(const MP& a) { MP r; mpfr_sqrt(r.v, a.v, MPFR_RNDN); return r; }
+
+// Plain-coordinate unfolding (first edge on the x axis, true lengths).
+MP mp_unfold_sq_distance(const Surface& s, Index h0, const std::vector<Index>& crossed) {
+  const auto& m = s.mesh();
+  auto sq = [&](Index h) { return MP(s.squared_length(m.edge(h)).rational()); };
+  auto apex = [&](const MP* p, const MP* q, Index h, MP* out) {
+    // triangle on the left of p→q (halfedge h), apex opposite
+    MP pq2 = sq(h), to_p = sq(m.prev(h)), to_q = sq(m.next(h));
+    MP t = dvd(add(sub(to_p, to_q), pq2), add(pq2, pq2));
+    MP dx = sub(q[0], p[0]), dy = sub(q[1], p[1]);
+    MP base = msqrt(pq2);
+    MP area16 = MP(s.heron16(m.face(h)).rational());
+    MP height = dvd(msqrt(area16), mul(MP(Rational(2)), base));  // 2A/|pq| = √h/(2|pq|)
+    MP ux = dvd(dx, base), uy = dvd(dy, base);
+    out[0] = sub(add(p[0], mul(t, dx)), mul(height, uy));
+    out[1] = add(add(p[1], mul(t, dy)), mul(height, ux));
+  };
+  std::vector<std::array<MP, 2>> pts(3);
+  pts[0] = {MP(Rational(0)), MP(Rational(0))};
+  pts[1] = {msqrt(sq(h0)), MP(Rational(0))};
+  MP o[2];
+  apex(pts[0].data(), pts[1].data(), h0, o);
+  pts[2] = {o[0], o[1]};
+  Index cur[3] = {h0, m.next(h0), m.prev(h0)};
+  size_t idx[3] = {0, 1, 2};
+  for (Index g : crossed) {
+    int k = 0;
+    while (cur[k] != g) ++k;
+    Index t = mesh::HalfedgeMesh::twin(g);
+    size_t pa = idx[k], pb = idx[(k + 1) % 3];
+    apex(pts[pb].data(), pts[pa].data(), t, o);
+    pts.push_back({o[0], o[1]});
+    cur[0] = t, cur[1] = m.next(t), cur[2] = m.prev(t);
+    idx[0] = pb, idx[1] = pa, idx[2] = pts.size() - 1;
+  }
+  MP dx = sub(pts.back()[0], pts[0][0]), dy = sub(pts.back()[1], pts[0][1]);
+  return add(mul(dx, dx), mul(dy, dy));
+}
+}  // namespace
+
+TEST(Geometry, GenericComparisonOnElephantStrip) {
+  SYSTOLE_REQUIRE_SHARED("elephant.off");
+  Surface s = io::load_surface(test::shared_mesh("elephant.off"));
+  Index h0 = s.mesh().face_halfedge(0);
+  auto crossed = strip(s, h0, 100);
+  ASSERT_GE(crossed.size(), 99u);
+  geometry::Unfolding fw = geometry::unfold_strip(s, h0, crossed);
+  Expr d = fw.squared_distance(0, fw.points.size() - 1);
+  MP ref = mp_unfold_sq_distance(s, h0, crossed);
+  // Compare d against ref ± 1e-30·ref, rationals close to d: double
+  // intervals of d are far too wide for that.
+  MP eps = mul(ref, MP(*exact::parse_rational("1e-30")));
+  for (int sgn_ = -1; sgn_ <= 1; sgn_ += 2) {
+    MP target = sgn_ < 0 ? sub(ref, eps) : add(ref, eps);
+    Rational q;
+    mpfr_get_q(q.get_mpq_t(), target.v);
+    EXPECT_GT(d.hi() - d.lo(), std::fabs(exact::to_double(q)) * 1e-30) << "double intervals would have sufficed";
+    exact::Decision dec = exact::decide_compare(d, Expr(q));
+    EXPECT_EQ(dec.method, exact::Method::kBall);
+    EXPECT_EQ(dec.sign, -sgn_);
+  }
+  // Forward against backward: a true tie in a field with ~100 radicals,
+  // settled by the modular test (flagged probabilistic) in milliseconds.
+  Expr d_bw = both_ways(s, h0, crossed).second;
+  exact::Decision fb = exact::decide_compare(d, d_bw);
+  EXPECT_EQ(fb.sign, 0);
+  EXPECT_TRUE(fb.probabilistic());
+  // And a 1e-40 perturbation of the tie is ordered correctly.
+  EXPECT_EQ(exact::compare(d + exact::parse_expr("1e-40"), d_bw), 1);
+}
+
+TEST(Geometry, HeronAndTriangleInequality) {
+  // 3-4-5 triangle glued to itself along nothing: a single triangle with boundary.
+  mesh::HalfedgeMesh m = mesh::HalfedgeMesh::from_gluing(3, {{0, 1, 2}});
+  Surface s(m, std::vector<Expr>{Expr(9), Expr(16), Expr(25)});
+  EXPECT_EQ(s.heron16(0).rational(), Rational(16 * 36));  // area 6
+  EXPECT_EQ(exact::compare(s.total_area(), Expr(6)), 0);
+  EXPECT_THROW(Surface(m, std::vector<Expr>{Expr(1), Expr(1), Expr(9)}), InvalidInput);
+  // Equality (degenerate) is accepted and has zero area.
+  Surface flat(m, std::vector<Expr>{Expr(1), Expr(1), Expr(4)});
+  EXPECT_EQ(exact::sign(flat.heron16(0)), 0);
+}
+
+TEST(SurfacePoint, ParseValidateAndPosition) {
+  Surface s = make("grid", {{"nx", "2"}, {"ny", "2"}, {"slope", "1/2"}});
+  auto p = geometry::parse_surface_point("f:3:1/3,1/3,1/3");
+  EXPECT_EQ(p.kind, geometry::SurfacePoint::Kind::kFace);
+  EXPECT_NO_THROW(geometry::validate(p, s));
+  auto pos = geometry::position(p, s);
+  EXPECT_EQ(pos[2], (pos[0] + pos[1]) / 2);  // on the plane z = (x+y)/2
+  EXPECT_EQ(geometry::parse_surface_point("e:7:0.25").t, Rational(1, 4));
+  EXPECT_EQ(geometry::parse_surface_point("v:12").to_string(), "v:12");
+  for (const char* bad : {"x:1", "v", "v:-1", "f:1:1/2,1/2", "e:1", "v:1:2", "f:1:a,b,c"})
+    EXPECT_THROW(geometry::parse_surface_point(bad), InvalidInput) << bad;
+  EXPECT_THROW(geometry::validate(geometry::parse_surface_point("f:3:1/2,1/2,1/2"), s), InvalidInput);
+  EXPECT_THROW(geometry::validate(geometry::parse_surface_point("f:999:1,0,0"), s), InvalidInput);
+  EXPECT_THROW(geometry::validate(geometry::parse_surface_point("e:0:3/2"), s), InvalidInput);
+  EXPECT_THROW(geometry::validate(geometry::parse_surface_point("f:0:-1,1,1"), s), InvalidInput);
+}
