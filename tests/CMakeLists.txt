@@ -6,6 +6,7 @@ add_executable(systole_tests
   test_expr.cpp
   test_mesh.cpp
   test_geometry.cpp
+  test_io.cpp
 )
 target_link_libraries(systole_tests PRIVATE systole GTest::gtest GTest::gtest_main mpfr)
 target_compile_definitions(systole_tests PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOLE_SHARED_MESHES}"

@@ -51,12 +51,34 @@ mesh::TriangleSoup triangulate(const MeshData& m, std::vector<std::string>* warn
       n[1] += (a[2] - b[2]) * (a[0] + b[0]);
       n[2] += (a[0] - b[0]) * (a[1] + b[1]);
     }
-    bool planar = sgn(n[0]) != 0 || sgn(n[1]) != 0 || sgn(n[2]) != 0;
+    bool zero_normal = sgn(n[0]) == 0 && sgn(n[1]) == 0 && sgn(n[2]) == 0;
+    if (zero_normal) {
+      // Net area zero: a degenerate polygon, or a planar one whose lobes
+      // cancel (a bow-tie), or a nonplanar one. Find a plane through three
+      // non-collinear vertices to tell which.
+      bool found = false;
+      for (size_t i = 1; i < poly.size() && !found; ++i)
+        for (size_t j = i + 1; j < poly.size() && !found; ++j) {
+          Point3 u, w;
+          for (size_t k = 0; k < 3; ++k) u[k] = P(poly[i])[k] - P(poly[0])[k], w[k] = P(poly[j])[k] - P(poly[0])[k];
+          Point3 c{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+          if (sgn(c[0]) || sgn(c[1]) || sgn(c[2])) n = c, found = true;
+        }
+      if (!found) {  // all vertices collinear
+        ++degenerate;
+        for (size_t i = 1; i + 1 < poly.size(); ++i) emit(poly[0], poly[i], poly[i + 1], f);
+        continue;
+      }
+    }
+    bool planar = true;
     for (size_t i = 1; planar && i < poly.size(); ++i) {
       Rational d = 0;
       for (size_t k = 0; k < 3; ++k) d += (P(poly[i])[k] - P(poly[0])[k]) * n[k];
       if (sgn(d) != 0) planar = false;
     }
+    if (planar && zero_normal)
+      detail::fail(m.path, f < m.polygon_lines.size() ? m.polygon_lines[f] : 0,
+                   "polygon " + std::to_string(f) + " is self-intersecting (its signed area is zero): it cannot be triangulated");
     if (!planar) {
       ++nonplanar;
       for (size_t i = 1; i + 1 < poly.size(); ++i) emit(poly[0], poly[i], poly[i + 1], f);
