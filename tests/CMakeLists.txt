@@ -7,6 +7,8 @@ add_executable(systole_tests
   test_mesh.cpp
   test_geometry.cpp
   test_io.cpp
+  test_builtin.cpp
+  test_cli.cpp
 )
 target_link_libraries(systole_tests PRIVATE systole GTest::gtest GTest::gtest_main mpfr)
 target_compile_definitions(systole_tests PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOLE_SHARED_MESHES}"

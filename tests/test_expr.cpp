@@ -98,6 +98,7 @@ TEST(Predicates, TrueTiesDecidedByCalcium) {
 TEST(Predicates, ModularTestWhenRankIsLarge) {
   RestoreOptions keep;
   filter_options().calcium_max_radicals = 0;  // force the modular path
+  filter_options().calcium_max_nested = 0;
   // √8 - 2√2 = 0: the coprime base must make the two radicals consistent.
   Decision z = decide_sign(sqrt(Expr(8)) - Expr(2) * sqrt(Expr(2)));
   EXPECT_EQ(z.sign, 0);

@@ -156,7 +156,7 @@ Decision decide_sign(const Expr& x) {
   Decision d = refine(n, start, cap);
   if (d.sign != 2) return record(d);
   // Tie suspected: the graded procedure.
-  detail::ZeroTest z = detail::calcium_zero_test(n, opt.calcium_max_radicals);
+  detail::ZeroTest z = detail::calcium_zero_test(n, opt.calcium_max_radicals, opt.calcium_max_nested);
   Method zero_method = Method::kCalcium;
   if (z == detail::ZeroTest::kUnknown && opt.allow_probabilistic) {
     z = detail::modular_zero_test(n, opt.modular_primes);
@@ -170,7 +170,8 @@ Decision decide_sign(const Expr& x) {
                        " bits to decide its sign");
   }
   throw NumericLimit("could not decide whether an expression of depth " + std::to_string(n->depth) +
-                     " is zero (tie undecided; too many independent radicals for Calcium)");
+                     " is zero: a suspected tie that Calcium could not settle (too many or too deeply nested "
+                     "radicals) and that the modular test does not cover (nested radicals)");
 }
 
 Decision decide_compare(const Expr& a, const Expr& b) {

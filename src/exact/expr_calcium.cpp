@@ -32,11 +32,16 @@ struct CaScope {
 };
 }  // namespace
 
-ZeroTest calcium_zero_test(const Node* root, int max_radicals) {
+ZeroTest calcium_zero_test(const Node* root, int max_radicals, int max_nested) {
   std::vector<const Node*> order = topological_order(root);
+  // Square roots of rationals: the modular test handles many of them, so
+  // Calcium only gets small fields. Nested radicals (intrinsic inputs,
+  // regular polygons) have no other exact test, so Calcium gets more room.
   int radicals = 0;
-  for (const Node* n : order) radicals += n->op == Op::kSqrt;
-  if (radicals > max_radicals) return ZeroTest::kUnknown;
+  bool nested = false;
+  for (const Node* n : order)
+    if (n->op == Op::kSqrt) ++radicals, nested = nested || n->a->op != Op::kRational;
+  if (radicals > (nested ? max_nested : max_radicals)) return ZeroTest::kUnknown;
   CaScope scope;
   std::unordered_map<const Node*, ca_struct*> val;
   for (const Node* n : order) {

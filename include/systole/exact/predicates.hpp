@@ -41,7 +41,8 @@ struct FilterOptions {
   long min_bits = 64;          // first Arb precision (plus the node depth)
   long cap_bits = 4096;        // precision after which a tie is suspected
   long hard_cap_bits = 1L << 22;  // refining a proven non-zero stops here (NumericLimit)
-  int calcium_max_radicals = 8;   // "small rank" for Calcium
+  int calcium_max_radicals = 8;   // "small rank" for Calcium (square roots of rationals)
+  int calcium_max_nested = 32;    // the same when some radicand is itself irrational
   int modular_primes = 4;
   bool allow_probabilistic = true;  // if false, an undecided tie throws NumericLimit
 };

@@ -1,0 +1,104 @@
+// The `systole` command end to end: exit codes, outputs, messages.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+struct CliRun {
+  int code;
+  std::string out;
+};
+// Runs the CLI with stdout captured (stderr into a file, appended to out).
+CliRun run(const std::string& args) {
+  auto dir = fs::temp_directory_path();
+  std::string err = (dir / ("systole-cli-err-" + std::to_string(::getpid()))).string();
+  std::string cmd = std::string(SYSTOLE_CLI) + " " + args + " 2>" + err;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  int status = pclose(p);
+  std::ifstream e(err);
+  std::string errs((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  fs::remove(err);
+  return {WEXITSTATUS(status), out + errs};
+}
+}  // namespace
+
+TEST(Cli, InfoDefaultSurfaceIsGenusTwo) {
+  CliRun r = run("info --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out.substr(0, r.out.rfind('}') + 1));
+  EXPECT_EQ(j["genus"], 2);
+  EXPECT_EQ(j["vertices"], 1);
+}
+
+TEST(Cli, InfoOnSharedMeshes) {
+  const std::pair<const char*, int> cases[] = {{"elephant.off", 3}, {"cheese.off", 133}, {"knot1.off", 1}, {"eight.off", 2}, {"3torus.off", 3}};
+  for (auto [name, genus] : cases) {
+    SYSTOLE_REQUIRE_SHARED(name);
+    CliRun r = run("info --json " + systole::test::shared_mesh(name));
+    ASSERT_EQ(r.code, 0) << r.out;
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["genus"], genus) << name;
+    EXPECT_EQ(j["manifold"], true) << name;
+  }
+}
+
+TEST(Cli, ExitCodes) {
+  auto dir = systole::test::temp_dir("cli");
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+  EXPECT_EQ(run("info --bogus x.off").code, 2);
+  CliRun missing = run("info " + (dir / "absent.off").string());
+  EXPECT_EQ(missing.code, 3);
+  EXPECT_NE(missing.out.find("absent.off"), std::string::npos);
+  std::ofstream(dir / "bad.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n";
+  CliRun bad = run("info " + (dir / "bad.off").string());
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_NE(bad.out.find("bad.off:6"), std::string::npos) << bad.out;
+  std::ofstream(dir / "empty.ply") << "";
+  EXPECT_EQ(run("info " + (dir / "empty.ply").string()).code, 3);
+  // A nonmanifold input is reported, not refused, by info.
+  std::ofstream(dir / "bowtie.off") << "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n";
+  CliRun bow = run("info " + (dir / "bowtie.off").string());
+  EXPECT_EQ(bow.code, 0);
+  EXPECT_NE(bow.out.find("PROBLEM: nonmanifold vertices: 0"), std::string::npos) << bow.out;
+  EXPECT_EQ(run("--version").code, 0);
+}
+
+TEST(Cli, MakeWritesFilesThatInfoReads) {
+  auto dir = systole::test::temp_dir("make");
+  std::string oct = (dir / "oct.json").string();
+  CliRun m = run("make polygon sides=8 -o " + oct + " --json");
+  ASSERT_EQ(m.code, 0) << m.out;
+  auto j = nlohmann::json::parse(m.out);
+  EXPECT_EQ(j["known"]["genus"], "2");
+  CliRun i = run("info --json " + oct);
+  ASSERT_EQ(i.code, 0) << i.out;
+  auto ij = nlohmann::json::parse(i.out);
+  EXPECT_EQ(ij["genus"], 2);
+  EXPECT_EQ(ij["geometry"]["max_cone_angle_over_pi"]["value"].get<std::string>().substr(0, 5), "6.000");
+  std::string mt = (dir / "mt.off").string();
+  ASSERT_EQ(run("make multi-torus genus=3 -o " + mt).code, 0);
+  auto mj = nlohmann::json::parse(run("info --json " + mt).out);
+  EXPECT_EQ(mj["genus"], 3);
+  // Bad parameters: exit 3, nothing written.
+  std::string none = (dir / "none.json").string();
+  EXPECT_EQ(run("make polygon sides=7 -o " + none).code, 3);
+  EXPECT_FALSE(fs::exists(none));
+  EXPECT_EQ(run("make polygon -o " + (dir / "p.off").string()).code, 3);  // intrinsic needs .json
+  EXPECT_EQ(run("make nosuchkind -o " + none).code, 3);
+  EXPECT_EQ(run("make polygon sides -o " + none).code, 2);
+  EXPECT_EQ(run("make --list").code, 0);
+  EXPECT_NE(run("make --list").out.find("fibonacci-torus"), std::string::npos);
+}
