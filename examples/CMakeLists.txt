@@ -1,1 +1,4 @@
-
+add_executable(example_exact_torus exact_torus.cpp)
+target_link_libraries(example_exact_torus PRIVATE systole)
+add_executable(example_validate validate.cpp)
+target_link_libraries(example_validate PRIVATE systole)

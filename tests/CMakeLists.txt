@@ -16,3 +16,14 @@ target_compile_definitions(systole_tests PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOL
 target_compile_options(systole_tests PRIVATE ${SYSTOLE_WARNINGS})
 include(GoogleTest)
 gtest_discover_tests(systole_tests DISCOVERY_TIMEOUT 60)
+
+# find_package(systole) from an installed tree, in a separate CMake project.
+add_test(NAME install_and_consume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+
+# The examples must run.
+add_test(NAME example_exact_torus COMMAND example_exact_torus)
+set_tests_properties(example_exact_torus PROPERTIES PASS_REGULAR_EXPRESSION "decided by calcium")
+add_test(NAME example_validate COMMAND example_validate)
+set_tests_properties(example_validate PROPERTIES PASS_REGULAR_EXPRESSION "genus 2")

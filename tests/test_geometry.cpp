@@ -158,7 +158,12 @@ TEST(Geometry, StripTieOnInclinedGridDecidedQuickly) {
   ASSERT_GE(crossed.size(), 97u);
   auto t0 = std::chrono::steady_clock::now();
   auto [fw, bw] = both_ways(s, h0, crossed);
-  EXPECT_FALSE(fw.is_rational());
+  // √3 enters the coordinates (the frame is not rational) ...
+  geometry::Unfolding u0 = geometry::unfold_strip(s, h0, crossed);
+  bool irrational = false;
+  for (auto& p : u0.points) irrational = irrational || !p.x.is_rational() || !p.y.is_rational();
+  EXPECT_TRUE(irrational);
+  // ... and the tie is still decided exactly.
   exact::Decision tie = exact::decide_compare(fw, bw);
   EXPECT_EQ(tie.sign, 0);
   EXPECT_FALSE(tie.probabilistic());

@@ -207,6 +207,34 @@ Expr make(Op op, const Expr& a, const Expr* b) {
   if ((op == Op::kAdd || op == Op::kMul) && y && y->serial < x->serial) std::swap(x, y);
   return adopt(detail::intern(op, x, y, nullptr));
 }
+
+// q·√x in any of the shapes the constructors produce: √x, q*√x, √x*q, √x/q,
+// -(...). Folding products and sums of these keeps values such as
+// (√3/2)² = 3/4 rational, so they never grow into needless graph nodes.
+bool scaled_sqrt(const Node* n, Rational& q, const Node*& x) {
+  Rational sign = 1;
+  if (n->op == Op::kNeg) sign = -1, n = n->a;
+  if (n->op == Op::kSqrt) {
+    q = sign;
+    x = n->a;
+    return true;
+  }
+  if (n->op == Op::kMul) {
+    const Node *r = n->a, *s = n->b;
+    if (s->op == Op::kRational) std::swap(r, s);
+    if (r->op == Op::kRational && s->op == Op::kSqrt) {
+      q = sign * r->q;
+      x = s->a;
+      return true;
+    }
+  }
+  if (n->op == Op::kDiv && n->a->op == Op::kSqrt && n->b->op == Op::kRational) {
+    q = sign / n->b->q;
+    x = n->a->a;
+    return true;
+  }
+  return false;
+}
 }  // namespace
 
 Expr::Expr() : Expr(Rational(0)) {}
@@ -243,6 +271,12 @@ Expr operator+(const Expr& a, const Expr& b) {
   if (a.is_rational() && b.is_rational()) return Expr(Rational(a.rational() + b.rational()));
   if (a.is_rational() && sgn(a.rational()) == 0) return b;
   if (b.is_rational() && sgn(b.rational()) == 0) return a;
+  Rational qa, qb;
+  const Node *xa, *xb;
+  if (scaled_sqrt(a.node(), qa, xa) && scaled_sqrt(b.node(), qb, xb) && xa == xb) {
+    Rational q = qa + qb;  // q_a√x + q_b√x = (q_a + q_b)√x
+    return Expr(q) * sqrt(Expr(xa));
+  }
   return make(Op::kAdd, a, &b);
 }
 
@@ -261,8 +295,22 @@ Expr operator*(const Expr& a, const Expr& b) {
   }
   if (a.is_rational() && a.rational() == 1) return b;
   if (b.is_rational() && b.rational() == 1) return a;
-  // √x·√x = x
-  if (a.same_node(b) && a.node()->op == Op::kSqrt) return Expr(a.node()->a);
+  Rational qa, qb;
+  const Node *xa, *xb;
+  if (scaled_sqrt(a.node(), qa, xa) && scaled_sqrt(b.node(), qb, xb) && xa == xb) {
+    Rational q = qa * qb;  // (q_a√x)(q_b√x) = q_a q_b x
+    return Expr(q) * Expr(xa);
+  }
+  // A rational times q√x folds into one scaled radical.
+  if (a.is_rational() || b.is_rational()) {
+    const Expr& r = a.is_rational() ? a : b;
+    const Expr& o = a.is_rational() ? b : a;
+    if (scaled_sqrt(o.node(), qb, xb) && o.node()->op != Op::kSqrt) {
+      Rational q = r.rational() * qb;
+      Expr root = sqrt(Expr(xb));
+      return make(Op::kMul, Expr(q), &root);
+    }
+  }
   return make(Op::kMul, a, &b);
 }
 

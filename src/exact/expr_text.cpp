@@ -50,7 +50,19 @@ struct Printer {
         return operand(x, 1, false) + "+" + rhs;
       }
       case Op::kSub: return operand(n->a, 1, false) + "-" + operand(n->b, 1, true);
-      case Op::kMul: return operand(n->a, 2, false) + "*" + operand(n->b, 2, false);
+      case Op::kMul: {
+        // A rational coefficient prints as "sqrt(3)/2", "3*sqrt(2)/4".
+        const Node *r = n->a, *x = n->b;
+        if (x->op == Op::kRational) std::swap(r, x);
+        if (r->op == Op::kRational && x->op != Op::kRational) {
+          const mpz_class& num = r->q.get_num();
+          const mpz_class& den = r->q.get_den();
+          std::string body = operand(x, 2, false);
+          std::string head = num == 1 ? body : num == -1 ? "-" + body : num.get_str() + "*" + body;
+          return den == 1 ? head : head + "/" + den.get_str();
+        }
+        return operand(n->a, 2, false) + "*" + operand(n->b, 2, false);
+      }
       case Op::kDiv: return operand(n->a, 2, false) + "/" + operand(n->b, 2, true);
       case Op::kNeg: return "-" + operand(n->a, 3, false);
       case Op::kSqrt: return "sqrt(" + print(n->a, false) + ")";
