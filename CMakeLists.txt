@@ -36,6 +36,12 @@ if(SYSTOLE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(SYSTOLE_BUILD_FUZZ)
+  # Coverage instrumentation for the library too, so the fuzzer sees inside it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 
 if(SYSTOLE_BUILD_EXAMPLES)

@@ -5,6 +5,7 @@ add_library(systole
   exact/expr.cpp
   exact/expr_arb.cpp
   exact/expr_calcium.cpp
+  exact/calcium_bridge.c
   exact/expr_modular.cpp
   exact/expr_text.cpp
   exact/real_functions.cpp
@@ -31,10 +32,9 @@ target_include_directories(systole PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(systole PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
-target_compile_options(systole PRIVATE ${SYSTOLE_WARNINGS})
-# Calcium 0.4's headers are not valid C++ without -fpermissive: that flag is
-# confined to the one file that includes them (DESIGN.md, Numbers).
-set_source_files_properties(exact/expr_calcium.cpp PROPERTIES COMPILE_OPTIONS "-fpermissive;-w")
+target_compile_options(systole PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${SYSTOLE_WARNINGS}>)
+# Calcium 0.4's headers are not valid C++; the one file that includes them is
+# C (exact/calcium_bridge.c), so no -fpermissive is needed anywhere.
 target_link_libraries(systole PUBLIC gmpxx gmp PRIVATE calcium flint-arb flint mpfr)
 set_target_properties(systole PROPERTIES EXPORT_NAME systole)
 

@@ -1,36 +1,10 @@
-// Exact zero test with Calcium for expressions with few radicals
-// (DESIGN.md, Numbers §4). Calcium 0.4's headers need -fpermissive under C++,
-// so they are confined to this file, which alone is compiled with that flag.
-#include <calcium/ca.h>
-
-#include <flint/fmpq.h>
-
+// Tie procedure, Calcium stage: flattens the graph for the C bridge.
 #include <unordered_map>
 
+#include "calcium_bridge.h"
 #include "expr_arb.hpp"
 
 namespace systole::exact::detail {
-
-namespace {
-struct CaScope {
-  ca_ctx_t ctx;
-  std::vector<ca_struct*> values;
-  CaScope() { ca_ctx_init(ctx); }
-  ~CaScope() {
-    for (ca_struct* v : values) {
-      ca_clear(v, ctx);
-      delete v;
-    }
-    ca_ctx_clear(ctx);
-  }
-  ca_struct* fresh() {
-    ca_struct* v = new ca_struct;
-    ca_init(v, ctx);
-    values.push_back(v);
-    return v;
-  }
-};
-}  // namespace
 
 ZeroTest calcium_zero_test(const Node* root, int max_radicals, int max_nested) {
   std::vector<const Node*> order = topological_order(root);
@@ -42,32 +16,17 @@ ZeroTest calcium_zero_test(const Node* root, int max_radicals, int max_nested) {
   for (const Node* n : order)
     if (n->op == Op::kSqrt) ++radicals, nested = nested || n->a->op != Op::kRational;
   if (radicals > (nested ? max_nested : max_radicals)) return ZeroTest::kUnknown;
-  CaScope scope;
-  std::unordered_map<const Node*, ca_struct*> val;
+  std::unordered_map<const Node*, long> index;
+  std::vector<systole_ca_node> flat;
+  flat.reserve(order.size());
   for (const Node* n : order) {
-    ca_struct* r = scope.fresh();
-    switch (n->op) {
-      case Op::kRational: {
-        fmpq_t f;
-        fmpq_init(f);
-        fmpq_set_mpq(f, n->q.get_mpq_t());
-        ca_set_fmpq(r, f, scope.ctx);
-        fmpq_clear(f);
-        break;
-      }
-      case Op::kAdd: ca_add(r, val[n->a], val[n->b], scope.ctx); break;
-      case Op::kSub: ca_sub(r, val[n->a], val[n->b], scope.ctx); break;
-      case Op::kMul: ca_mul(r, val[n->a], val[n->b], scope.ctx); break;
-      case Op::kDiv: ca_div(r, val[n->a], val[n->b], scope.ctx); break;
-      case Op::kNeg: ca_neg(r, val[n->a], scope.ctx); break;
-      case Op::kSqrt: ca_sqrt(r, val[n->a], scope.ctx); break;
-    }
-    val[n] = r;
+    systole_ca_node c{static_cast<int>(n->op), n->a ? index[n->a] : 0, n->b ? index[n->b] : 0,
+                      n->op == Op::kRational ? n->q.get_mpq_t() : nullptr};
+    index[n] = static_cast<long>(flat.size());
+    flat.push_back(c);
   }
-  truth_t t = ca_check_is_zero(val[root], scope.ctx);
-  if (t == T_TRUE) return ZeroTest::kZero;
-  if (t == T_FALSE) return ZeroTest::kNonzero;
-  return ZeroTest::kUnknown;
+  int r = systole_calcium_zero_test(flat.data(), static_cast<long>(flat.size()));
+  return r == 0 ? ZeroTest::kZero : r == 1 ? ZeroTest::kNonzero : ZeroTest::kUnknown;
 }
 
 }  // namespace systole::exact::detail
