@@ -25,6 +25,8 @@ if(SYSTOLE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+# Before any target: the install include dir is used in src/'s usage requirements.
+include(GNUInstallDirs)
 include(SystoleDependencies)
 
 set(SYSTOLE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
@@ -59,7 +61,6 @@ if(SYSTOLE_BUILD_FUZZ)
 endif()
 
 # ---- install and export: find_package(systole) for downstream projects ----
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/systole DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS systole systole_cli EXPORT systoleTargets

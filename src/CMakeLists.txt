@@ -37,6 +37,10 @@ target_compile_options(systole PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${SYSTOLE_WARNI
 # C (exact/calcium_bridge.c), so no -fpermissive is needed anywhere.
 target_link_libraries(systole PUBLIC gmpxx gmp PRIVATE calcium flint-arb flint mpfr)
 set_target_properties(systole PROPERTIES EXPORT_NAME systole)
+if(SYSTOLE_SANITIZE)
+  # Consumers of a sanitized static library must link the sanitizer runtimes.
+  target_link_options(systole INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_executable(systole_cli cli/main.cpp cli/cmd_info.cpp cli/cmd_make.cpp)
 target_link_libraries(systole_cli PRIVATE systole)

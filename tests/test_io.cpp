@@ -58,6 +58,8 @@ TEST(Off, BadInputsNameFileAndLine) {
   expect_error([] { io::read_off("OFF\n-3 1 0\n", "t.off"); }, {"implausible"});
   expect_error([] { io::read_off("OFF\n99999999999 1 0\n", "t.off"); }, {"implausible"});
   expect_error([] { io::read_off("OFF BINARY\n", "t.off"); }, {"binary OFF"});
+  // A header that claims 66 million vertices must not allocate for them (found by fuzz_off).
+  expect_error([] { io::read_off("OFF\n66666663 0 3 2\n", "t.off"); }, {"0 of 66666663 vertices"});
 }
 
 TEST(Obj, NegativeIndicesSlashesPolylinesAndW) {
@@ -164,6 +166,7 @@ TEST(Intrinsic, BadInputsAreNamed) {
   bad(R"J({"triangles": [[0,1,2]], "lengths": ["1", "1", "0"]})J", {"positive"});
   bad(R"J({"triangles": [[0,1,2]]})J", {"exactly one of"});
   bad(R"J([1,2])J", {"JSON object"});
+  bad(R"J({"triangles": [[0,1,2]], "lengths": [1, 1, 1.5e861]})J", {"t.json", "invalid JSON"});  // found by fuzz_intrinsic
   bad(R"J({"triangles": [[0, 1, "~2"], [2, -1, "~1"]], "lengths": [1,1,"sqrt(2)"], "vertex_names": [["a","b","a"],["a","a","a"]]})J",
       {"vertex_names"});
   // Same-sign gluing that cannot be reoriented: refused as nonorientable.

@@ -57,6 +57,8 @@ IntrinsicData parse_intrinsic(const std::string& text, const std::string& path) 
     long line = 1;
     for (size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n';
     fail(path, line, std::string("invalid JSON: ") + e.what());
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    fail(path, 0, std::string("invalid JSON: ") + e.what());
   }
   if (!doc.is_object()) fail(path, 0, "expected a JSON object with \"triangles\" and \"lengths\"");
   IntrinsicData d;

@@ -1,6 +1,8 @@
 // OFF reader: OFF, COFF, NOFF, CNOFF, STOFF headers, '#' comments, counts on
 // the header line or the next, polygons with trailing colour values ignored.
 // One vertex or face per line (the layout every OFF writer uses).
+#include <algorithm>
+
 #include "parse_util.hpp"
 #include "systole/io/mesh_data.hpp"
 
@@ -33,7 +35,9 @@ MeshData read_off(const std::string& text, const std::string& path) {
   long nf = detail::integer(counts[1], path, lines.line(), "face count");
   if (nv < 0 || nf < 0 || nv > detail::kMaxElements || nf > detail::kMaxElements)
     fail(path, lines.line(), "implausible counts " + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces");
-  m.positions.reserve(static_cast<size_t>(nv));
+  // Reserve no more than the text can hold (a vertex line is at least 6
+  // bytes), so a lying header cannot make us allocate gigabytes.
+  m.positions.reserve((std::min)(static_cast<size_t>(nv), text.size() / 6));
   for (long i = 0; i < nv; ++i) {
     if (!lines.next(tok))
       fail(path, lines.line(), "file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
@@ -42,7 +46,7 @@ MeshData read_off(const std::string& text, const std::string& path) {
     for (size_t k = 0; k < 3; ++k) p[k] = detail::number(tok[k], path, lines.line(), ("vertex " + std::to_string(i)).c_str());
     m.positions.push_back(std::move(p));
   }
-  m.polygons.reserve(static_cast<size_t>(nf));
+  m.polygons.reserve((std::min)(static_cast<size_t>(nf), text.size() / 6));
   for (long f = 0; f < nf; ++f) {
     if (!lines.next(tok))
       fail(path, lines.line(), "file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");

@@ -192,6 +192,7 @@ MeshData read_ply(const std::string& bytes, const std::string& path) {
     if (is_vertex && (ix < 0 || iy < 0 || iz < 0)) fail(path, 0, "vertex element lacks x, y or z");
     if (is_face && iface < 0) fail(path, 0, "face element lacks a vertex_indices list");
     if (is_face && nv < 0) fail(path, 0, "face element comes before the vertex element");
+    if (e.props.empty() && !is_vertex) continue;  // nothing to read
     for (long i = 0; i < e.count; ++i) {
       std::string what = e.name + " " + std::to_string(i);
       Point3 p;
