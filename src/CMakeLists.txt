@@ -16,6 +16,7 @@ add_library(systole
   geometry/layout.cpp
   geometry/surface_point.cpp
   mesh/gluing.cpp
+  geodesic/window_propagation.cpp
   io/read_off.cpp
   io/read_obj.cpp
   io/read_ply.cpp
