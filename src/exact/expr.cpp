@@ -28,7 +28,7 @@ struct NodeHash {
 struct NodeEq {
   bool operator()(const Node* x, const Node* y) const {
     if (x->op != y->op || x->hash != y->hash) return false;
-    if (x->op == Op::kRational) return x->q == y->q;
+    if (x->op == Op::kRational) return (*x->q) == (*y->q);
     return x->a == y->a && x->b == y->b;
   }
 };
@@ -38,6 +38,8 @@ struct Table {
   std::unordered_set<Node*, NodeHash, NodeEq> nodes;
   std::uint64_t next_serial = 1;
 };
+thread_local bool g_hash_consing = true;
+
 Table& table() {
   static Table* t = new Table();  // never destroyed: Expr statics may outlive it
   return *t;
@@ -76,7 +78,7 @@ Interval interval_of(const Node* n) { return Interval(n->lo, n->hi); }
 
 void compute_interval(Node* n) {
   if (n->op == Op::kRational) {
-    rational_interval(n->q, n->lo, n->hi);
+    rational_interval((*n->q), n->lo, n->hi);
     return;
   }
   Interval r;
@@ -112,7 +114,7 @@ const Node* intern(Op op, const Node* a, const Node* b, const Rational* q) {
   probe.op = op;
   probe.a = a;
   probe.b = b;
-  if (q) probe.q = *q;
+  probe.q = const_cast<Rational*>(q);  // borrowed for the lookup only
   std::uint64_t h = static_cast<std::uint64_t>(op) * 0x100000001b3ULL;
   if (q)
     h = mix(h, hash_rational(*q));
@@ -120,7 +122,8 @@ const Node* intern(Op op, const Node* a, const Node* b, const Rational* q) {
     h = mix(mix(h, a ? a->serial : 0), b ? b->serial : 0);
   probe.hash = h;
   Table& t = table();
-  {
+  const bool share = g_hash_consing || op == Op::kRational;
+  if (share) {
     std::lock_guard<std::mutex> lock(t.mu);
     auto it = t.nodes.find(&probe);
     if (it != t.nodes.end()) {
@@ -129,10 +132,11 @@ const Node* intern(Op op, const Node* a, const Node* b, const Rational* q) {
     }
   }
   Node* n = new Node();
+  n->interned = share;
   n->op = op;
   n->a = a;
   n->b = b;
-  if (q) n->q = *q;
+  if (q) n->q = new Rational(*q);
   n->hash = h;
   n->depth = 1 + (std::max)(a ? a->depth : 0u, b ? b->depth : 0u);
   if (a) retain(a);
@@ -141,7 +145,7 @@ const Node* intern(Op op, const Node* a, const Node* b, const Rational* q) {
   n->refs = 1;
   std::lock_guard<std::mutex> lock(t.mu);
   n->serial = t.next_serial++;
-  t.nodes.insert(n);
+  if (share) t.nodes.insert(n);
   return n;
 }
 
@@ -158,14 +162,15 @@ void release(const Node* n) {
     const Node* x = work.back();
     work.pop_back();
     if (--x->refs != 0) continue;
-    Table& t = table();
-    {
+    if (x->interned) {
+      Table& t = table();
       std::lock_guard<std::mutex> lock(t.mu);
       t.nodes.erase(const_cast<Node*>(x));
     }
     if (x->a) work.push_back(x->a);
     if (x->b) work.push_back(x->b);
     free_arb_cache(x->arb);
+    delete x->q;
     delete x;
   }
 }
@@ -223,19 +228,22 @@ bool scaled_sqrt(const Node* n, Rational& q, const Node*& x) {
     const Node *r = n->a, *s = n->b;
     if (s->op == Op::kRational) std::swap(r, s);
     if (r->op == Op::kRational && s->op == Op::kSqrt) {
-      q = sign * r->q;
+      q = sign * (*r->q);
       x = s->a;
       return true;
     }
   }
   if (n->op == Op::kDiv && n->a->op == Op::kSqrt && n->b->op == Op::kRational) {
-    q = sign / n->b->q;
+    q = sign / (*n->b->q);
     x = n->a->a;
     return true;
   }
   return false;
 }
 }  // namespace
+
+HashConsingScope::HashConsingScope(bool enabled) : saved_(detail::g_hash_consing) { detail::g_hash_consing = enabled; }
+HashConsingScope::~HashConsingScope() { detail::g_hash_consing = saved_; }
 
 Expr::Expr() : Expr(Rational(0)) {}
 Expr::Expr(long v) : Expr(Rational(v)) {}
@@ -255,7 +263,7 @@ Expr& Expr::operator=(Expr&& o) noexcept { return *this = static_cast<const Expr
 Expr::~Expr() { detail::release(node_); }
 
 bool Expr::is_rational() const { return node_->op == Op::kRational; }
-const Rational& Expr::rational() const { return node_->q; }
+const Rational& Expr::rational() const { return (*node_->q); }
 std::uint64_t Expr::node_id() const { return node_->serial; }
 std::uint32_t Expr::depth() const { return node_->depth; }
 double Expr::lo() const { return node_->lo; }

@@ -32,7 +32,7 @@ void compute(const Node* n, slong prec) {
     case Op::kRational: {
       fmpq_t f;
       fmpq_init(f);
-      fmpq_set_mpq(f, n->q.get_mpq_t());
+      fmpq_set_mpq(f, (*n->q).get_mpq_t());
       arb_set_fmpq(r, f, prec);
       fmpq_clear(f);
       break;
@@ -145,7 +145,7 @@ Decision refine(const Node* n, slong from, slong cap) {
 
 Decision decide_sign(const Expr& x) {
   const Node* n = x.node();
-  if (n->op == Op::kRational) return record({sgn(n->q), Method::kRational, 0});
+  if (n->op == Op::kRational) return record({sgn((*n->q)), Method::kRational, 0});
   if (n->lo > 0) return record({1, Method::kInterval, 0});
   if (n->hi < 0) return record({-1, Method::kInterval, 0});
   const FilterOptions& opt = filter_options();

@@ -16,12 +16,15 @@ ZeroTest calcium_zero_test(const Node* root, int max_radicals, int max_nested) {
   for (const Node* n : order)
     if (n->op == Op::kSqrt) ++radicals, nested = nested || n->a->op != Op::kRational;
   if (radicals > (nested ? max_nested : max_radicals)) return ZeroTest::kUnknown;
+  // Calcium's time grows quickly with the size of towers of nested radicals;
+  // large nested graphs (deep unfoldings) go to the modular test instead.
+  if (nested && order.size() > 400) return ZeroTest::kUnknown;
   std::unordered_map<const Node*, long> index;
   std::vector<systole_ca_node> flat;
   flat.reserve(order.size());
   for (const Node* n : order) {
     systole_ca_node c{static_cast<int>(n->op), n->a ? index[n->a] : 0, n->b ? index[n->b] : 0,
-                      n->op == Op::kRational ? n->q.get_mpq_t() : nullptr};
+                      n->op == Op::kRational ? (*n->q).get_mpq_t() : nullptr};
     index[n] = static_cast<long>(flat.size());
     flat.push_back(c);
   }

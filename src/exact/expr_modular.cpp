@@ -10,6 +10,14 @@
 // zero under every such reduction; so one non-zero image proves ≠ 0.
 // Zero images for several primes and random root choices declare a tie,
 // flagged probabilistic by the caller.
+//
+// Nested radicals √α (α itself irrational) get a random root of α's image in
+// F_{p²} (primes where that image is not a square are skipped). When α is
+// not a square in the field generated below it, both roots are consistent
+// and the argument above holds; when it is, one root is inconsistent, so a
+// "non-zero" verdict is not a proof there: the caller only uses it to keep
+// refining with Arb, and a value that never separates from zero ends as a
+// NumericLimit, never as a wrong sign.
 #include <unordered_map>
 
 #include "expr_arb.hpp"
@@ -57,6 +65,29 @@ struct Field {
     if (mul(r, r) == x) return {r, 0};
     u64 s = pow(sub(0, x), (p + 1) / 4);  // -x is a residue
     return {0, s};
+  }
+  bool is_qr(u64 x) const { return x == 0 || pow(x, (p - 1) / 2) == 1; }
+  // A square root of x ∈ F_{p²}, if x is a square there (x is a square iff
+  // its norm a² + b² is a square in F_p).
+  bool sqrt_fp2(Fp2 x, Fp2& out) const {
+    if (x.b == 0) {
+      out = sqrt_fp(x.a);
+      return true;
+    }
+    u64 n = add(mul(x.a, x.a), mul(x.b, x.b));
+    if (!is_qr(n)) return false;
+    u64 r = pow(n, (p + 1) / 4);
+    u64 half = inv(2);
+    u64 c2 = mul(add(x.a, r), half);
+    if (!is_qr(c2)) c2 = mul(sub(x.a, r), half);
+    if (!is_qr(c2) || c2 == 0) return false;
+    u64 c = pow(c2, (p + 1) / 4);
+    u64 d = mul(x.b, inv(add(c, c)));
+    Fp2 y{c, d};
+    Fp2 yy = mul(y, y);
+    if (yy.a != x.a || yy.b != x.b) return false;
+    out = y;
+    return true;
   }
   bool reduce(const mpz_class& z, u64& out) const {
     mpz_class m;
@@ -147,20 +178,21 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
   std::vector<const Node*> order = topological_order(root);
   std::vector<mpz_class> radicands;
   for (const Node* n : order) {
-    if (n->op != Op::kSqrt) continue;
-    if (n->a->op != Op::kRational) return ZeroTest::kUnknown;  // nested radical
-    radicands.push_back(n->a->q.get_num() * n->a->q.get_den());
+    if (n->op != Op::kSqrt || n->a->op != Op::kRational) continue;
+    radicands.push_back((*n->a->q).get_num() * (*n->a->q).get_den());
   }
   std::vector<mpz_class> base = coprime_base(radicands);
   std::unordered_map<const Node*, RadicalForm> forms;
   for (const Node* n : order)
-    if (n->op == Op::kSqrt) forms[n] = factor_radical(n->a->q, base);
+    if (n->op == Op::kSqrt && n->a->op == Op::kRational) forms[n] = factor_radical((*n->a->q), base);
 
   const auto& ps = primes_3_mod_4();
   u64 rng = 0x243f6a8885a308d3ULL ^ root->serial;
   int used = 0;
   for (size_t pi = 0; pi < ps.size() && used < primes; ++pi) {
     Field F{ps[pi]};
+    rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
+    const u64 seed = rng;
     std::vector<Fp2> roots(base.size());
     bool ok = true;
     for (size_t j = 0; j < base.size() && ok; ++j) {
@@ -176,7 +208,7 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
       switch (n->op) {
         case Op::kRational: {
           u64 v;
-          if (!F.reduce(n->q, v)) ok = false;
+          if (!F.reduce((*n->q), v)) ok = false;
           r = {v, 0};
           break;
         }
@@ -194,6 +226,26 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
         }
         case Op::kNeg: r = F.sub(Fp2{}, val[n->a]); break;
         case Op::kSqrt: {
+          if (n->a->op != Op::kRational) {
+            // Nested radical: a random square root of the radicand's image.
+            // If the radicand happens to be a square in the field below, only
+            // one of the two roots is consistent, so a non-zero image here is
+            // not a proof; the caller verifies by refinement (see header).
+            Fp2 x = val[n->a];
+            if (!F.sqrt_fp2(x, r)) {
+              ok = false;
+              break;
+            }
+            // The root is a function of the radicand's image only, so equal
+            // radicands built by different graphs (the same distance reached
+            // two ways) get the same root; which of the two roots varies
+            // from prime to prime.
+            if (r.a > F.p / 2 || (r.a == 0 && r.b > F.p / 2)) r = F.sub(Fp2{}, r);
+            u64 hsh = (x.a * 0x9e3779b97f4a7c15ULL) ^ (x.b * 0xc2b2ae3d27d4eb4fULL) ^ seed;
+            hsh ^= hsh >> 31;
+            if (hsh & 1) r = F.sub(Fp2{}, r);
+            break;
+          }
           const RadicalForm& f = forms[n];
           u64 c;
           if (!F.reduce(f.c, c)) {
@@ -212,7 +264,7 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
     ++used;
     if (!F.zero(val[root])) return ZeroTest::kNonzero;
   }
-  return used > 0 ? ZeroTest::kZero : ZeroTest::kUnknown;
+  return used >= (std::min)(primes, 2) ? ZeroTest::kZero : ZeroTest::kUnknown;
 }
 
 }  // namespace systole::exact::detail

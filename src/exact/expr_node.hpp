@@ -16,10 +16,11 @@ struct ArbCache;  // defined in expr_arb.cpp (keeps arb.h out of this header)
 struct Node {
   mutable std::uint32_t refs = 0;
   Op op = Op::kRational;
+  bool interned = true;  // in the hash-consing table
   std::uint32_t depth = 0;
   const Node* a = nullptr;
   const Node* b = nullptr;
-  Rational q;  // kRational only
+  Rational* q = nullptr;  // kRational only (owned): interior nodes carry no GMP allocation
   std::uint64_t hash = 0;
   std::uint64_t serial = 0;
   double lo = 0, hi = 0;  // double enclosure

@@ -17,7 +17,7 @@ int precedence(const Node* n) {
     case Op::kMul:
     case Op::kDiv: return 2;
     case Op::kNeg: return 3;
-    case Op::kRational: return sgn(n->q) < 0 || n->q.get_den() != 1 ? 2 : 4;
+    case Op::kRational: return sgn((*n->q)) < 0 || (*n->q).get_den() != 1 ? 2 : 4;
     default: return 4;
   }
 }
@@ -39,7 +39,7 @@ struct Printer {
       if (it != names->end()) return "t" + std::to_string(it->second);
     }
     switch (n->op) {
-      case Op::kRational: return n->q.get_str();
+      case Op::kRational: return (*n->q).get_str();
       case Op::kAdd: {
         // Constants last reads better: "sqrt(2)+1/3".
         bool swap = n->a->op == Op::kRational && n->b->op != Op::kRational;
@@ -55,8 +55,8 @@ struct Printer {
         const Node *r = n->a, *x = n->b;
         if (x->op == Op::kRational) std::swap(r, x);
         if (r->op == Op::kRational && x->op != Op::kRational) {
-          const mpz_class& num = r->q.get_num();
-          const mpz_class& den = r->q.get_den();
+          const mpz_class& num = (*r->q).get_num();
+          const mpz_class& den = (*r->q).get_den();
           std::string body = operand(x, 2, false);
           std::string head = num == 1 ? body : num == -1 ? "-" + body : num.get_str() + "*" + body;
           return den == 1 ? head : head + "/" + den.get_str();

@@ -35,6 +35,7 @@ struct ExactNum {
     }
   }
   static bool usable(T&) { return true; }
+  static bool grazes(const T&, const T&) { return false; }
   static double approx(const T& x) {
     double lo = x.lo(), hi = x.hi();
     if (std::isfinite(lo) && std::isfinite(hi) && hi - lo <= 1e-6 * (std::fabs(lo) + 1e-300)) return 0.5 * (lo + hi);
@@ -52,6 +53,10 @@ struct FastNum {
   static bool is_exact_one(T x) { return x == 1; }
   static int sign(T x, Stats&) { return (x > 0) - (x < 0); }
   static double approx(T x) { return x; }
+  // Fast mode only: a vertex within rounding of a window's boundary ray is
+  // offered the window's distance as well, so rounding can never lose the
+  // path that runs exactly through it (exact mode decides these exactly).
+  static bool grazes(T o, T scale) { return std::fabs(o) <= 1e-11 * scale; }
   // Rounding can push an intersection parameter slightly outside [0, 1].
   static bool usable(T& x) {
     if (!std::isfinite(x)) return false;
@@ -300,6 +305,13 @@ class Engine {
     int o1 = N::sign(orient(p1x), st_);
     Index C = m_.origin(m_.prev(h));
     bool left = false, right = false;  // children on C–A and on C–B
+    if (!(o0 <= 0 && o1 >= 0)) {
+      T scale = (cx - w.sx) * (cx - w.sx) + (cy - w.sy) * (cy - w.sy) + L2 * L2;
+      if (N::grazes(orient(p0x), scale) || N::grazes(orient(p1x), scale)) {
+        T dx = cx - w.sx, dy = cy - w.sy;
+        offer_vertex(C, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src);
+      }
+    }
     if (o0 <= 0 && o1 >= 0) {
       T dx = cx - w.sx, dy = cy - w.sy;
       offer_vertex(C, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src);
@@ -392,6 +404,7 @@ class Engine {
 template <class N>
 void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::vector<SurfacePoint>& sources,
                 const Options& opt, DistanceField& out) {
+  exact::HashConsingScope no_table(false);  // millions of short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats);
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   e.run(opt);

@@ -86,6 +86,22 @@ Expr sqrt(const Expr& x);
 /// Throws InvalidInput naming the position of the error.
 Expr parse_expr(std::string_view text);
 
+/// While alive, interior nodes made on this thread skip the hash-consing
+/// table (rational leaves are still shared). Values and decisions are the
+/// same; what is lost is only the recognition of equal subexpressions built
+/// twice. Engines that build millions of short-lived nodes (window
+/// propagation) use it: the table lookup is their largest cost.
+class HashConsingScope {
+ public:
+  explicit HashConsingScope(bool enabled);
+  ~HashConsingScope();
+  HashConsingScope(const HashConsingScope&) = delete;
+  HashConsingScope& operator=(const HashConsingScope&) = delete;
+
+ private:
+  bool saved_;
+};
+
 /// Number of live nodes in the graph (for tests and memory reports).
 std::size_t live_expr_nodes();
 

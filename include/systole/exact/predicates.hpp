@@ -40,7 +40,7 @@ void reset_decision_counters();
 struct FilterOptions {
   long min_bits = 64;          // first Arb precision (plus the node depth)
   long cap_bits = 4096;        // precision after which a tie is suspected
-  long hard_cap_bits = 1L << 22;  // refining a proven non-zero stops here (NumericLimit)
+  long hard_cap_bits = 1L << 16;  // refining a (believed) non-zero stops here (NumericLimit)
   int calcium_max_radicals = 8;   // "small rank" for Calcium (square roots of rationals)
   int calcium_max_nested = 32;    // the same when some radicand is itself irrational
   int modular_primes = 4;
