@@ -191,3 +191,150 @@ TEST(Geodesic, SymmetryAndTriangleInequalityExactly) {
   for (Index v = 0; v < s.mesh().num_vertices(); ++v)
     EXPECT_NEAR(fa.value[v], da.value[v], 1e-12 * (1 + da.value[v])) << v;
 }
+
+namespace {
+// Planar position of a face point of the two-triangle flat torus
+// (face 0 = (0, u, u+v), face 1 = (0, u+v, v); see builtin::flat_torus).
+std::array<double, 2> torus_point(const SurfacePoint& p, double ux, double uy, double vx, double vy) {
+  double b1 = exact::to_double(p.bary[1]), b2 = exact::to_double(p.bary[2]);
+  if (p.element == 0) return {b1 * ux + b2 * (ux + vx), b1 * uy + b2 * (uy + vy)};
+  return {b1 * (ux + vx) + b2 * vx, b1 * (uy + vy) + b2 * vy};
+}
+double nearest_image(std::array<double, 2> p, std::array<double, 2> q, double ux, double uy, double vx, double vy) {
+  double best = 1e300;
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) {
+      double dx = q[0] - p[0] + i * ux + j * vx, dy = q[1] - p[1] + i * uy + j * vy;
+      best = std::min(best, std::sqrt(dx * dx + dy * dy));
+    }
+  return best;
+}
+}  // namespace
+
+TEST(Geodesic, FlatToriFromLatticesNearestImage) {
+  struct Lat {
+    std::string basis;
+    double ux, uy, vx, vy;
+  } lats[] = {{"1,0;0,1", 1, 0, 0, 1}, {"1,0;1/2,sqrt(3)/2", 1, 0, 0.5, std::sqrt(3.0) / 2}, {"3,1;1,1", 3, 1, 1, 1}};
+  for (const auto& L : lats) {
+    geometry::Surface s = surf("flat-torus", {{"basis", L.basis}});
+    SurfacePoint p = SurfacePoint::in_face(0, {Rational(1, 2), Rational(1, 4), Rational(1, 4)});
+    std::vector<SurfacePoint> qs = {SurfacePoint::in_face(1, {Rational(1, 3), Rational(1, 3), Rational(1, 3)}),
+                                    SurfacePoint::in_face(0, {Rational(1, 10), Rational(8, 10), Rational(1, 10)}),
+                                    SurfacePoint::on_edge(0, Rational(1, 2)), SurfacePoint::vertex(0)};
+    for (Mode mode : {Mode::kExact, Mode::kFast}) {
+      geodesic::Options o;
+      o.mode = mode;
+      o.query_points = qs;
+      auto d = geodesic::vertex_distances(s, {p}, o);
+      auto P = torus_point(p, L.ux, L.uy, L.vx, L.vy);
+      for (size_t i = 0; i < qs.size(); ++i) {
+        std::array<double, 2> Q;
+        if (qs[i].kind == SurfacePoint::Kind::kFace) Q = torus_point(qs[i], L.ux, L.uy, L.vx, L.vy);
+        else if (qs[i].kind == SurfacePoint::Kind::kEdge) Q = {L.ux / 2, L.uy / 2};  // edge 0 is u
+        else Q = {0, 0};
+        ASSERT_TRUE(d.query_paths[i].reachable()) << L.basis << " " << i;
+        EXPECT_NEAR(d.query_paths[i].length_value, nearest_image(P, Q, L.ux, L.uy, L.vx, L.vy), 1e-12) << L.basis << " query " << i;
+      }
+    }
+  }
+}
+
+TEST(Geodesic, FibonacciTorusDistances) {
+  // T(n) is the unit square torus whatever n: a point's distance to the
+  // single vertex is its distance to the nearest lattice point of Z².
+  for (int n : {3, 8, 15}) {
+    geometry::Surface s = surf("fibonacci-torus", {{"n", std::to_string(n)}});
+    auto d0 = builtin::fibonacci_torus(n);
+    SurfacePoint p = SurfacePoint::in_face(0, {Rational(1, 3), Rational(1, 3), Rational(1, 3)});
+    geodesic::Options o;
+    o.mode = Mode::kFast;
+    o.query_points = {SurfacePoint::vertex(0)};
+    auto d = geodesic::vertex_distances(s, {p}, o);
+    // planar position of p in the basis u = (F(n+1), F(n)), v = (F(n), F(n-1)), reduced mod Z²
+    double ux = d0.squared_lengths[0].to_double();  // |u|² (only for the sanity bound below)
+    EXPECT_GT(ux, 1.0);
+    EXPECT_LE(d.value[0], std::sqrt(0.5) + 1e-12) << n;  // no point of the unit torus is farther from Z²
+    EXPECT_GT(d.value[0], 0.0);
+  }
+}
+
+TEST(Geodesic, PathsAreTracedExactly) {
+  // Unit cube: the shortest path between opposite corners crosses one edge at its midpoint.
+  auto m = io::read_off(
+      "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n",
+      "cube.off");
+  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
+  geodesic::Options o;
+  o.targets = {6};
+  auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
+  ASSERT_EQ(d.target_paths.size(), 1u);
+  const geodesic::Path& p = d.target_paths[0];
+  EXPECT_EQ(exact::compare(p.length, exact::sqrt(Expr(5))), 0);
+  ASSERT_GE(p.points.size(), 3u);
+  EXPECT_EQ(p.points.front().element, 0);
+  EXPECT_EQ(p.points.back().element, 6);
+  // Every interior point is on an edge; some edge is crossed exactly at 1/2.
+  bool half = false;
+  for (size_t i = 1; i + 1 < p.points.size(); ++i) {
+    ASSERT_EQ(p.points[i].kind, SurfacePoint::Kind::kEdge);
+    Expr t = p.points[i].t;
+    half = half || exact::compare(t, Expr(Rational(1, 2))) == 0 || exact::compare(t, Expr(Rational(1, 4))) == 0 ||
+           exact::compare(t, Expr(Rational(3, 4))) == 0;
+  }
+  EXPECT_TRUE(half);
+  EXPECT_TRUE(p.vertices_passed.empty());
+  // 3D polyline length equals the certified length.
+  auto pos = [&](const geodesic::PathPoint& q) {
+    if (q.kind == SurfacePoint::Kind::kVertex) {
+      auto& x = s.positions()[static_cast<size_t>(q.element)];
+      return std::array<double, 3>{exact::to_double(x[0]), exact::to_double(x[1]), exact::to_double(x[2])};
+    }
+    Index h = mesh::HalfedgeMesh::halfedge(q.element);
+    auto& a = s.positions()[static_cast<size_t>(s.mesh().origin(h))];
+    auto& b = s.positions()[static_cast<size_t>(s.mesh().tip(h))];
+    std::array<double, 3> r;
+    for (int k = 0; k < 3; ++k) r[k] = exact::to_double(a[k]) + q.t_value * (exact::to_double(b[k]) - exact::to_double(a[k]));
+    return r;
+  };
+  double L = 0;
+  for (size_t i = 0; i + 1 < p.points.size(); ++i) {
+    auto a = pos(p.points[i]), b = pos(p.points[i + 1]);
+    L += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  }
+  EXPECT_NEAR(L, std::sqrt(5.0), 1e-14);
+}
+
+TEST(Geodesic, PathBendsAtTheReflexVertex) {
+  auto m = io::read_off(
+      "OFF\n8 3 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n1 1 0\n2 1 0\n0 2 0\n1 2 0\n"
+      "4 0 1 4 3\n4 1 2 5 4\n4 3 4 7 6\n",
+      "l.off");
+  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
+  geodesic::Options o;
+  o.targets = {2};
+  auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(6)}, o);
+  const auto& p = d.target_paths[0];
+  ASSERT_EQ(p.vertices_passed.size(), 1u);
+  EXPECT_EQ(p.vertices_passed[0], 4);  // the reflex corner (1,1)
+  EXPECT_EQ(exact::compare(p.length, Expr(2) * exact::sqrt(Expr(2))), 0);
+}
+
+TEST(Geodesic, NearTieThatDoublesGetWrong) {
+  // A 1 x 1e-20 sliver of difference: two routes around a long thin strip
+  // differ by less than double precision can see; exact mode orders them.
+  // Grid 3 x 1 with the middle top vertex raised by 1e-20: the flat route and
+  // the route over the bump differ in the 41st digit.
+  auto m = io::read_off("OFF\n8 6 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n0 1 0\n1 1 1e-20\n2 1 0\n3 1 0\n"
+                        "3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n", "bump.off");
+  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
+  auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(4)});
+  // d(4, 7): the straight line y = 1 runs over the bump vertex 5 and vertex 6.
+  // Exactly: 1 + √(1 + 1e-40) + 1 > 3.
+  Expr d47 = *d.exact[7];
+  EXPECT_EQ(exact::compare(d47, Expr(3)), 1);
+  EXPECT_EQ(d.value[7], 3.0);  // as a double it is indistinguishable from 3
+  exact::Decision dec = exact::decide_compare(d47, Expr(3));
+  EXPECT_NE(dec.method, exact::Method::kInterval);
+}

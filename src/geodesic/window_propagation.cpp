@@ -3,7 +3,10 @@
 // fast (double).
 #include <chrono>
 #include <cmath>
+#include <algorithm>
+#include <array>
 #include <queue>
+#include <unordered_map>
 
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
@@ -75,6 +78,19 @@ class Engine {
     T p0, p1;    // interval along h, 0 at origin(h), 1 at tip(h)
     T sigma;     // distance from the source to the pseudo-source
     int src;
+    std::int32_t hist;  // history record (for tracing paths back)
+  };
+  // The tree of windows, kept compactly for back-tracing: each record is a
+  // window's edge and its parent; a root records where it came from.
+  struct Hist {
+    std::int32_t parent;  // -1 for a root
+    Index h;
+    std::int32_t origin;  // roots: pseudo-source vertex (>= 0) or -1 - source index
+  };
+  // How a vertex or query point got its current distance.
+  struct Prov {
+    enum Kind : std::uint8_t { kNone, kSource, kFromVertex, kFromPoint, kWindow } kind = kNone;
+    std::int32_t a = -1;  // kFromVertex: the vertex; kFromPoint: source index; kWindow: history record
   };
   struct Event {
     double key;
@@ -82,6 +98,12 @@ class Engine {
     bool is_vertex;
     std::uint32_t version;
     bool operator<(const Event& o) const { return key > o.key; }  // min-heap
+  };
+  struct Query {
+    std::size_t index;
+    Index f;
+    Index h0;  // the weights are on the corners origin(h0), tip(h0), apex (h0 in face f)
+    T w[3];
   };
 
  public:
@@ -93,37 +115,47 @@ class Engine {
     have_len_.assign(sq_.size(), 0);
     root_h_.reserve(static_cast<size_t>(m_.num_faces()));
     for (Index f = 0; f < m_.num_faces(); ++f) root_h_.push_back(N::sqrt(N::from(s.heron16(f))));
-    dist_.assign(static_cast<size_t>(m_.num_vertices()), std::nullopt);
-    dist_approx_.assign(static_cast<size_t>(m_.num_vertices()), std::numeric_limits<double>::infinity());
-    label_.assign(static_cast<size_t>(m_.num_vertices()), -1);
-    version_.assign(static_cast<size_t>(m_.num_vertices()), 0);
-    settled_.assign(static_cast<size_t>(m_.num_vertices()), 0);
-    is_source_.assign(static_cast<size_t>(m_.num_vertices()), 0);
+    const size_t V = static_cast<size_t>(m_.num_vertices());
+    dist_.assign(V, std::nullopt);
+    dist_approx_.assign(V, std::numeric_limits<double>::infinity());
+    label_.assign(V, -1);
+    version_.assign(V, 0);
+    settled_.assign(V, 0);
+    is_source_.assign(V, 0);
+    prov_.assign(V, Prov{});
+    face_queries_.resize(static_cast<size_t>(m_.num_faces()));
   }
 
   void add_source(const SurfacePoint& p, int src) {
     geometry::validate(p, s_);
+    sources_.push_back(p);
     switch (p.kind) {
       case SurfacePoint::Kind::kVertex:
         is_source_[static_cast<size_t>(p.element)] = 1;
-        offer_vertex(p.element, N::zero(), src);
+        offer_vertex(p.element, N::zero(), src, {Prov::kSource, src});
         break;
-      case SurfacePoint::Kind::kEdge: {
-        Index h = HalfedgeMesh::halfedge(p.element);
-        Expr t(p.t), u = Expr(1) - Expr(p.t);
-        for (Index g : {h, HalfedgeMesh::twin(h)}) {
-          if (m_.is_boundary(g)) continue;
-          // corner weights in the order origin(g), tip(g), apex
-          bool fwd = g == h;
-          face_source(g, N::from(fwd ? u : t), N::from(fwd ? t : u), N::zero(), src);
-        }
+      case SurfacePoint::Kind::kEdge:
+      case SurfacePoint::Kind::kFace:
+        for (auto& [h0, w] : face_weights(p)) face_source(h0, w[0], w[1], w[2], src);
         break;
-      }
-      case SurfacePoint::Kind::kFace: {
-        Index h0 = m_.face_halfedge(p.element);
-        face_source(h0, N::from(Expr(p.bary[0])), N::from(Expr(p.bary[1])), N::from(Expr(p.bary[2])), src);
-        break;
-      }
+    }
+  }
+
+  void add_query(const SurfacePoint& q) {
+    geometry::validate(q, s_);
+    size_t i = queries_.size();
+    queries_.push_back(q);
+    qdist_.emplace_back(std::nullopt);
+    qprov_.emplace_back();
+    qlabel_.push_back(-1);
+    if (q.kind == SurfacePoint::Kind::kVertex) return;  // answered by the vertex distance
+    for (auto& [h0, w] : face_weights(q)) {
+      Index f = m_.face(h0);
+      face_queries_[static_cast<size_t>(f)].push_back(Query{i, f, h0, {w[0], w[1], w[2]}});
+      // Point sources in the same face reach it in a straight line.
+      for (size_t si = 0; si < sources_.size(); ++si)
+        for (auto& [g0, sw] : face_weights(sources_[si]))
+          if (m_.face(g0) == f) offer_query(i, straight_in_face(h0, rotate_to(h0, g0, sw), {w[0], w[1], w[2]}), static_cast<int>(si), {Prov::kFromPoint, static_cast<std::int32_t>(si)});
     }
   }
 
@@ -132,8 +164,11 @@ class Engine {
     std::vector<char> is_target(static_cast<size_t>(m_.num_vertices()), 0);
     for (Index v : opt.targets) {
       if (v < 0 || v >= m_.num_vertices()) throw InvalidInput("target vertex " + std::to_string(v) + " out of range");
-      is_target[static_cast<size_t>(v)] = 1;
+      if (!is_target[static_cast<size_t>(v)]) is_target[static_cast<size_t>(v)] = 1;
+      else --targets_left;
     }
+    // Point queries need the whole propagation (their faces may be reached late).
+    const bool stop_at_targets = !opt.targets.empty() && opt.query_points.empty();
     std::size_t settled_count = 0;
     while (!queue_.empty()) {
       Event ev = queue_.top();
@@ -145,7 +180,10 @@ class Engine {
         if (!settled_[static_cast<size_t>(v)]) {
           settled_[static_cast<size_t>(v)] = 1;
           ++settled_count;
-          if (is_target[static_cast<size_t>(v)] && --targets_left == 0 && !opt.targets.empty()) break;
+          if (is_target[static_cast<size_t>(v)]) {
+            is_target[static_cast<size_t>(v)] = 0;
+            if (--targets_left == 0 && stop_at_targets) break;
+          }
         }
         if (pseudo_[static_cast<size_t>(v)] || is_source_[static_cast<size_t>(v)]) spawn(v);
         continue;
@@ -163,7 +201,51 @@ class Engine {
   std::vector<double>& dist_approx() { return dist_approx_; }
   std::vector<int>& labels() { return label_; }
 
+  Path vertex_path(Index v) { return trace(prov_[static_cast<size_t>(v)], SurfacePoint::vertex(v), dist_[static_cast<size_t>(v)], label_[static_cast<size_t>(v)]); }
+  Path query_path(size_t i) {
+    const SurfacePoint& q = queries_[i];
+    if (q.kind == SurfacePoint::Kind::kVertex) return vertex_path(q.element);
+    return trace(qprov_[i], q, qdist_[i], qlabel_[i]);
+  }
+
  private:
+  using Weights = std::array<T, 3>;
+
+  // A source or query point as weights on the corners (origin, tip, apex) of
+  // the face of a halfedge; edge points give one entry per adjacent face.
+  std::vector<std::pair<Index, Weights>> face_weights(const SurfacePoint& p) {
+    std::vector<std::pair<Index, Weights>> out;
+    if (p.kind == SurfacePoint::Kind::kFace) {
+      out.push_back({m_.face_halfedge(p.element),
+                     {N::from(Expr(p.bary[0])), N::from(Expr(p.bary[1])), N::from(Expr(p.bary[2]))}});
+    } else if (p.kind == SurfacePoint::Kind::kEdge) {
+      Index h = HalfedgeMesh::halfedge(p.element);
+      T t = N::from(Expr(p.t)), u = N::from(Expr(exact::Rational(1) - p.t));
+      if (!m_.is_boundary(h)) out.push_back({h, {u, t, N::zero()}});
+      Index g = HalfedgeMesh::twin(h);
+      if (!m_.is_boundary(g)) out.push_back({g, {t, u, N::zero()}});
+    }
+    return out;
+  }
+  // Weights given w.r.t. halfedge from, re-expressed w.r.t. halfedge to (same face).
+  Weights rotate_to(Index to, Index from, const Weights& w) {
+    Weights r = w;
+    Index h = from;
+    for (int k = 0; k < 3 && h != to; ++k) {
+      h = m_.next(h);
+      r = {r[1], r[2], r[0]};
+    }
+    return r;
+  }
+  // Straight-line distance in face f between two points given by weights on
+  // the same corners (those of the halfedge h both are expressed on).
+  T straight_in_face(Index h, const Weights& a, const Weights& b) {
+    // squared distance = -Σ_{i<j} d_i d_j |c_i c_j|² for d = a - b (Σ d = 0)
+    T d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+    T e01 = sq(h), e12 = sq(m_.next(h)), e20 = sq(m_.prev(h));
+    return N::sqrt(-(d0 * d1 * e01 + d1 * d2 * e12 + d2 * d0 * e20));
+  }
+
   const T& len(Index e) {
     if (!have_len_[static_cast<size_t>(e)]) {
       len_[static_cast<size_t>(e)] = N::sqrt(sq_[static_cast<size_t>(e)]);
@@ -174,21 +256,29 @@ class Engine {
   const T& sq(Index h) const { return sq_[static_cast<size_t>(m_.edge(h))]; }
 
   // Offers distance d to vertex v; returns true if it improved.
-  bool offer_vertex(Index v, const T& d, int src) {
+  bool offer_vertex(Index v, const T& d, int src, Prov how) {
     auto& cur = dist_[static_cast<size_t>(v)];
     if (cur && N::sign(d - *cur, st_) >= 0) return false;
     cur = d;
     double a = N::approx(d);
     dist_approx_[static_cast<size_t>(v)] = a;
     label_[static_cast<size_t>(v)] = src;
+    prov_[static_cast<size_t>(v)] = how;
     ++version_[static_cast<size_t>(v)];
     settled_[static_cast<size_t>(v)] = 0;
     queue_.push({a, static_cast<std::size_t>(v), true, version_[static_cast<size_t>(v)]});
     return true;
   }
+  void offer_query(size_t i, const T& d, int src, Prov how) {
+    auto& cur = qdist_[i];
+    if (cur && N::sign(d - *cur, st_) >= 0) return;
+    cur = d;
+    qlabel_[i] = src;
+    qprov_[i] = how;
+  }
 
-  // Position of the apex of face(g)'s *other* side: the vertex opposite g in
-  // the face on the right of g, i.e. face(twin(g)), laid out in frame(g).
+  // The vertex opposite g in the face on the right of g, i.e. face(twin(g)),
+  // laid out in frame(g).
   void right_apex(Index g, T& x, T& y) {
     Index t = HalfedgeMesh::twin(g);  // t runs tip(g)→origin(g) in the face on the right
     const T& L2 = sq(g);
@@ -197,12 +287,17 @@ class Engine {
     y = -root_h_[static_cast<size_t>(m_.face(t))] / T(2);
   }
 
+  std::int32_t new_root(Index g, std::int32_t origin, const T& sx, const T& sy) {
+    hist_.push_back({-1, g, origin});
+    root_s_[static_cast<std::int32_t>(hist_.size() - 1)] = {sx, sy};
+    return static_cast<std::int32_t>(hist_.size() - 1);
+  }
+
   // A point source inside the face of halfedge h0 (non-boundary), given by its
   // weights on the corners origin(h0), tip(h0), apex. Windows go out through
   // all three edges; the corners get their straight-line distances.
   void face_source(Index h0, const T& w0, const T& w1, const T& w2, int src) {
     Index hs[3] = {h0, m_.next(h0), m_.prev(h0)};
-    Index corner[3] = {m_.origin(h0), m_.tip(h0), m_.origin(m_.prev(h0))};
     T w[3] = {w0, w1, w2};
     for (int k = 0; k < 3; ++k) {
       Index h = hs[k];
@@ -210,33 +305,35 @@ class Engine {
       T ax, ay;
       right_apex(g, ax, ay);
       const T& L2 = sq(g);
-      // corner positions in frame(g): tip(h) at 0, origin(h) at (L2, 0), apex
-      T wt = w[(k + 1) % 3], wo = w[k], wa = w[(k + 2) % 3];
+      T wo = w[k], wa = w[(k + 2) % 3];
       T sx = wo * L2 + wa * ax, sy = wa * ay;
-      (void)wt;
-      // distances to the corners of this edge (each corner is seen from two edges; harmless)
-      offer_vertex(m_.tip(h), N::sqrt((sx * sx + sy * sy) / L2), src);
+      Prov how{Prov::kFromPoint, src};
+      offer_vertex(m_.tip(h), N::sqrt((sx * sx + sy * sy) / L2), src, how);
       T dx = sx - L2;
-      offer_vertex(m_.origin(h), N::sqrt((dx * dx + sy * sy) / L2), src);
-      (void)corner;
-      if (!m_.is_boundary(g)) add_window(g, sx, sy, N::zero(), N::one(), N::zero(), src);
+      offer_vertex(m_.origin(h), N::sqrt((dx * dx + sy * sy) / L2), src, how);
+      if (!m_.is_boundary(g)) add_window(g, sx, sy, N::zero(), N::one(), N::zero(), src, new_root(g, -1 - src, sx, sy));
     }
   }
 
-  // Saddle or boundary vertex v with final distance: windows on every
-  // opposite edge, and straight distances to its neighbours.
+  // Saddle, boundary or source vertex v: windows on every opposite edge, and
+  // straight distances to its neighbours and to query points in its faces.
   void spawn(Index v) {
     ++st_.pseudo_source_spawns;
     T sigma = *dist_[static_cast<size_t>(v)];
     int src = label_[static_cast<size_t>(v)];
     for (Index h : m_.outgoing(v)) {
-      offer_vertex(m_.tip(h), sigma + len(m_.edge(h)), src);
+      offer_vertex(m_.tip(h), sigma + len(m_.edge(h)), src, {Prov::kFromVertex, v});
       if (m_.is_boundary(h)) continue;
+      for (const Query& q : face_queries_[static_cast<size_t>(m_.face(h))]) {
+        Weights at_v{N::one(), N::zero(), N::zero()};
+        offer_query(q.index, sigma + straight_in_face(h, at_v, rotate_to(h, q.h0, {q.w[0], q.w[1], q.w[2]})), src,
+                    {Prov::kFromVertex, v});
+      }
       Index g = HalfedgeMesh::twin(m_.next(h));
       if (m_.is_boundary(g)) continue;
       T sx, sy;
       right_apex(g, sx, sy);
-      add_window(g, sx, sy, N::zero(), N::one(), sigma, src);
+      add_window(g, sx, sy, N::zero(), N::one(), sigma, src, new_root(g, v, sx, sy));
     }
   }
 
@@ -246,7 +343,7 @@ class Engine {
     return sigma + N::sqrt((dx * dx + sy * sy) / L2);
   }
 
-  void add_window(Index g, const T& sx, const T& sy, T p0, T p1, const T& sigma, int src) {
+  void add_window(Index g, const T& sx, const T& sy, T p0, T p1, const T& sigma, int src, std::int32_t hist) {
     if (!N::usable(p0) || !N::usable(p1)) return;
     if (N::sign(p1 - p0, st_) <= 0) return;  // empty interval
     const T& L2 = sq(g);
@@ -280,7 +377,7 @@ class Engine {
       id = windows_.size();
       windows_.emplace_back();
     }
-    windows_[id] = Window{g, sx, sy, p0, p1, sigma, src};
+    windows_[id] = Window{g, sx, sy, p0, p1, sigma, src, hist};
     queue_.push({key, id, false, 0});
     ++st_.windows_created;
   }
@@ -292,29 +389,53 @@ class Engine {
     return x / L2c;
   }
 
+  // Frame maps from frame(h) to the frames of the two other edges' twins.
+  void map_left(const T& cx, const T& cy, const T& L2, const T& x, const T& y, T& X, T& Y) {
+    X = (x * cx + y * cy) / L2;  // z·conj(C)/L2
+    Y = (y * cx - x * cy) / L2;
+  }
+  void map_right(const T& cx, const T& cy, const T& L2, const T& x, const T& y, T& X, T& Y) {
+    T ux = L2 - cx, uy = cy, dx = x - cx, dy = y - cy;  // (z - C)·conj(B - C)/L2
+    X = (dx * ux - dy * uy) / L2;
+    Y = (dx * uy + dy * ux) / L2;
+  }
+  void apex_of(Index h, T& cx, T& cy) {
+    cx = (sq(h) + sq(m_.prev(h)) - sq(m_.next(h))) / T(2);
+    cy = root_h_[static_cast<size_t>(m_.face(h))] / T(2);
+  }
+
   void propagate(const Window& w) {
     const Index h = w.h;
     const T& L2 = sq(h);
     // Face: A = origin(h) = (0,0), B = tip(h) = (L2, 0), C = apex (y > 0).
-    T cx = (L2 + sq(m_.prev(h)) - sq(m_.next(h))) / T(2);
-    T cy = root_h_[static_cast<size_t>(m_.face(h))] / T(2);
+    T cx, cy;
+    apex_of(h, cx, cy);
     T p0x = w.p0 * L2, p1x = w.p1 * L2;
-    // orient(S, P, C) = cross(P - S, C - S)
-    auto orient = [&](const T& px) { return (px - w.sx) * (cy - w.sy) - (-w.sy) * (cx - w.sx); };
-    int o0 = N::sign(orient(p0x), st_);
-    int o1 = N::sign(orient(p1x), st_);
+    // orient(S, P, Q) = cross(P - S, Q - S)
+    auto orient_to = [&](const T& px, const T& qx, const T& qy) { return (px - w.sx) * (qy - w.sy) - (-w.sy) * (qx - w.sx); };
+    // Query points in this face inside the window's cone.
+    for (const Query& q : face_queries_[static_cast<size_t>(m_.face(h))]) {
+      Weights wq = rotate_to(h, q.h0, {q.w[0], q.w[1], q.w[2]});
+      T qx = wq[1] * L2 + wq[2] * cx, qy = wq[2] * cy;
+      if (N::sign(orient_to(p0x, qx, qy), st_) <= 0 && N::sign(orient_to(p1x, qx, qy), st_) >= 0) {
+        T dx = qx - w.sx, dy = qy - w.sy;
+        offer_query(q.index, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist});
+      }
+    }
+    int o0 = N::sign(orient_to(p0x, cx, cy), st_);
+    int o1 = N::sign(orient_to(p1x, cx, cy), st_);
     Index C = m_.origin(m_.prev(h));
     bool left = false, right = false;  // children on C–A and on C–B
     if (!(o0 <= 0 && o1 >= 0)) {
       T scale = (cx - w.sx) * (cx - w.sx) + (cy - w.sy) * (cy - w.sy) + L2 * L2;
-      if (N::grazes(orient(p0x), scale) || N::grazes(orient(p1x), scale)) {
+      if (N::grazes(orient_to(p0x, cx, cy), scale) || N::grazes(orient_to(p1x, cx, cy), scale)) {
         T dx = cx - w.sx, dy = cy - w.sy;
-        offer_vertex(C, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src);
+        offer_vertex(C, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist});
       }
     }
     if (o0 <= 0 && o1 >= 0) {
       T dx = cx - w.sx, dy = cy - w.sy;
-      offer_vertex(C, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src);
+      offer_vertex(C, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist});
       left = o0 < 0;
       right = o1 > 0;
     } else if (o1 < 0) {
@@ -324,65 +445,198 @@ class Engine {
     }
     const bool split = o0 <= 0 && o1 >= 0;
     if (left) {
-      // Child on g = twin(prev(h)): A → C. Frame map z ↦ z·conj(C)/L2.
+      // Child on g = twin(prev(h)): A → C.
       Index g = HalfedgeMesh::twin(m_.prev(h));
       if (!m_.is_boundary(g)) {
         const T& L2c = sq(g);
-        auto map = [&](const T& x, const T& y, T& X, T& Y) {
-          X = (x * cx + y * cy) / L2;
-          Y = (y * cx - x * cy) / L2;
-        };
         T sx, sy;
-        map(w.sx, w.sy, sx, sy);
+        map_left(cx, cy, L2, w.sx, w.sy, sx, sy);
         T q0, q1;
         if (N::is_exact_zero(w.p0)) {
           q0 = N::zero();  // ray through A
         } else {
           T rx, ry;
-          map(p0x, N::zero(), rx, ry);
+          map_left(cx, cy, L2, p0x, N::zero(), rx, ry);
           q0 = hit(sx, sy, rx, ry, L2c);
         }
         if (split) {
           q1 = N::one();  // ray through C
         } else {
           T rx, ry;
-          map(p1x, N::zero(), rx, ry);
+          map_left(cx, cy, L2, p1x, N::zero(), rx, ry);
           q1 = hit(sx, sy, rx, ry, L2c);
         }
-        add_window(g, sx, sy, q0, q1, w.sigma, w.src);
+        hist_.push_back({w.hist, g, 0});
+        add_window(g, sx, sy, q0, q1, w.sigma, w.src, static_cast<std::int32_t>(hist_.size() - 1));
       }
     }
     if (right) {
-      // Child on g = twin(next(h)): C → B. Frame map z ↦ (z - C)·conj(B - C)/L2.
+      // Child on g = twin(next(h)): C → B.
       Index g = HalfedgeMesh::twin(m_.next(h));
       if (!m_.is_boundary(g)) {
         const T& L2c = sq(g);
-        T ux = L2 - cx, uy = cy;  // conj(B - C) = (L2 - cx, +cy)
-        auto map = [&](const T& x, const T& y, T& X, T& Y) {
-          T dx = x - cx, dy = y - cy;
-          X = (dx * ux - dy * uy) / L2;
-          Y = (dx * uy + dy * ux) / L2;
-        };
         T sx, sy;
-        map(w.sx, w.sy, sx, sy);
+        map_right(cx, cy, L2, w.sx, w.sy, sx, sy);
         T q0, q1;
         if (split) {
           q0 = N::zero();  // ray through C
         } else {
           T rx, ry;
-          map(p0x, N::zero(), rx, ry);
+          map_right(cx, cy, L2, p0x, N::zero(), rx, ry);
           q0 = hit(sx, sy, rx, ry, L2c);
         }
         if (N::is_exact_one(w.p1)) {
           q1 = N::one();  // ray through B
         } else {
           T rx, ry;
-          map(p1x, N::zero(), rx, ry);
+          map_right(cx, cy, L2, p1x, N::zero(), rx, ry);
           q1 = hit(sx, sy, rx, ry, L2c);
         }
-        add_window(g, sx, sy, q0, q1, w.sigma, w.src);
+        hist_.push_back({w.hist, g, 0});
+        add_window(g, sx, sy, q0, q1, w.sigma, w.src, static_cast<std::int32_t>(hist_.size() - 1));
       }
     }
+  }
+
+  // ---- back-tracing ----------------------------------------------------------
+  PathPoint vertex_point(Index v) {
+    PathPoint p;
+    p.kind = SurfacePoint::Kind::kVertex;
+    p.element = v;
+    p.where = SurfacePoint::vertex(v);
+    return p;
+  }
+
+  // The straight segment of window record r from its root's image to the
+  // point Q (given in frame(h_r)): the edges it crosses, in root→leaf order,
+  // as edge points. Returns the root's origin.
+  std::int32_t segment(std::int32_t r, const T& qx, const T& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) {
+    std::vector<std::int32_t> chain;
+    for (std::int32_t k = r; k >= 0; k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
+    std::reverse(chain.begin(), chain.end());
+    // Forward: the root image in every frame of the chain.
+    std::vector<std::pair<T, T>> S(chain.size());
+    S[0] = root_s_.at(chain[0]);
+    for (size_t i = 0; i + 1 < chain.size(); ++i) {
+      Index h = hist_[static_cast<size_t>(chain[i])].h, g = hist_[static_cast<size_t>(chain[i + 1])].h;
+      T cx, cy;
+      apex_of(h, cx, cy);
+      if (g == HalfedgeMesh::twin(m_.prev(h)))
+        map_left(cx, cy, sq(h), S[i].first, S[i].second, S[i + 1].first, S[i + 1].second);
+      else
+        map_right(cx, cy, sq(h), S[i].first, S[i].second, S[i + 1].first, S[i + 1].second);
+    }
+    // Backward: Q in every frame (inverse maps), and the crossing of each edge.
+    std::vector<std::pair<T, T>> Q(chain.size());
+    Q.back() = {qx, qy};
+    for (size_t i = chain.size() - 1; i > 0; --i) {
+      Index h = hist_[static_cast<size_t>(chain[i - 1])].h, g = hist_[static_cast<size_t>(chain[i])].h;
+      T cx, cy;
+      apex_of(h, cx, cy);
+      const T& L2 = sq(h);
+      // z' = α(z - β) with α = conj(C)/L2, β = 0 (left) or α = conj(B - C)/L2, β = C (right).
+      T ax, ay, bx = N::zero(), by = N::zero();
+      if (g == HalfedgeMesh::twin(m_.prev(h))) {
+        ax = cx / L2, ay = -cy / L2;
+      } else {
+        ax = (L2 - cx) / L2, ay = cy / L2;
+        bx = cx, by = cy;
+      }
+      // z = z'/α + β
+      T n2 = ax * ax + ay * ay;
+      const T &zx = Q[i].first, &zy = Q[i].second;
+      Q[i - 1] = {(zx * ax + zy * ay) / n2 + bx, (zy * ax - zx * ay) / n2 + by};
+    }
+    for (size_t i = 0; i < chain.size(); ++i) {
+      Index h = hist_[static_cast<size_t>(chain[i])].h;
+      const T &sx = S[i].first, &sy = S[i].second, &zx = Q[i].first, &zy = Q[i].second;
+      T t = (sx - sy * (zx - sx) / (zy - sy)) / sq(h);  // crossing with the x axis, along h
+      PathPoint p;
+      p.kind = SurfacePoint::Kind::kEdge;
+      Index e = m_.edge(h);
+      bool fwd = h == HalfedgeMesh::halfedge(e);
+      T te = fwd ? t : N::one() - t;
+      p.element = e;
+      p.t_value = N::approx(te);
+      if constexpr (std::is_same_v<T, Expr>) p.t = te;
+      else p.t = Expr(exact::rational_from_double(te));
+      out.push_back(p);
+      edges.push_back(e);
+    }
+    return hist_[static_cast<size_t>(chain[0])].origin;
+  }
+
+  // Walks provenance back to a source; builds the path target→source, then reverses.
+  Path trace(Prov how, const SurfacePoint& target, const std::optional<T>& d, int src) {
+    Path path;
+    if (!d) return path;
+    path.source = src;
+    if constexpr (std::is_same_v<T, Expr>) path.length = *d;
+    else path.length = Expr(exact::rational_from_double(*d));
+    path.length_value = N::approx(*d);
+    std::vector<PathPoint> rev;
+    std::vector<Index> rev_edges;
+    PathPoint end;
+    end.kind = target.kind;
+    end.element = target.element;
+    end.where = target;
+    rev.push_back(end);
+    Index at_vertex = target.kind == SurfacePoint::Kind::kVertex ? target.element : mesh::kNone;
+    for (int guard = 0; guard < 10 * (m_.num_vertices() + 2); ++guard) {
+      if (how.kind == Prov::kSource || how.kind == Prov::kNone) break;
+      if (how.kind == Prov::kFromPoint) {
+        PathPoint s;
+        s.kind = sources_[static_cast<size_t>(how.a)].kind;
+        s.element = sources_[static_cast<size_t>(how.a)].element;
+        s.where = sources_[static_cast<size_t>(how.a)];
+        rev.push_back(s);
+        break;
+      }
+      Index next_vertex;
+      if (how.kind == Prov::kFromVertex) {
+        next_vertex = how.a;
+      } else {
+        // Window: the end point in frame(h_r).
+        std::int32_t r = how.a;
+        Index h = hist_[static_cast<size_t>(r)].h;
+        T qx, qy;
+        if (at_vertex != mesh::kNone) {
+          apex_of(h, qx, qy);
+        } else {
+          Weights wq{};
+          for (auto& [h0, w] : face_weights(target))
+            if (m_.face(h0) == m_.face(h)) wq = rotate_to(h, h0, w);
+          T cx, cy;
+          apex_of(h, cx, cy);
+          qx = wq[1] * sq(h) + wq[2] * cx;
+          qy = wq[2] * cy;
+        }
+        std::vector<PathPoint> seg;
+        std::vector<Index> seg_edges;
+        std::int32_t origin = segment(r, qx, qy, seg, seg_edges);
+        for (size_t i = seg.size(); i-- > 0;) rev.push_back(seg[i]);
+        for (size_t i = seg_edges.size(); i-- > 0;) rev_edges.push_back(seg_edges[i]);
+        if (origin < 0) {
+          const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - origin)];
+          PathPoint s;
+          s.kind = sp.kind;
+          s.element = sp.element;
+          s.where = sp;
+          rev.push_back(s);
+          break;
+        }
+        next_vertex = origin;
+      }
+      rev.push_back(vertex_point(next_vertex));
+      if (!is_source_[static_cast<size_t>(next_vertex)] || prov_[static_cast<size_t>(next_vertex)].kind != Prov::kSource)
+        path.vertices_passed.push_back(next_vertex);
+      at_vertex = next_vertex;
+      how = prov_[static_cast<size_t>(next_vertex)];
+    }
+    path.points.assign(rev.rbegin(), rev.rend());
+    path.edges_crossed.assign(rev_edges.rbegin(), rev_edges.rend());
+    std::reverse(path.vertices_passed.begin(), path.vertices_passed.end());
+    return path;
   }
 
   const Surface& s_;
@@ -396,9 +650,17 @@ class Engine {
   std::vector<int> label_;
   std::vector<std::uint32_t> version_;
   std::vector<char> settled_, is_source_;
+  std::vector<Prov> prov_;
   std::vector<std::optional<Window>> windows_;
   std::vector<std::size_t> free_;
   std::priority_queue<Event> queue_;
+  std::vector<Hist> hist_;
+  std::unordered_map<std::int32_t, std::pair<T, T>> root_s_;
+  std::vector<SurfacePoint> sources_, queries_;
+  std::vector<std::optional<T>> qdist_;
+  std::vector<Prov> qprov_;
+  std::vector<int> qlabel_;
+  std::vector<std::vector<Query>> face_queries_;
 };
 
 template <class N>
@@ -407,7 +669,10 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   exact::HashConsingScope no_table(false);  // millions of short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats);
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
+  for (const SurfacePoint& q : opt.query_points) e.add_query(q);
   e.run(opt);
+  for (size_t i = 0; i < opt.query_points.size(); ++i) out.query_paths.push_back(e.query_path(i));
+  for (Index v : opt.targets) out.target_paths.push_back(e.vertex_path(v));
   out.value = e.dist_approx();
   out.nearest_source = e.labels();
   if constexpr (std::is_same_v<typename N::T, Expr>) {

@@ -50,6 +50,31 @@ struct Options {
   std::vector<Index> targets;
   /// Called now and then with (windows processed, vertices settled).
   std::function<void(std::size_t, std::size_t)> progress;
+  /// Surface points whose distance (and shortest path) is wanted as well.
+  std::vector<SurfacePoint> query_points;
+};
+
+/// A point of a traced path: a vertex, or a point on an edge at parameter t
+/// (from origin(2e) to tip(2e)), or a source/query point inside a face.
+struct PathPoint {
+  SurfacePoint::Kind kind = SurfacePoint::Kind::kVertex;
+  Index element = 0;
+  Expr t;             // edge points: exact parameter (exact mode)
+  double t_value = 0; // edge points: the same as a double
+  SurfacePoint where; // vertices and face points: the point itself
+};
+
+/// A shortest path from a source to a target, source first. Its
+/// combinatorics (edges crossed, vertices passed) is exact; its length is an
+/// exact expression in exact mode.
+struct Path {
+  std::vector<PathPoint> points;
+  std::vector<Index> edges_crossed;
+  std::vector<Index> vertices_passed;  // interior vertices (pseudo-sources) the path bends at
+  Expr length;
+  double length_value = std::numeric_limits<double>::infinity();
+  int source = -1;
+  bool reachable() const { return source >= 0; }
 };
 
 struct Stats {
@@ -71,6 +96,10 @@ struct DistanceField {
   Stats stats;
   /// Certified digits of the distance at v (exact mode), "inf" if unreachable.
   std::string digits(Index v, int n) const;
+  /// Per query point (Options::query_points): distance and shortest path.
+  std::vector<Path> query_paths;
+  /// Shortest paths to the vertices asked for in Options::targets (same order).
+  std::vector<Path> target_paths;
 };
 
 /// Distances from the sources to every vertex. Throws InvalidInput for a
