@@ -15,7 +15,15 @@ target_link_libraries(systole_tests PRIVATE systole GTest::gtest GTest::gtest_ma
 target_compile_definitions(systole_tests PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOLE_SHARED_MESHES}"
   SYSTOLE_CLI="$<TARGET_FILE:systole_cli>" SYSTOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(systole_tests PRIVATE ${SYSTOLE_WARNINGS})
+# The CGAL comparison lives in its own executable: CGAL's headers are heavy,
+# and only this file pays for them (GPL CGAL packages stay out of the library).
+add_executable(systole_tests_cgal test_geodesic_cgal.cpp)
+target_link_libraries(systole_tests_cgal PRIVATE systole GTest::gtest GTest::gtest_main)
+target_include_directories(systole_tests_cgal PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR})
+target_compile_definitions(systole_tests_cgal PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOLE_SHARED_MESHES}")
+
 include(GoogleTest)
+gtest_discover_tests(systole_tests_cgal DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(systole_tests DISCOVERY_TIMEOUT 60)
 
 # find_package(systole) from an installed tree, in a separate CMake project.

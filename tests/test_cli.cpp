@@ -102,3 +102,36 @@ TEST(Cli, MakeWritesFilesThatInfoReads) {
   EXPECT_EQ(run("make --list").code, 0);
   EXPECT_NE(run("make --list").out.find("fibonacci-torus"), std::string::npos);
 }
+
+TEST(Cli, DistanceAndPath) {
+  auto dir = systole::test::temp_dir("geo");
+  std::string ply = (dir / "d.ply").string();
+  CliRun d = run("distance builtin:grid:nx=3,ny=3 --source v:0 -o " + ply + " --json");
+  ASSERT_EQ(d.code, 0) << d.out;
+  auto j = nlohmann::json::parse(d.out);
+  EXPECT_EQ(j["mode"], "exact");
+  EXPECT_EQ(j["distance"][15].get<std::string>().substr(0, 10), "4.24264068");  // √18
+  EXPECT_TRUE(fs::exists(ply));
+  CliRun p = run("path builtin:grid:nx=3,ny=3 --from v:0 --to f:17:1/3,1/3,1/3 --json --digits 30 -o " + (dir / "p.obj").string());
+  ASSERT_EQ(p.code, 0) << p.out;
+  auto pj = nlohmann::json::parse(p.out);
+  EXPECT_EQ(pj["reachable"], true);
+  EXPECT_GE(pj["points"].size(), 2u);
+  EXPECT_EQ(pj["length"].get<std::string>().size(), 31u);  // 30 digits and the point
+  EXPECT_TRUE(fs::exists(dir / "p.obj"));
+  // Bad sources: exit 3 with a message naming the problem, nothing written.
+  std::string none = (dir / "none.ply").string();
+  CliRun bad = run("distance builtin:grid --source f:0:1/2,1/2,1/2 -o " + none);
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_NE(bad.out.find("sum to 1"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(none));
+  EXPECT_EQ(run("distance builtin:grid --source f:999:1,0,0").code, 3);
+  EXPECT_EQ(run("distance builtin:grid --source x:1").code, 3);
+  EXPECT_EQ(run("distance builtin:grid").code, 2);  // --source is required
+  std::ofstream(dir / "bowtie.off") << "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n";
+  CliRun nm = run("distance " + (dir / "bowtie.off").string() + " --source v:0");
+  EXPECT_EQ(nm.code, 3);
+  EXPECT_NE(nm.out.find("nonmanifold"), std::string::npos);
+  EXPECT_EQ(run("distance builtin:polygon --source v:0 -o " + none).code, 3);  // intrinsic: no PLY positions
+  EXPECT_EQ(run("distance builtin:polygon --source v:0 --json").code, 0);
+}

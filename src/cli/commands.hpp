@@ -13,6 +13,8 @@ using Runner = std::function<int()>;
 
 Runner add_info(CLI::App& app);
 Runner add_make(CLI::App& app);
+Runner add_distance(CLI::App& app);
+Runner add_path(CLI::App& app);
 
 /// A FILE argument: a path, or builtin:KIND[:k=v,...].
 io::Input read_any(const std::string& spec);

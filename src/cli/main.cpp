@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   };
   reg(cli::add_info);
   reg(cli::add_make);
+  reg(cli::add_distance);
+  reg(cli::add_path);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -28,6 +28,7 @@ struct Printer {
   std::string operand(const Node* c, int min_prec, bool strict) const {
     std::string s = print(c, false);
     bool named = names && names->count(c);
+    if (!named && c->op == Op::kRational && sgn(*c->q) < 0) return "(" + s + ")";
     int p = named ? 4 : precedence(c);
     if (p < min_prec || (strict && p == min_prec)) return "(" + s + ")";
     return s;

@@ -1,0 +1,197 @@
+// `systole distance` and `systole path`.
+#include <unistd.h>
+
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+#include "systole/geodesic/distance.hpp"
+#include "systole/io/writers.hpp"
+
+namespace systole::cli {
+using mesh::Index;
+
+namespace {
+struct Common {
+  std::string file;
+  bool exact = false, fast = false, json = false;
+  int digits = 17;
+  std::string out;
+};
+
+void add_common(CLI::App* sub, Common& c) {
+  sub->add_option("FILE", c.file, "surface: mesh, intrinsic .json or builtin:KIND[:k=v,...]")->required();
+  sub->add_flag("--exact", c.exact, "certified exact computation (the default)");
+  sub->add_flag("--fast", c.fast, "double precision, same algorithm");
+  sub->add_option("--digits", c.digits, "correct digits printed for exact values (default 17)")->check(CLI::Range(1, 10000));
+  sub->add_flag("--json", c.json, "print JSON on stdout");
+}
+
+geodesic::Options options_of(const Common& c) {
+  if (c.exact && c.fast) throw InvalidInput("--exact and --fast exclude each other");
+  geodesic::Options o;
+  o.mode = c.fast ? geodesic::Mode::kFast : geodesic::Mode::kExact;
+  if (isatty(2))
+    o.progress = [](std::size_t w, std::size_t v) { std::cerr << "\r  " << w << " windows, " << v << " vertices settled" << std::flush; };
+  return o;
+}
+
+std::string value_text(const geodesic::Path& p, geodesic::Mode mode, int digits) {
+  if (!p.reachable()) return "inf";
+  return mode == geodesic::Mode::kExact ? p.length.decimal(digits) : exact::double_text(p.length_value);
+}
+
+nlohmann::ordered_json stats_json(const geodesic::Stats& st) {
+  auto& c = exact::decision_counters();
+  return {{"seconds", st.seconds},
+          {"windows_created", st.windows_created},
+          {"windows_filtered", st.windows_filtered},
+          {"pseudo_source_spawns", st.pseudo_source_spawns},
+          {"saddle_vertices", st.saddle_vertices},
+          {"boundary_vertices", st.boundary_vertices},
+          {"undecided_ties", st.undecided},
+          {"decisions", c.total()},
+          {"escalated", c.escalated()},
+          {"probabilistic", c.probabilistic()}};
+}
+
+std::array<double, 3> position_of(const geometry::Surface& s, const geodesic::PathPoint& q) {
+  auto P = [&](Index v) {
+    auto& x = s.positions()[static_cast<size_t>(v)];
+    return std::array<double, 3>{exact::to_double(x[0]), exact::to_double(x[1]), exact::to_double(x[2])};
+  };
+  if (q.kind == geometry::SurfacePoint::Kind::kEdge) {
+    Index h = mesh::HalfedgeMesh::halfedge(q.element);
+    auto a = P(s.mesh().origin(h)), b = P(s.mesh().tip(h));
+    return {a[0] + q.t_value * (b[0] - a[0]), a[1] + q.t_value * (b[1] - a[1]), a[2] + q.t_value * (b[2] - a[2])};
+  }
+  geometry::Point3 p = geometry::position(q.where, s);
+  return {exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])};
+}
+}  // namespace
+
+Runner add_distance(CLI::App& app) {
+  auto* sub = app.add_subcommand("distance", "Geodesic distance from one or more sources to every vertex");
+  auto c = std::make_shared<Common>();
+  auto sources = std::make_shared<std::vector<std::string>>();
+  auto radius = std::make_shared<double>(std::numeric_limits<double>::infinity());
+  add_common(sub, *c);
+  sub->add_option("--source", *sources, "source point: v:ID, e:ID:T or f:ID:B0,B1,B2 (repeatable)")->required();
+  sub->add_option("--radius", *radius, "only vertices within this distance are computed (others: inf)");
+  sub->add_option("-o,--output", c->out, "PLY with per-vertex properties distance and source");
+  return [=]() {
+    geometry::Surface s = io::to_surface(read_any(c->file));
+    std::vector<geometry::SurfacePoint> src;
+    for (auto& spec : *sources) src.push_back(geometry::parse_surface_point(spec));
+    geodesic::Options o = options_of(*c);
+    o.radius = *radius;
+    exact::reset_decision_counters();
+    geodesic::DistanceField d = geodesic::vertex_distances(s, src, o);
+    if (isatty(2)) std::cerr << "\n";
+    if (!c->out.empty()) {
+      if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no vertex positions to write; use --json");
+      if (io::extension(c->out) != "ply") throw InvalidInput(c->out + ": distances are written as .ply (per-vertex properties)");
+      io::MeshOutput m;
+      for (auto& p : s.positions()) m.positions.push_back({exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])});
+      for (Index f = 0; f < s.mesh().num_faces(); ++f) m.triangles.push_back(s.mesh().face_vertices(f));
+      std::vector<double> label(d.nearest_source.begin(), d.nearest_source.end());
+      m.vertex_scalars = {{"distance", d.value}, {"source", label}};
+      io::write_mesh(c->out, m);
+    }
+    size_t reached = 0;
+    double far = 0;
+    for (double v : d.value)
+      if (std::isfinite(v)) ++reached, far = std::max(far, v);
+    if (c->json) {
+      nlohmann::ordered_json j;
+      j["file"] = c->file;
+      j["mode"] = o.mode == geodesic::Mode::kExact ? "exact" : "fast";
+      j["sources"] = *sources;
+      auto dist = nlohmann::ordered_json::array();
+      for (Index v = 0; v < static_cast<Index>(d.value.size()); ++v) {
+        if (!std::isfinite(d.value[static_cast<size_t>(v)])) dist.push_back(nullptr);
+        else if (o.mode == geodesic::Mode::kExact) dist.push_back(d.digits(v, c->digits));
+        else dist.push_back(d.value[static_cast<size_t>(v)]);
+      }
+      j["distance"] = dist;
+      j["nearest_source"] = d.nearest_source;
+      j["reached_vertices"] = reached;
+      j["stats"] = stats_json(d.stats);
+      if (!c->out.empty()) j["output"] = c->out;
+      std::cout << j.dump(1) << "\n";
+    } else {
+      std::cout << "distances from " << sources->size() << " source(s) on " << c->file << " ("
+                << (o.mode == geodesic::Mode::kExact ? "exact" : "fast") << ")\n"
+                << "  reached " << reached << " of " << d.value.size() << " vertices, farthest " << far << "\n"
+                << "  " << d.stats.windows_created << " windows, " << d.stats.seconds << " s\n";
+      if (!c->out.empty()) std::cout << "  wrote " << c->out << "\n";
+    }
+    return 0;
+  };
+}
+
+Runner add_path(CLI::App& app) {
+  auto* sub = app.add_subcommand("path", "Shortest geodesic path between two surface points");
+  auto c = std::make_shared<Common>();
+  auto from = std::make_shared<std::string>(), to = std::make_shared<std::string>();
+  add_common(sub, *c);
+  sub->add_option("--from", *from, "start: v:ID, e:ID:T or f:ID:B0,B1,B2")->required();
+  sub->add_option("--to", *to, "end: v:ID, e:ID:T or f:ID:B0,B1,B2")->required();
+  sub->add_option("-o,--output", c->out, "OBJ with the path as a polyline");
+  return [=]() {
+    geometry::Surface s = io::to_surface(read_any(c->file));
+    geometry::SurfacePoint a = geometry::parse_surface_point(*from), b = geometry::parse_surface_point(*to);
+    geometry::validate(a, s);
+    geometry::validate(b, s);
+    geodesic::Options o = options_of(*c);
+    o.query_points = {b};
+    exact::reset_decision_counters();
+    geodesic::DistanceField d = geodesic::vertex_distances(s, {a}, o);
+    if (isatty(2)) std::cerr << "\n";
+    const geodesic::Path& p = d.query_paths[0];
+    if (!c->out.empty()) {
+      if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no positions for a polyline; use --json");
+      if (io::extension(c->out) != "obj") throw InvalidInput(c->out + ": paths are written as .obj polylines");
+      io::MeshOutput m;
+      std::vector<std::array<double, 3>> line;
+      for (auto& q : p.points) line.push_back(position_of(s, q));
+      if (p.reachable()) m.polylines.push_back(line);
+      io::write_mesh(c->out, m);
+    }
+    if (c->json) {
+      nlohmann::ordered_json j;
+      j["file"] = c->file;
+      j["mode"] = o.mode == geodesic::Mode::kExact ? "exact" : "fast";
+      j["from"] = *from;
+      j["to"] = *to;
+      j["reachable"] = p.reachable();
+      j["length"] = value_text(p, o.mode, c->digits);
+      if (p.reachable() && o.mode == geodesic::Mode::kExact) {
+        std::string ex = p.length.to_string();
+        if (ex.size() <= 20000) j["length_exact"] = ex;
+      }
+      auto pts = nlohmann::ordered_json::array();
+      for (auto& q : p.points) {
+        if (q.kind == geometry::SurfacePoint::Kind::kEdge)
+          pts.push_back({{"edge", q.element}, {"t", o.mode == geodesic::Mode::kExact ? q.t.decimal(c->digits) : exact::double_text(q.t_value)}});
+        else
+          pts.push_back({{"point", q.where.to_string()}});
+      }
+      j["points"] = pts;
+      j["edges_crossed"] = p.edges_crossed;
+      j["vertices_passed"] = p.vertices_passed;
+      j["stats"] = stats_json(d.stats);
+      std::cout << j.dump(1) << "\n";
+    } else {
+      std::cout << "path " << *from << " -> " << *to << " on " << c->file << "\n  length " << value_text(p, o.mode, c->digits)
+                << "\n  crosses " << p.edges_crossed.size() << " edges, bends at " << p.vertices_passed.size() << " vertices\n";
+      if (!c->out.empty()) std::cout << "  wrote " << c->out << "\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace systole::cli
