@@ -3,3 +3,8 @@ add_executable(bench_exact bench_exact.cpp)
 target_link_libraries(bench_exact PRIVATE systole benchmark::benchmark mpfr)
 target_include_directories(bench_exact PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR})
 target_compile_definitions(bench_exact PRIVATE SYSTOLE_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
+
+add_executable(bench_geodesic bench_geodesic.cpp)
+target_link_libraries(bench_geodesic PRIVATE systole)
+target_include_directories(bench_geodesic PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR})
+target_compile_definitions(bench_geodesic PRIVATE SYSTOLE_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")

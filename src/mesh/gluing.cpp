@@ -1,5 +1,7 @@
 #include "systole/mesh/gluing.hpp"
 
+#include "orientation_parity.hpp"
+
 namespace systole::mesh {
 
 std::array<Index, 3> reverse_face(const std::array<Index, 3>& f) { return {-f[2] - 1, -f[1] - 1, -f[0] - 1}; }
@@ -26,25 +28,8 @@ GluingReport analyze_gluing(Index num_edges, std::vector<std::array<Index, 3>>& 
     adj[static_cast<size_t>(u[0].first)].push_back({u[1].first, same});
     adj[static_cast<size_t>(u[1].first)].push_back({u[0].first, same});
   }
-  std::vector<int> parity(faces.size(), -1);
-  for (size_t s = 0; s < faces.size(); ++s) {
-    if (parity[s] != -1) continue;
-    parity[s] = 0;
-    std::vector<Index> stack{static_cast<Index>(s)};
-    while (!stack.empty()) {
-      Index f = stack.back();
-      stack.pop_back();
-      for (auto [g, same] : adj[static_cast<size_t>(f)]) {
-        int want = parity[static_cast<size_t>(f)] ^ same;
-        if (parity[static_cast<size_t>(g)] == -1) {
-          parity[static_cast<size_t>(g)] = want;
-          stack.push_back(g);
-        } else if (parity[static_cast<size_t>(g)] != want) {
-          r.orientable = false;
-        }
-      }
-    }
-  }
+  std::vector<int> parity;
+  if (!detail::orientation_parity(adj, parity).empty()) r.orientable = false;
   if (r.orientable) {
     for (size_t f = 0; f < faces.size(); ++f)
       if (parity[f] == 1) {

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "orientation_parity.hpp"
 #include "systole/errors.hpp"
 
 namespace systole::mesh {
@@ -91,26 +92,9 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
     }
   }
   std::sort(r.nonmanifold_edges.begin(), r.nonmanifold_edges.end());
-  std::vector<int> parity(F, -1);
+  std::vector<int> parity;
   std::vector<char> comp_orientable(F, 1);
-  for (size_t s = 0; s < F; ++s) {
-    if (parity[s] != -1) continue;
-    parity[s] = 0;
-    std::vector<Index> stack{static_cast<Index>(s)};
-    while (!stack.empty()) {
-      Index f = stack.back();
-      stack.pop_back();
-      for (auto [g, same] : adj[static_cast<size_t>(f)]) {
-        int want = parity[static_cast<size_t>(f)] ^ same;
-        if (parity[static_cast<size_t>(g)] == -1) {
-          parity[static_cast<size_t>(g)] = want;
-          stack.push_back(g);
-        } else if (parity[static_cast<size_t>(g)] != want) {
-          comp_orientable[static_cast<size_t>(comp.find(f))] = 0;
-        }
-      }
-    }
-  }
+  for (Index f : detail::orientation_parity(adj, parity)) comp_orientable[static_cast<size_t>(comp.find(f))] = 0;
 
   // Nonmanifold vertices: incident faces joined through edges at the vertex
   // must form a single fan.

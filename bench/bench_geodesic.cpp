@@ -1,0 +1,158 @@
+// Single source to all vertices: systole (fast and exact) side by side with
+// CGAL's Surface_mesh_shortest_path (Epick) in one run. Each measurement runs
+// in a forked child, so its peak memory (ru_maxrss) is its own.
+//   ./build/bench/bench_geodesic [--exact-limit SECONDS] [mesh names...]
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <map>
+
+#include "systole/exact/predicates.hpp"
+#include "systole/geodesic/distance.hpp"
+#include "systole/io/input.hpp"
+#include "systole/io/writers.hpp"
+
+using namespace systole;
+using mesh::Index;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalMesh = CGAL::Surface_mesh<K::Point_3>;
+using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<K, CgalMesh>>;
+
+namespace {
+// 1-to-4 midpoint subdivision, exact (midpoints of rationals are rationals).
+io::MeshData subdivide(const io::MeshData& in) {
+  io::MeshData out;
+  out.path = in.path + "+sub";
+  out.positions = in.positions;
+  std::map<std::pair<Index, Index>, Index> mid;
+  auto m = [&](Index a, Index b) {
+    auto k = std::minmax(a, b);
+    auto it = mid.find(k);
+    if (it != mid.end()) return it->second;
+    geometry::Point3 p;
+    for (int i = 0; i < 3; ++i) p[i] = (in.positions[a][i] + in.positions[b][i]) / 2;
+    out.positions.push_back(p);
+    return mid[k] = static_cast<Index>(out.positions.size() - 1);
+  };
+  for (auto& t : in.polygons) {
+    Index a = t[0], b = t[1], c = t[2], ab = m(a, b), bc = m(b, c), ca = m(c, a);
+    for (auto tri : {std::vector<Index>{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}}) {
+      out.polygons.push_back(tri);
+      out.polygon_lines.push_back(0);
+    }
+  }
+  return out;
+}
+
+struct Result {
+  double cpu = -1;
+  long rss_kb = 0;
+  double checksum = 0;
+  bool timed_out = false;
+};
+
+template <class F>
+Result measure(F body, int limit_s) {
+  int fd[2];
+  if (pipe(fd) != 0) return {};
+  pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    if (limit_s > 0) alarm(static_cast<unsigned>(limit_s));
+    std::clock_t c0 = std::clock();
+    double sum = body();
+    double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    double msg[2] = {cpu, sum};
+    (void)!write(fd[1], msg, sizeof msg);
+    _exit(0);
+  }
+  close(fd[1]);
+  double msg[2] = {-1, 0};
+  ssize_t n = read(fd[0], msg, sizeof msg);
+  close(fd[0]);
+  int status = 0;
+  struct rusage ru;
+  wait4(pid, &status, 0, &ru);
+  Result r;
+  r.rss_kb = ru.ru_maxrss;
+  if (n == static_cast<ssize_t>(sizeof msg)) {
+    r.cpu = msg[0];
+    r.checksum = msg[1];
+  } else {
+    r.timed_out = true;
+  }
+  return r;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  int exact_limit = 120;
+  std::vector<std::string> names;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--exact-limit") && i + 1 < argc) exact_limit = std::atoi(argv[++i]);
+    else names.push_back(argv[i]);
+  }
+  if (names.empty()) names = {"fandisk", "camel", "armadillo", "bunny00", "armadillo+sub", "armadillo+sub+sub"};
+  const std::string dir = SYSTOLE_SHARED_MESHES;
+  std::printf("%-20s %8s | %10s %8s | %10s %8s %6s | %10s %8s | %s\n", "mesh", "faces", "fast s", "KB/face", "exact s",
+              "KB/face", "esc%", "CGAL s", "KB/face", "CGAL/fast  CGAL/exact");
+  for (const std::string& name : names) {
+    std::string base = name.substr(0, name.find('+'));
+    io::MeshData md = io::read_mesh(dir + "/" + base + ".off");
+    for (size_t pos = name.find("+sub"); pos != std::string::npos; pos = name.find("+sub", pos + 1)) md = subdivide(md);
+    io::Input in = io::input_from_mesh(md);
+    geometry::Surface s = io::to_surface(in);
+    const double F = s.mesh().num_faces();
+    std::string off = "/tmp/systole-bench-" + std::to_string(getpid()) + ".off";
+    io::write_mesh(off, io::mesh_output(md, in.soup));
+    auto ours = [&](geodesic::Mode mode) {
+      geodesic::Options o;
+      o.mode = mode;
+      exact::reset_decision_counters();
+      auto d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
+      double sum = 0;
+      for (double v : d.value) sum += v;
+      if (mode == geodesic::Mode::kExact) {
+        auto& c = exact::decision_counters();
+        std::fprintf(stderr, "  %s exact: %llu decisions, %llu escalated beyond doubles, %llu probabilistic, %zu windows\n",
+                     name.c_str(), (unsigned long long)c.total(), (unsigned long long)c.escalated(),
+                     (unsigned long long)c.probabilistic(), d.stats.windows_created);
+        return sum + 1e-300 * double(c.escalated()) / double(c.total() + 1);
+      }
+      std::fprintf(stderr, "  %s fast: %zu windows, %zu saddles\n", name.c_str(), d.stats.windows_created, d.stats.saddle_vertices);
+      return sum;
+    };
+    Result fast = measure([&] { return ours(geodesic::Mode::kFast); }, 0);
+    Result ex = F <= 30000 ? measure([&] { return ours(geodesic::Mode::kExact); }, exact_limit) : Result{-1, 0, 0, true};
+    Result cg = measure(
+        [&] {
+          CgalMesh cm;
+          CGAL::IO::read_polygon_mesh(off, cm);
+          SP sp(cm);
+          sp.add_source_point(*vertices(cm).begin());
+          double sum = 0;
+          for (auto v : vertices(cm)) sum += sp.shortest_distance_to_source_points(v).first;
+          return sum;
+        },
+        0);
+    std::remove(off.c_str());
+    auto kb = [&](const Result& r) { return r.rss_kb / F; };
+    char exs[32], exr[32];
+    if (ex.timed_out) std::snprintf(exs, sizeof exs, "%s", F <= 30000 ? ">limit" : "skipped"), std::snprintf(exr, sizeof exr, "-");
+    else std::snprintf(exs, sizeof exs, "%.3f", ex.cpu), std::snprintf(exr, sizeof exr, "%.2f", cg.cpu / ex.cpu);
+    std::printf("%-20s %8.0f | %10.3f %8.2f | %10s %8.2f %6s | %10.3f %8.2f | %6.2f     %s   (sum diff %.2e)\n", name.c_str(), F,
+                fast.cpu, kb(fast), exs, kb(ex), "", cg.cpu, kb(cg), cg.cpu / fast.cpu, exr,
+                std::fabs(fast.checksum - cg.checksum) / cg.checksum);
+    std::fflush(stdout);
+  }
+  return 0;
+}
