@@ -153,9 +153,46 @@ const Node* make_rational(const Rational& q) { return intern(Op::kRational, null
 
 }  // namespace
 
+namespace {
+// Never destroyed: nodes held by static Exprs are released after thread-local
+// destructors have run, and must still find their pool.
+struct NodePool {
+  std::vector<void*> free;
+};
+thread_local NodePool* g_pool_ptr = nullptr;
+NodePool& pool() {
+  if (!g_pool_ptr) g_pool_ptr = new NodePool();
+  return *g_pool_ptr;
+}
+}  // namespace
+
+void* Node::operator new(std::size_t size) {
+  NodePool& g_pool = pool();
+  if (size == sizeof(Node) && !g_pool.free.empty()) {
+    void* p = g_pool.free.back();
+    g_pool.free.pop_back();
+    return p;
+  }
+  return ::operator new(size);
+}
+
+void Node::operator delete(void* p) noexcept {
+  NodePool& g_pool = pool();
+  if (g_pool.free.size() < (1u << 20)) {
+    try {
+      g_pool.free.push_back(p);
+      return;
+    } catch (...) {
+    }
+  }
+  ::operator delete(p);
+}
+
 void retain(const Node* n) { ++n->refs; }
 
 void release(const Node* n) {
+  if (--n->refs != 0) return;  // the common case: no allocation, no work
+  ++n->refs;
   // Iterative, so that freeing a 10^6-deep chain does not overflow the stack.
   std::vector<const Node*> work{n};
   while (!work.empty()) {

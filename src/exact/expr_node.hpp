@@ -25,6 +25,11 @@ struct Node {
   std::uint64_t serial = 0;
   double lo = 0, hi = 0;  // double enclosure
   mutable ArbCache* arb = nullptr;
+
+  // Nodes are small and made by the million: a per-thread free list avoids
+  // most of malloc's cost.
+  static void* operator new(std::size_t size);
+  static void operator delete(void* p) noexcept;
 };
 
 void retain(const Node* n);

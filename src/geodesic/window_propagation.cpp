@@ -23,8 +23,18 @@ struct ExactNum {
   using T = Expr;
   static T from(const Expr& e) { return e; }
   static T sqrt(const T& x) { return exact::sqrt(x); }
-  static T zero() { return Expr(0); }
-  static T one() { return Expr(1); }
+  static const T& zero() {
+    static const Expr z(0);
+    return z;
+  }
+  static const T& one() {
+    static const Expr o(1);
+    return o;
+  }
+  static const T& two() {
+    static const Expr t(2);
+    return t;
+  }
   static bool is_exact_zero(const T& x) { return x.is_rational() && sgn(x.rational()) == 0; }
   static bool is_exact_one(const T& x) { return x.is_rational() && x.rational() == 1; }
   // Undecidable comparisons (a tie Calcium cannot settle and the modular test
@@ -39,9 +49,10 @@ struct ExactNum {
   }
   static bool usable(T&) { return true; }
   static bool grazes(const T&, const T&) { return false; }
+  // For queue keys and reports only: the interval's midpoint is plenty.
   static double approx(const T& x) {
     double lo = x.lo(), hi = x.hi();
-    if (std::isfinite(lo) && std::isfinite(hi) && hi - lo <= 1e-6 * (std::fabs(lo) + 1e-300)) return 0.5 * (lo + hi);
+    if (std::isfinite(lo) && std::isfinite(hi)) return 0.5 * (lo + hi);
     return x.to_double();
   }
 };
@@ -52,6 +63,7 @@ struct FastNum {
   static T sqrt(T x) { return std::sqrt(x > 0 ? x : 0); }
   static T zero() { return 0; }
   static T one() { return 1; }
+  static T two() { return 2; }
   static bool is_exact_zero(T x) { return x == 0; }
   static bool is_exact_one(T x) { return x == 1; }
   static int sign(T x, Stats&) { return (x > 0) - (x < 0); }
@@ -283,8 +295,8 @@ class Engine {
     Index t = HalfedgeMesh::twin(g);  // t runs tip(g)→origin(g) in the face on the right
     const T& L2 = sq(g);
     // apex a: |origin(g) a|² = sq(next(t)), |tip(g) a|² = sq(prev(t))
-    x = (L2 + sq(m_.next(t)) - sq(m_.prev(t))) / T(2);
-    y = -root_h_[static_cast<size_t>(m_.face(t))] / T(2);
+    x = (L2 + sq(m_.next(t)) - sq(m_.prev(t))) / N::two();
+    y = -root_h_[static_cast<size_t>(m_.face(t))] / N::two();
   }
 
   std::int32_t new_root(Index g, std::int32_t origin, const T& sx, const T& sy) {
@@ -400,8 +412,8 @@ class Engine {
     Y = (dx * uy + dy * ux) / L2;
   }
   void apex_of(Index h, T& cx, T& cy) {
-    cx = (sq(h) + sq(m_.prev(h)) - sq(m_.next(h))) / T(2);
-    cy = root_h_[static_cast<size_t>(m_.face(h))] / T(2);
+    cx = (sq(h) + sq(m_.prev(h)) - sq(m_.next(h))) / N::two();
+    cy = root_h_[static_cast<size_t>(m_.face(h))] / N::two();
   }
 
   void propagate(const Window& w) {
