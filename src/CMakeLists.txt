@@ -17,6 +17,7 @@ add_library(systole
   geometry/surface_point.cpp
   mesh/gluing.cpp
   geodesic/window_propagation.cpp
+  geodesic/trace.cpp
   io/read_off.cpp
   io/read_obj.cpp
   io/read_ply.cpp

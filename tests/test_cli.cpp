@@ -135,3 +135,14 @@ TEST(Cli, DistanceAndPath) {
   EXPECT_EQ(run("distance builtin:polygon --source v:0 -o " + none).code, 3);  // intrinsic: no PLY positions
   EXPECT_EQ(run("distance builtin:polygon --source v:0 --json").code, 0);
 }
+
+TEST(Cli, Trace) {
+  CliRun t = run("trace builtin:flat-torus --from f:0:1/2,1/4,1/4 --direction 1,0 --length 3 --json");
+  ASSERT_EQ(t.code, 0) << t.out;
+  auto j = nlohmann::json::parse(t.out);
+  EXPECT_EQ(j["ended_at"], "length");
+  EXPECT_EQ(j["end_face"], 0);
+  EXPECT_EQ(j["edges_crossed"].size(), 6u);
+  EXPECT_EQ(run("trace builtin:grid --from v:0 --direction 1,0 --length 1").code, 3);
+  EXPECT_EQ(run("trace builtin:grid --from f:0:1/3,1/3,1/3 --direction 1 --length 1").code, 3);
+}

@@ -338,3 +338,34 @@ TEST(Geodesic, NearTieThatDoublesGetWrong) {
   exact::Decision dec = exact::decide_compare(d47, Expr(3));
   EXPECT_NE(dec.method, exact::Method::kInterval);
 }
+
+#include "systole/geodesic/trace.hpp"
+
+TEST(Trace, StraightLinesOnAFlatTorusWrapAround) {
+  // Square unit torus: from the centre of face 0 going in direction (1, 0)
+  // for length 3 crosses the vertical edges three times and ends where it
+  // started (period 1): the end point's barycentrics equal the start's.
+  geometry::Surface s = surf("flat-torus", {{"basis", "1,0;0,1"}});
+  SurfacePoint p = SurfacePoint::in_face(0, {Rational(1, 2), Rational(1, 4), Rational(1, 4)});
+  auto r = geodesic::trace_straightest(s, p, Expr(1), Expr(0), Expr(3));
+  EXPECT_EQ(r.end, geodesic::TraceResult::End::kLength);
+  ASSERT_EQ(r.end_face, 0);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(exact::compare(r.end_bary[k], Expr(p.bary[k])), 0) << k;
+  EXPECT_EQ(r.edges_crossed.size(), 6u);  // each unit of travel crosses the diagonal and one side
+}
+
+TEST(Trace, StopsAtTheBoundaryAndAtVertices) {
+  geometry::Surface s = surf("grid", {{"nx", "3"}, {"ny", "1"}});
+  // Face 0 = (0,0),(1,0),(1,1); start at its centroid (2/3, 1/3), head along +x.
+  SurfacePoint p = SurfacePoint::in_face(0, {Rational(1, 3), Rational(1, 3), Rational(1, 3)});
+  auto r = geodesic::trace_straightest(s, p, Expr(1), Expr(0), Expr(10));
+  EXPECT_EQ(r.end, geodesic::TraceResult::End::kBoundary);
+  EXPECT_EQ(exact::compare(r.length, Expr(3) - Expr(Rational(2, 3))), 0);
+  // Heading straight at the corner (1,0)... from (2/3,1/3) direction (1,-1): hits vertex 1 exactly.
+  auto v = geodesic::trace_straightest(s, p, Expr(1), Expr(-1), Expr(10));
+  EXPECT_EQ(v.end, geodesic::TraceResult::End::kVertex);
+  EXPECT_EQ(v.end_vertex, 1);
+  EXPECT_EQ(exact::compare(v.length, exact::sqrt(Expr(2)) / Expr(3)), 0);
+  EXPECT_THROW(geodesic::trace_straightest(s, SurfacePoint::vertex(0), Expr(1), Expr(0), Expr(1)), InvalidInput);
+  EXPECT_THROW(geodesic::trace_straightest(s, p, Expr(0), Expr(0), Expr(1)), InvalidInput);
+}

@@ -9,6 +9,7 @@
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/geodesic/distance.hpp"
+#include "systole/geodesic/trace.hpp"
 #include "systole/io/writers.hpp"
 
 namespace systole::cli {
@@ -189,6 +190,65 @@ Runner add_path(CLI::App& app) {
       std::cout << "path " << *from << " -> " << *to << " on " << c->file << "\n  length " << value_text(p, o.mode, c->digits)
                 << "\n  crosses " << p.edges_crossed.size() << " edges, bends at " << p.vertices_passed.size() << " vertices\n";
       if (!c->out.empty()) std::cout << "  wrote " << c->out << "\n";
+    }
+    return 0;
+  };
+}
+
+Runner add_trace(CLI::App& app) {
+  auto* sub = app.add_subcommand("trace", "Straightest geodesic from a face point in a direction, for a length");
+  auto c = std::make_shared<Common>();
+  auto from = std::make_shared<std::string>(), dir = std::make_shared<std::string>(), len = std::make_shared<std::string>();
+  sub->add_option("FILE", c->file, "surface: mesh, intrinsic .json or builtin:KIND[:k=v,...]")->required();
+  sub->add_option("--from", *from, "start: f:ID:B0,B1,B2")->required();
+  sub->add_option("--direction", *dir, "DX,DY in the frame of the face's first edge (exact expressions)")->required();
+  sub->add_option("--length", *len, "length to travel (exact expression)")->required();
+  sub->add_option("--digits", c->digits, "correct digits printed (default 17)")->check(CLI::Range(1, 10000));
+  sub->add_flag("--json", c->json, "print JSON on stdout");
+  sub->add_option("-o,--output", c->out, "OBJ with the traced polyline");
+  return [=]() {
+    geometry::Surface s = io::to_surface(read_any(c->file));
+    auto comma = dir->find(',');
+    if (comma == std::string::npos) throw InvalidInput("--direction must be DX,DY");
+    exact::Expr dx = exact::parse_expr(dir->substr(0, comma)), dy = exact::parse_expr(dir->substr(comma + 1));
+    geodesic::TraceResult r = geodesic::trace_straightest(s, geometry::parse_surface_point(*from), dx, dy, exact::parse_expr(*len));
+    const char* why = r.end == geodesic::TraceResult::End::kLength ? "length" : r.end == geodesic::TraceResult::End::kBoundary ? "boundary" : "vertex";
+    if (!c->out.empty()) {
+      if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no positions for a polyline; use --json");
+      if (io::extension(c->out) != "obj") throw InvalidInput(c->out + ": traces are written as .obj polylines");
+      io::MeshOutput m;
+      std::vector<std::array<double, 3>> line;
+      for (size_t i = 0; i < r.points.size(); ++i) {
+        const auto& q = r.points[i];
+        if (i + 1 == r.points.size() && q.kind == geometry::SurfacePoint::Kind::kFace && r.end == geodesic::TraceResult::End::kLength) {
+          auto vs = s.mesh().face_vertices(r.end_face);
+          std::array<double, 3> p{0, 0, 0};
+          for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 3; ++j) p[j] += r.end_bary[k].to_double() * exact::to_double(s.positions()[static_cast<size_t>(vs[k])][j]);
+          line.push_back(p);
+        } else {
+          line.push_back(position_of(s, q));
+        }
+      }
+      m.polylines.push_back(line);
+      io::write_mesh(c->out, m);
+    }
+    if (c->json) {
+      nlohmann::ordered_json j;
+      j["file"] = c->file;
+      j["from"] = *from;
+      j["ended_at"] = why;
+      j["length"] = r.length.decimal(c->digits);
+      j["edges_crossed"] = r.edges_crossed;
+      if (r.end == geodesic::TraceResult::End::kLength) {
+        j["end_face"] = r.end_face;
+        j["end_barycentric"] = {r.end_bary[0].decimal(c->digits), r.end_bary[1].decimal(c->digits), r.end_bary[2].decimal(c->digits)};
+      }
+      if (r.end == geodesic::TraceResult::End::kVertex) j["end_vertex"] = r.end_vertex;
+      std::cout << j.dump(1) << "\n";
+    } else {
+      std::cout << "trace from " << *from << ": " << r.edges_crossed.size() << " edges crossed, stopped at the " << why
+                << " after length " << r.length.decimal(c->digits) << "\n";
     }
     return 0;
   };

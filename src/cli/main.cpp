@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   reg(cli::add_make);
   reg(cli::add_distance);
   reg(cli::add_path);
+  reg(cli::add_trace);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
