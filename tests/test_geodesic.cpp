@@ -7,6 +7,7 @@
 #include "systole/builtin/surfaces.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
+#include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/io/input.hpp"
 #include "test_support.hpp"
@@ -368,4 +369,37 @@ TEST(Trace, StopsAtTheBoundaryAndAtVertices) {
   EXPECT_EQ(exact::compare(v.length, exact::sqrt(Expr(2)) / Expr(3)), 0);
   EXPECT_THROW(geodesic::trace_straightest(s, SurfacePoint::vertex(0), Expr(1), Expr(0), Expr(1)), InvalidInput);
   EXPECT_THROW(geodesic::trace_straightest(s, p, Expr(0), Expr(0), Expr(1)), InvalidInput);
+}
+
+TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
+  // The default exact mode decides on double intervals and replays exactly
+  // only when they cannot decide; it must give the same exact distances as
+  // the mode that builds every value as an expression.
+  std::vector<geometry::Surface> surfaces;
+  surfaces.push_back(surf("grid", {{"nx", "4"}, {"ny", "3"}, {"slope", "1/2"}}));
+  surfaces.push_back(surf("multi-torus", {{"genus", "2"}}));
+  surfaces.push_back(surf("icosphere", {{"subdivisions", "1"}}));
+  for (const auto& s : surfaces) {
+    geodesic::GeodesicSolver solver(s);
+    geodesic::Options f, u;
+    u.mode = Mode::kExactUnfiltered;
+    auto df = solver.solve({SurfacePoint::vertex(0)}, f);
+    auto du = solver.solve({SurfacePoint::vertex(0)}, u);
+    for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
+      ASSERT_TRUE(df.exact[static_cast<size_t>(v)] && du.exact[static_cast<size_t>(v)]);
+      // Equal values built by different graphs: a tie. Decide it exactly when
+      // the tie procedure can (Calcium, modular test); otherwise require a
+      // certified |difference| below 1e-300 (Arb at more than 1000 bits).
+      Expr diff = *df.exact[static_cast<size_t>(v)] - *du.exact[static_cast<size_t>(v)];
+      try {
+        EXPECT_EQ(exact::sign(diff), 0) << v;
+      } catch (const NumericLimit&) {
+        exact::Enclosure e = exact::enclose(diff, 80);
+        EXPECT_LE(e.hi - e.lo, 1e-300) << v;
+        EXPECT_LE(e.lo, 0.0);
+        EXPECT_GE(e.hi, 0.0);
+      }
+    }
+    EXPECT_EQ(df.stats.undecided, 0u);
+  }
 }

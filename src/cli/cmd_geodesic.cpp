@@ -26,7 +26,7 @@ struct Common {
 void add_common(CLI::App* sub, Common& c) {
   sub->add_option("FILE", c.file, "surface: mesh, intrinsic .json or builtin:KIND[:k=v,...]")->required();
   sub->add_flag("--exact", c.exact, "certified exact computation (the default)");
-  sub->add_flag("--fast", c.fast, "double precision, same algorithm");
+  sub->add_flag("--fast", c.fast, "double precision, same algorithm, no guarantee");
   sub->add_option("--digits", c.digits, "correct digits printed for exact values (default 17)")->check(CLI::Range(1, 10000));
   sub->add_flag("--json", c.json, "print JSON on stdout");
 }
@@ -89,6 +89,7 @@ Runner add_distance(CLI::App& app) {
     for (auto& spec : *sources) src.push_back(geometry::parse_surface_point(spec));
     geodesic::Options o = options_of(*c);
     o.radius = *radius;
+    o.exact_values = c->json;  // exact expressions only when digits are printed
     exact::reset_decision_counters();
     geodesic::DistanceField d = geodesic::vertex_distances(s, src, o);
     if (isatty(2)) std::cerr << "\n";

@@ -166,7 +166,7 @@ Decision decide_sign(const Expr& x) {
   if (z == detail::ZeroTest::kNonzero) {
     d = refine(n, 2 * cap, opt.hard_cap_bits);
     if (d.sign != 2) return record(d);
-    throw NumericLimit("a proven non-zero value needs more than " + std::to_string(opt.hard_cap_bits) +
+    throw NumericLimit("a value shown (or, with nested radicals, believed) non-zero needs more than " + std::to_string(opt.hard_cap_bits) +
                        " bits to decide its sign");
   }
   throw NumericLimit("could not decide whether an expression of depth " + std::to_string(n->depth) +

@@ -32,8 +32,16 @@ struct Fp2 {
   u64 a = 0, b = 0;  // a + b·i, i² = -1
 };
 
+// F_{p⁴} = F_{p²}[j]/(j² - ν), ν a non-square of F_{p²}: every element of
+// F_{p²} has a square root here, which covers one level of nesting (square
+// roots of field elements of Q(√b_1..√b_k), e.g. geodesic distances).
+struct Fp4 {
+  Fp2 a, b;  // a + b·j
+};
+
 struct Field {
   u64 p;
+  Fp2 nu{0, 0};
   u64 add(u64 x, u64 y) const { u64 s = x + y; return s >= p ? s - p : s; }
   u64 sub(u64 x, u64 y) const { return x >= y ? x - y : x + p - y; }
   u64 mul(u64 x, u64 y) const { return static_cast<u64>(static_cast<u128>(x) * y % p); }
@@ -87,6 +95,39 @@ struct Field {
     Fp2 yy = mul(y, y);
     if (yy.a != x.a || yy.b != x.b) return false;
     out = y;
+    return true;
+  }
+  bool is_square_fp2(Fp2 x) const { return is_qr(add(mul(x.a, x.a), mul(x.b, x.b))); }
+  void find_nu() {
+    for (u64 k = 1;; ++k) {
+      Fp2 c{k, 1};
+      if (!is_square_fp2(c)) {
+        nu = c;
+        return;
+      }
+    }
+  }
+  Fp4 add(Fp4 x, Fp4 y) const { return {add(x.a, y.a), add(x.b, y.b)}; }
+  Fp4 sub(Fp4 x, Fp4 y) const { return {sub(x.a, y.a), sub(x.b, y.b)}; }
+  Fp4 mul(Fp4 x, Fp4 y) const { return {add(mul(x.a, y.a), mul(mul(x.b, y.b), nu)), add(mul(x.a, y.b), mul(x.b, y.a))}; }
+  bool zero(Fp4 x) const { return zero(x.a) && zero(x.b); }
+  // (a + bj)^-1 = (a - bj)/(a² - b²ν); the norm is non-zero for x ≠ 0.
+  Fp4 inv(Fp4 x) const {
+    Fp2 n = sub(mul(x.a, x.a), mul(mul(x.b, x.b), nu));
+    Fp2 ni = inv(n);
+    return {mul(x.a, ni), mul(sub(Fp2{}, x.b), ni)};
+  }
+  // Square root of an element of the subfield F_{p²} (b = 0), inside F_{p⁴}.
+  bool sqrt_fp4(Fp4 x, Fp4& out) const {
+    if (!zero(x.b)) return false;  // deeper nesting: not covered
+    Fp2 r;
+    if (sqrt_fp2(x.a, r)) {
+      out = {r, Fp2{}};
+      return true;
+    }
+    // x/ν is a square, and √x = √(x/ν)·j
+    if (!sqrt_fp2(mul(x.a, inv(nu)), r)) return false;
+    out = {Fp2{}, r};
     return true;
   }
   bool reduce(const mpz_class& z, u64& out) const {
@@ -191,6 +232,7 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
   int used = 0;
   for (size_t pi = 0; pi < ps.size() && used < primes; ++pi) {
     Field F{ps[pi]};
+    F.find_nu();
     rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
     const u64 seed = rng;
     std::vector<Fp2> roots(base.size());
@@ -202,21 +244,22 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
       rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
       if (rng & 1) roots[j] = F.sub(Fp2{}, roots[j]);
     }
-    std::unordered_map<const Node*, Fp2> val;
+    std::unordered_map<const Node*, Fp4> val;
+    auto lift = [](Fp2 x) { return Fp4{x, Fp2{}}; };
     for (const Node* n : order) {
-      Fp2 r;
+      Fp4 r;
       switch (n->op) {
         case Op::kRational: {
           u64 v;
           if (!F.reduce((*n->q), v)) ok = false;
-          r = {v, 0};
+          r = lift({v, 0});
           break;
         }
         case Op::kAdd: r = F.add(val[n->a], val[n->b]); break;
         case Op::kSub: r = F.sub(val[n->a], val[n->b]); break;
         case Op::kMul: r = F.mul(val[n->a], val[n->b]); break;
         case Op::kDiv: {
-          Fp2 d = val[n->b];
+          Fp4 d = val[n->b];
           if (F.zero(d)) {
             ok = false;
             break;
@@ -224,15 +267,15 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
           r = F.mul(val[n->a], F.inv(d));
           break;
         }
-        case Op::kNeg: r = F.sub(Fp2{}, val[n->a]); break;
+        case Op::kNeg: r = F.sub(Fp4{}, val[n->a]); break;
         case Op::kSqrt: {
           if (n->a->op != Op::kRational) {
-            // Nested radical: a random square root of the radicand's image.
+            // Nested radical: a square root of the radicand's image in F_{p⁴}.
             // If the radicand happens to be a square in the field below, only
             // one of the two roots is consistent, so a non-zero image here is
             // not a proof; the caller verifies by refinement (see header).
-            Fp2 x = val[n->a];
-            if (!F.sqrt_fp2(x, r)) {
+            Fp4 x = val[n->a];
+            if (!F.sqrt_fp4(x, r)) {
               ok = false;
               break;
             }
@@ -240,10 +283,11 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
             // radicands built by different graphs (the same distance reached
             // two ways) get the same root; which of the two roots varies
             // from prime to prime.
-            if (r.a > F.p / 2 || (r.a == 0 && r.b > F.p / 2)) r = F.sub(Fp2{}, r);
-            u64 hsh = (x.a * 0x9e3779b97f4a7c15ULL) ^ (x.b * 0xc2b2ae3d27d4eb4fULL) ^ seed;
+            u64 first = r.a.a ? r.a.a : r.a.b ? r.a.b : r.b.a ? r.b.a : r.b.b;
+            if (first > F.p / 2) r = F.sub(Fp4{}, r);
+            u64 hsh = (x.a.a * 0x9e3779b97f4a7c15ULL) ^ (x.a.b * 0xc2b2ae3d27d4eb4fULL) ^ seed;
             hsh ^= hsh >> 31;
-            if (hsh & 1) r = F.sub(Fp2{}, r);
+            if (hsh & 1) r = F.sub(Fp4{}, r);
             break;
           }
           const RadicalForm& f = forms[n];
@@ -252,8 +296,9 @@ ZeroTest modular_zero_test(const Node* root, int primes) {
             ok = false;
             break;
           }
-          r = {c, 0};
-          for (int j : f.odd) r = F.mul(r, roots[static_cast<size_t>(j)]);
+          Fp2 rr{c, 0};
+          for (int j : f.odd) rr = F.mul(rr, roots[static_cast<size_t>(j)]);
+          r = lift(rr);
           break;
         }
       }

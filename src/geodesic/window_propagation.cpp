@@ -1,15 +1,23 @@
 // The window-propagation engine behind geodesic/distance.hpp, written once and
-// instantiated for two number policies: exact (Expr + certified signs) and
-// fast (double).
-#include <chrono>
-#include <cmath>
+// instantiated for three number policies:
+//   * filtered (the exact mode): every value is a double interval; a decision
+//     the interval cannot settle is re-decided exactly on expression-graph
+//     values rebuilt from the window's recorded ancestry ("replay"), so the
+//     graph is only built for the rare undecided comparisons;
+//   * exact-unfiltered (every value an Expr; kept to cross-check the filter);
+//   * fast (plain double; same code, no guarantee).
+#include <CGAL/Interval_nt.h>
+
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <cmath>
 #include <queue>
 #include <unordered_map>
 
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
+#include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/geometry/angles.hpp"
 
@@ -17,6 +25,17 @@ namespace systole::geodesic {
 
 namespace {
 using mesh::HalfedgeMesh;
+using Interval = CGAL::Interval_nt<true>;
+
+// Exact sign with undecidable ties counted (treated as ties).
+int exact_sign(const Expr& x, Stats& st) {
+  try {
+    return exact::decide_sign(x).sign;
+  } catch (const NumericLimit&) {
+    ++st.undecided;
+    return 0;
+  }
+}
 
 // ---- number policies -------------------------------------------------------
 struct ExactNum {
@@ -37,15 +56,9 @@ struct ExactNum {
   }
   static bool is_exact_zero(const T& x) { return x.is_rational() && sgn(x.rational()) == 0; }
   static bool is_exact_one(const T& x) { return x.is_rational() && x.rational() == 1; }
-  // Undecidable comparisons (a tie Calcium cannot settle and the modular test
-  // does not cover) count as ties; they are counted in Stats::undecided.
-  static int sign(const T& x, Stats& st) {
-    try {
-      return exact::decide_sign(x).sign;
-    } catch (const NumericLimit&) {
-      ++st.undecided;
-      return 0;
-    }
+  template <class F>
+  static int decide(const T& x, F&&, Stats& st) {
+    return exact_sign(x, st);
   }
   static bool usable(T&) { return true; }
   static bool grazes(const T&, const T&) { return false; }
@@ -54,6 +67,38 @@ struct ExactNum {
     double lo = x.lo(), hi = x.hi();
     if (std::isfinite(lo) && std::isfinite(hi)) return 0.5 * (lo + hi);
     return x.to_double();
+  }
+};
+
+struct FilteredNum {
+  using T = Interval;
+  static T from(const Expr& e) { return T(e.lo(), e.hi()); }
+  static T sqrt(const T& x) { return CGAL::sqrt(T((std::max)(0.0, x.inf()), (std::max)(0.0, x.sup()))); }
+  static T zero() { return T(0); }
+  static T one() { return T(1); }
+  static T two() { return T(2); }
+  // Exact 0 and 1 are only ever set on purpose (rays through vertices).
+  static bool is_exact_zero(const T& x) { return x.inf() == 0 && x.sup() == 0; }
+  static bool is_exact_one(const T& x) { return x.inf() == 1 && x.sup() == 1; }
+  template <class F>
+  static int decide(const T& x, F&& exact, Stats& st) {
+    if (x.inf() > 0) return 1;
+    if (x.sup() < 0) return -1;
+    if (x.inf() == 0 && x.sup() == 0) return 0;  // an interval [0,0] encloses only 0
+    ++st.replays;
+    return exact_sign(exact(), st);
+  }
+  // Never drop a window on account of a wide interval: decisions replay exactly.
+  static bool usable(T&) { return true; }
+  static bool grazes(const T&, const T&) { return false; }
+  static inline double kWide = 1e-6;
+  static bool wide(const T& x) {
+    if (!std::isfinite(x.inf()) || !std::isfinite(x.sup())) return true;
+    return x.sup() - x.inf() > kWide * (std::fabs(x.inf()) + std::fabs(x.sup()) + 1e-300);
+  }
+  static double approx(const T& x) {
+    if (std::isfinite(x.inf()) && std::isfinite(x.sup())) return 0.5 * (x.inf() + x.sup());
+    return std::isfinite(x.inf()) ? x.inf() : x.sup();
   }
 };
 
@@ -66,7 +111,10 @@ struct FastNum {
   static T two() { return 2; }
   static bool is_exact_zero(T x) { return x == 0; }
   static bool is_exact_one(T x) { return x == 1; }
-  static int sign(T x, Stats&) { return (x > 0) - (x < 0); }
+  template <class F>
+  static int decide(T x, F&&, Stats&) {
+    return (x > 0) - (x < 0);
+  }
   static double approx(T x) { return x; }
   // Fast mode only: a vertex within rounding of a window's boundary ray is
   // offered the window's distance as well, so rounding can never lose the
@@ -80,33 +128,130 @@ struct FastNum {
   }
 };
 
+// ---- geometry of one step, for any number type U ---------------------------
+// Frames: frame(h) puts origin(h) at (0,0) and tip(h) at (|h|², 0), i.e. the
+// plane scaled by |h|; face(h) lies above the axis.
+template <class U>
+struct Geo {
+  const HalfedgeMesh& m;
+  std::function<const U&(Index)> sq;    // squared length of edge(h), by halfedge
+  std::function<const U&(Index)> root;  // √h_f by face
+  std::function<U(int)> constant;
+
+  U two() const { return constant(2); }
+  // Apex of face(h) in frame(h).
+  void apex_of(Index h, U& cx, U& cy) const {
+    cx = (sq(h) + sq(m.prev(h)) - sq(m.next(h))) / two();
+    cy = root(m.face(h)) / two();
+  }
+  // The vertex opposite g in the face on the right of g, in frame(g).
+  void right_apex(Index g, U& x, U& y) const {
+    Index t = HalfedgeMesh::twin(g);
+    x = (sq(g) + sq(m.next(t)) - sq(m.prev(t))) / two();
+    y = -root(m.face(t)) / two();
+  }
+  // frame(h) → frame(twin(prev(h))): z ↦ z·conj(C)/L2
+  void map_left(const U& cx, const U& cy, const U& L2, const U& x, const U& y, U& X, U& Y) const {
+    X = (x * cx + y * cy) / L2;
+    Y = (y * cx - x * cy) / L2;
+  }
+  // frame(h) → frame(twin(next(h))): z ↦ (z - C)·conj(B - C)/L2
+  void map_right(const U& cx, const U& cy, const U& L2, const U& x, const U& y, U& X, U& Y) const {
+    U ux = L2 - cx, uy = cy, dx = x - cx, dy = y - cy;
+    X = (dx * ux - dy * uy) / L2;
+    Y = (dx * uy + dy * ux) / L2;
+  }
+  // Parameter on an edge of squared length L2c (its x axis) where the ray from
+  // S through R crosses it.
+  U hit(const U& sx, const U& sy, const U& rx, const U& ry, const U& L2c) const {
+    return (sx - sy * (rx - sx) / (ry - sy)) / L2c;
+  }
+  // orient(S, (px, 0), Q) = cross(P - S, Q - S)
+  U orient(const U& sx, const U& sy, const U& px, const U& qx, const U& qy) const {
+    return (px - sx) * (qy - sy) + sy * (qx - sx);
+  }
+  // Distance through a window (image S, pseudo-source distance σ) at the
+  // point of parameter p on an edge of squared length L2.
+  U through(const U& sx, const U& sy, const U& p, const U& L2, const U& sigma, const std::function<U(const U&)>& sqrt_fn) const {
+    U dx = sx - p * L2;
+    return sigma + sqrt_fn((dx * dx + sy * sy) / L2);
+  }
+};
+
+template <class U>
+struct WindowValues {
+  U sx, sy, p0, p1, sigma;
+};
+
+// How a child window's interval ends are obtained from its parent's.
+enum End : std::uint8_t { kZero, kOne, kRayP0, kRayP1 };
+enum Side : std::uint8_t { kRoot, kLeft, kRight };
+
+// The child of window w (on h) on its left (C–A) or right (C–B) edge.
+template <class U, class Z, class O>
+WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, Side side, End e0, End e1, Z zero,
+                             O one) {
+  const U& L2 = geo.sq(h);
+  U cx, cy;
+  geo.apex_of(h, cx, cy);
+  WindowValues<U> c;
+  c.sigma = w.sigma;
+  auto map = [&](const U& x, const U& y, U& X, U& Y) {
+    if (side == kLeft) geo.map_left(cx, cy, L2, x, y, X, Y);
+    else geo.map_right(cx, cy, L2, x, y, X, Y);
+  };
+  map(w.sx, w.sy, c.sx, c.sy);
+  Index g = HalfedgeMesh::twin(side == kLeft ? geo.m.prev(h) : geo.m.next(h));
+  const U& L2c = geo.sq(g);
+  auto end = [&](End e) -> U {
+    if (e == kZero) return zero();
+    if (e == kOne) return one();
+    U rx, ry;
+    map((e == kRayP0 ? w.p0 : w.p1) * L2, zero(), rx, ry);
+    return geo.hit(c.sx, c.sy, rx, ry, L2c);
+  };
+  c.p0 = end(e0);
+  c.p1 = end(e1);
+  return c;
+}
+
 template <class N>
 class Engine {
   using T = typename N::T;
+  using W = WindowValues<T>;
+  using WE = WindowValues<Expr>;
 
   struct Window {
-    Index h;     // lies on edge(h), propagates into face(h)
-    T sx, sy;    // image of the pseudo-source in frame(h) (y < 0)
-    T p0, p1;    // interval along h, 0 at origin(h), 1 at tip(h)
-    T sigma;     // distance from the source to the pseudo-source
+    Index h;  // lies on edge(h), propagates into face(h)
+    W v;      // image (y < 0), interval, σ
     int src;
-    std::int32_t hist;  // history record (for tracing paths back)
+    std::int32_t hist;
   };
-  // The tree of windows, kept compactly for back-tracing: each record is a
-  // window's edge and its parent; a root records where it came from.
+  // The tree of windows, kept compactly: enough to replay any window exactly
+  // and to trace paths back.
   struct Hist {
     std::int32_t parent;  // -1 for a root
     Index h;
     std::int32_t origin;  // roots: pseudo-source vertex (>= 0) or -1 - source index
+    std::int32_t dr;      // roots: distance record of σ
+    std::int32_t k;       // roots of point sources: which of the face's edges; -1 otherwise
+    Index h0;             // roots of point sources: the face halfedge of the weights
+    Side side;
+    End e0, e1;
   };
-  // How a vertex or query point got its current distance.
+  // Immutable records of how a distance was obtained (for exact replay).
+  struct DR {
+    enum Kind : std::uint8_t { kZero, kEdge, kApex, kPointCorner, kQueryWindow, kQueryVertex, kQueryPoint } kind;
+    std::int32_t a = -1, b = -1, c = -1, d = -1;
+  };
+  // How a vertex or query point got its current distance (for paths).
   struct Prov {
     enum Kind : std::uint8_t { kNone, kSource, kFromVertex, kFromPoint, kWindow } kind = kNone;
     std::int32_t a = -1;  // kFromVertex: the vertex; kFromPoint: source index; kWindow: history record
   };
   struct Event {
     double key;
-    std::size_t id;      // window slot, or vertex id when is_vertex
+    std::size_t id;  // window slot, or vertex id when is_vertex
     bool is_vertex;
     std::uint32_t version;
     bool operator<(const Event& o) const { return key > o.key; }  // min-heap
@@ -115,20 +260,34 @@ class Engine {
     std::size_t index;
     Index f;
     Index h0;  // the weights are on the corners origin(h0), tip(h0), apex (h0 in face f)
-    T w[3];
+    std::array<T, 3> w;
   };
+  using Weights = std::array<T, 3>;
 
  public:
   Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st)
-      : s_(s), m_(s.mesh()), pseudo_(pseudo), st_(st) {
+      : s_(s),
+        m_(s.mesh()),
+        pseudo_(pseudo),
+        st_(st),
+        geo_{m_, [this](Index h) -> const T& { return sq_[static_cast<size_t>(m_.edge(h))]; },
+             [this](Index f) -> const T& { return root_h_[static_cast<size_t>(f)]; },
+             [](int k) { return T(k); }},
+        geoE_{m_, [this](Index h) -> const Expr& { return sqE(h); }, [this](Index f) -> const Expr& { return rootE(f); },
+              [](int k) { return Expr(k); }} {
     sq_.reserve(static_cast<size_t>(m_.num_edges()));
     for (Index e = 0; e < m_.num_edges(); ++e) sq_.push_back(N::from(s.squared_length(e)));
     len_.resize(sq_.size());
     have_len_.assign(sq_.size(), 0);
     root_h_.reserve(static_cast<size_t>(m_.num_faces()));
-    for (Index f = 0; f < m_.num_faces(); ++f) root_h_.push_back(N::sqrt(N::from(s.heron16(f))));
+    rootE_.resize(static_cast<size_t>(m_.num_faces()));
+    for (Index f = 0; f < m_.num_faces(); ++f) {
+      if constexpr (std::is_same_v<T, Expr>) root_h_.push_back(rootE(f));
+      else root_h_.push_back(N::from(rootE(f)));
+    }
     const size_t V = static_cast<size_t>(m_.num_vertices());
     dist_.assign(V, std::nullopt);
+    dr_.assign(V, -1);
     dist_approx_.assign(V, std::numeric_limits<double>::infinity());
     label_.assign(V, -1);
     version_.assign(V, 0);
@@ -144,11 +303,11 @@ class Engine {
     switch (p.kind) {
       case SurfacePoint::Kind::kVertex:
         is_source_[static_cast<size_t>(p.element)] = 1;
-        offer_vertex(p.element, N::zero(), src, {Prov::kSource, src});
+        offer_vertex(p.element, N::zero(), src, {Prov::kSource, src}, new_dr({DR::kZero}));
         break;
       case SurfacePoint::Kind::kEdge:
       case SurfacePoint::Kind::kFace:
-        for (auto& [h0, w] : face_weights(p)) face_source(h0, w[0], w[1], w[2], src);
+        for (auto& [h0, w] : face_weights<N>(p)) face_source(h0, w, src);
         break;
     }
   }
@@ -158,16 +317,21 @@ class Engine {
     size_t i = queries_.size();
     queries_.push_back(q);
     qdist_.emplace_back(std::nullopt);
+    qdr_.push_back(-1);
     qprov_.emplace_back();
     qlabel_.push_back(-1);
     if (q.kind == SurfacePoint::Kind::kVertex) return;  // answered by the vertex distance
-    for (auto& [h0, w] : face_weights(q)) {
+    for (auto& [h0, w] : face_weights<N>(q)) {
       Index f = m_.face(h0);
-      face_queries_[static_cast<size_t>(f)].push_back(Query{i, f, h0, {w[0], w[1], w[2]}});
+      face_queries_[static_cast<size_t>(f)].push_back(Query{i, f, h0, w});
       // Point sources in the same face reach it in a straight line.
       for (size_t si = 0; si < sources_.size(); ++si)
-        for (auto& [g0, sw] : face_weights(sources_[si]))
-          if (m_.face(g0) == f) offer_query(i, straight_in_face(h0, rotate_to(h0, g0, sw), {w[0], w[1], w[2]}), static_cast<int>(si), {Prov::kFromPoint, static_cast<std::int32_t>(si)});
+        for (auto& [g0, sw] : face_weights<N>(sources_[si]))
+          if (m_.face(g0) == f) {
+            T d = straight_in_face(geo_, h0, rotate_to(h0, g0, sw), w, [](const T& x) { return N::sqrt(x); });
+            offer_query(i, d, static_cast<int>(si), {Prov::kFromPoint, static_cast<std::int32_t>(si)},
+                        new_dr({DR::kQueryPoint, static_cast<std::int32_t>(si), g0, static_cast<std::int32_t>(i), h0}));
+          }
     }
   }
 
@@ -209,55 +373,45 @@ class Engine {
     }
   }
 
-  std::vector<std::optional<T>>& dist() { return dist_; }
   std::vector<double>& dist_approx() { return dist_approx_; }
   std::vector<int>& labels() { return label_; }
+  bool reached(Index v) const { return dist_[static_cast<size_t>(v)].has_value(); }
+  /// Exact distance of vertex v (replayed from its record when filtered).
+  Expr exact_vertex(Index v) {
+    if constexpr (std::is_same_v<T, Expr>) return *dist_[static_cast<size_t>(v)];
+    else return exact_dr(dr_[static_cast<size_t>(v)]);
+  }
+  double value(Index v) {
+    if constexpr (std::is_same_v<T, Interval>) {
+      const T& d = *dist_[static_cast<size_t>(v)];
+      if (d.sup() - d.inf() <= 1e-15 * d.sup()) return N::approx(d);
+      return exact_vertex(v).to_double();
+    } else {
+      return N::approx(*dist_[static_cast<size_t>(v)]);
+    }
+  }
 
-  Path vertex_path(Index v) { return trace(prov_[static_cast<size_t>(v)], SurfacePoint::vertex(v), dist_[static_cast<size_t>(v)], label_[static_cast<size_t>(v)]); }
+  Path vertex_path(Index v) {
+    std::optional<Expr> d;
+    if (dist_[static_cast<size_t>(v)]) d = exact_or_value(*dist_[static_cast<size_t>(v)], dr_[static_cast<size_t>(v)]);
+    return trace(prov_[static_cast<size_t>(v)], SurfacePoint::vertex(v), d, label_[static_cast<size_t>(v)]);
+  }
   Path query_path(size_t i) {
     const SurfacePoint& q = queries_[i];
     if (q.kind == SurfacePoint::Kind::kVertex) return vertex_path(q.element);
-    return trace(qprov_[i], q, qdist_[i], qlabel_[i]);
+    std::optional<Expr> d;
+    if (qdist_[i]) d = exact_or_value(*qdist_[i], qdr_[i]);
+    return trace(qprov_[i], q, d, qlabel_[i]);
   }
 
  private:
-  using Weights = std::array<T, 3>;
-
-  // A source or query point as weights on the corners (origin, tip, apex) of
-  // the face of a halfedge; edge points give one entry per adjacent face.
-  std::vector<std::pair<Index, Weights>> face_weights(const SurfacePoint& p) {
-    std::vector<std::pair<Index, Weights>> out;
-    if (p.kind == SurfacePoint::Kind::kFace) {
-      out.push_back({m_.face_halfedge(p.element),
-                     {N::from(Expr(p.bary[0])), N::from(Expr(p.bary[1])), N::from(Expr(p.bary[2]))}});
-    } else if (p.kind == SurfacePoint::Kind::kEdge) {
-      Index h = HalfedgeMesh::halfedge(p.element);
-      T t = N::from(Expr(p.t)), u = N::from(Expr(exact::Rational(1) - p.t));
-      if (!m_.is_boundary(h)) out.push_back({h, {u, t, N::zero()}});
-      Index g = HalfedgeMesh::twin(h);
-      if (!m_.is_boundary(g)) out.push_back({g, {t, u, N::zero()}});
-    }
-    return out;
+  // ---- data access -----------------------------------------------------------
+  const Expr& sqE(Index h) const { return s_.squared_length(m_.edge(h)); }
+  const Expr& rootE(Index f) {
+    auto& r = rootE_[static_cast<size_t>(f)];
+    if (!r) r = exact::sqrt(s_.heron16(f));
+    return *r;
   }
-  // Weights given w.r.t. halfedge from, re-expressed w.r.t. halfedge to (same face).
-  Weights rotate_to(Index to, Index from, const Weights& w) {
-    Weights r = w;
-    Index h = from;
-    for (int k = 0; k < 3 && h != to; ++k) {
-      h = m_.next(h);
-      r = {r[1], r[2], r[0]};
-    }
-    return r;
-  }
-  // Straight-line distance in face f between two points given by weights on
-  // the same corners (those of the halfedge h both are expressed on).
-  T straight_in_face(Index h, const Weights& a, const Weights& b) {
-    // squared distance = -Σ_{i<j} d_i d_j |c_i c_j|² for d = a - b (Σ d = 0)
-    T d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
-    T e01 = sq(h), e12 = sq(m_.next(h)), e20 = sq(m_.prev(h));
-    return N::sqrt(-(d0 * d1 * e01 + d1 * d2 * e12 + d2 * d0 * e20));
-  }
-
   const T& len(Index e) {
     if (!have_len_[static_cast<size_t>(e)]) {
       len_[static_cast<size_t>(e)] = N::sqrt(sq_[static_cast<size_t>(e)]);
@@ -265,13 +419,177 @@ class Engine {
     }
     return len_[static_cast<size_t>(e)];
   }
-  const T& sq(Index h) const { return sq_[static_cast<size_t>(m_.edge(h))]; }
+  Expr exact_or_value(const T& d, std::int32_t dr) {
+    if constexpr (std::is_same_v<T, Expr>) return d;
+    else if constexpr (std::is_same_v<T, Interval>) return exact_dr(dr);
+    else return Expr(exact::rational_from_double(d));
+  }
+  std::int32_t new_dr(DR r) {
+    drs_.push_back(r);
+    return static_cast<std::int32_t>(drs_.size() - 1);
+  }
 
-  // Offers distance d to vertex v; returns true if it improved.
-  bool offer_vertex(Index v, const T& d, int src, Prov how) {
+  // A source or query point as weights on the corners (origin, tip, apex) of
+  // the face of a halfedge; edge points give one entry per adjacent face.
+  template <class P>
+  std::vector<std::pair<Index, std::array<typename P::T, 3>>> face_weights(const SurfacePoint& p) {
+    using U = typename P::T;
+    std::vector<std::pair<Index, std::array<U, 3>>> out;
+    if (p.kind == SurfacePoint::Kind::kFace) {
+      out.push_back({m_.face_halfedge(p.element),
+                     {P::from(Expr(p.bary[0])), P::from(Expr(p.bary[1])), P::from(Expr(p.bary[2]))}});
+    } else if (p.kind == SurfacePoint::Kind::kEdge) {
+      Index h = HalfedgeMesh::halfedge(p.element);
+      U t = P::from(Expr(p.t)), u = P::from(Expr(exact::Rational(1) - p.t));
+      if (!m_.is_boundary(h)) out.push_back({h, {u, t, P::from(Expr(0))}});
+      Index g = HalfedgeMesh::twin(h);
+      if (!m_.is_boundary(g)) out.push_back({g, {t, u, P::from(Expr(0))}});
+    }
+    return out;
+  }
+  // Weights given w.r.t. halfedge from, re-expressed w.r.t. halfedge to (same face).
+  template <class A>
+  A rotate_to(Index to, Index from, const A& w) {
+    A r = w;
+    Index h = from;
+    for (int k = 0; k < 3 && h != to; ++k) {
+      h = m_.next(h);
+      r = {r[1], r[2], r[0]};
+    }
+    return r;
+  }
+  // Straight-line distance in the face of h between two points given by
+  // weights on the corners of h: d² = -Σ_{i<j} δ_i δ_j |c_i c_j|², δ = a - b.
+  template <class U, class A, class S>
+  U straight_in_face(const Geo<U>& geo, Index h, const A& a, const A& b, S sqrt_fn) {
+    U d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+    return sqrt_fn(-(d0 * d1 * geo.sq(h) + d1 * d2 * geo.sq(m_.next(h)) + d2 * d0 * geo.sq(m_.prev(h))));
+  }
+  // Image of a point source's root window on edge g = twin(hs[k]).
+  template <class U, class A>
+  void point_image(const Geo<U>& geo, Index g, const A& wk, U& sx, U& sy) {
+    // wk = weights on (origin(hs[k]), tip(hs[k]), apex); frame(g) has tip(hs[k]) at 0, origin(hs[k]) at L2
+    U ax, ay;
+    geo.right_apex(g, ax, ay);
+    sx = wk[0] * geo.sq(g) + wk[2] * ax;
+    sy = wk[2] * ay;
+  }
+
+  // ---- exact replay ------------------------------------------------------------
+  const WE& exact_window(std::int32_t r) {
+    auto it = exact_windows_.find(r);
+    if (it != exact_windows_.end()) return it->second;
+    // Walk up to the nearest memoised ancestor (iteratively: chains are long).
+    std::vector<std::int32_t> chain;
+    for (std::int32_t k = r; k >= 0 && !exact_windows_.count(k); k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
+    for (size_t i = chain.size(); i-- > 0;) {
+      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
+      WE v;
+      if (hr.parent < 0) {
+        if (hr.origin >= 0) {
+          geoE_.right_apex(hr.h, v.sx, v.sy);
+        } else {
+          const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - hr.origin)];
+          for (auto& [h0, w] : face_weights<ExactNum>(sp)) {
+            if (h0 != hr.h0) continue;
+            std::array<Expr, 3> wk = {w[static_cast<size_t>(hr.k)], w[static_cast<size_t>((hr.k + 1) % 3)],
+                                      w[static_cast<size_t>((hr.k + 2) % 3)]};
+            point_image(geoE_, hr.h, wk, v.sx, v.sy);
+          }
+        }
+        v.p0 = Expr(0);
+        v.p1 = Expr(1);
+        v.sigma = exact_dr(hr.dr);
+      } else {
+        const WE& parent = exact_windows_.at(hr.parent);
+        v = child_values(geoE_, parent, hist_[static_cast<size_t>(hr.parent)].h, hr.side, hr.e0, hr.e1,
+                         [] { return Expr(0); }, [] { return Expr(1); });
+      }
+      exact_windows_.emplace(chain[i], std::move(v));
+    }
+    return exact_windows_.at(r);
+  }
+
+  Expr exact_dr(std::int32_t id) {
+    auto it = exact_drs_.find(id);
+    if (it != exact_drs_.end()) return it->second;
+    const DR& r = drs_[static_cast<size_t>(id)];
+    auto sq = [](const Expr& x) { return exact::sqrt(x); };
+    Expr v;
+    switch (r.kind) {
+      case DR::kZero: v = Expr(0); break;
+      case DR::kEdge: v = exact_dr(r.a) + exact::sqrt(sqE(r.b)); break;
+      case DR::kApex: {
+        const WE& w = exact_window(r.a);
+        Index h = hist_[static_cast<size_t>(r.a)].h;
+        Expr cx, cy;
+        geoE_.apex_of(h, cx, cy);
+        Expr dx = cx - w.sx, dy = cy - w.sy;
+        v = w.sigma + exact::sqrt((dx * dx + dy * dy) / sqE(h));
+        break;
+      }
+      case DR::kPointCorner: {
+        // a = source, b = face halfedge h0, c = k, d = 0 (tip of hs[k]) or 1 (origin)
+        const SurfacePoint& sp = sources_[static_cast<size_t>(r.a)];
+        for (auto& [h0, w] : face_weights<ExactNum>(sp)) {
+          if (h0 != r.b) continue;
+          Index hs[3] = {h0, m_.next(h0), m_.prev(h0)};
+          Index g = HalfedgeMesh::twin(hs[r.c]);
+          std::array<Expr, 3> wk = {w[static_cast<size_t>(r.c)], w[static_cast<size_t>((r.c + 1) % 3)],
+                                    w[static_cast<size_t>((r.c + 2) % 3)]};
+          Expr sx, sy;
+          point_image(geoE_, g, wk, sx, sy);
+          Expr dx = r.d == 0 ? sx : sx - sqE(g);
+          v = exact::sqrt((dx * dx + sy * sy) / sqE(g));
+        }
+        break;
+      }
+      case DR::kQueryWindow: {
+        // a = hist, b = query index
+        const WE& w = exact_window(r.a);
+        Index h = hist_[static_cast<size_t>(r.a)].h;
+        auto q = query_weights_exact(static_cast<size_t>(r.b), h);
+        Expr cx, cy;
+        geoE_.apex_of(h, cx, cy);
+        Expr qx = q[1] * sqE(h) + q[2] * cx, qy = q[2] * cy;
+        Expr dx = qx - w.sx, dy = qy - w.sy;
+        v = w.sigma + exact::sqrt((dx * dx + dy * dy) / sqE(h));
+        break;
+      }
+      case DR::kQueryVertex: {
+        // a = vertex record, b = halfedge out of the vertex, c = query index
+        std::array<Expr, 3> at_v{Expr(1), Expr(0), Expr(0)};
+        v = exact_dr(r.a) + straight_in_face(geoE_, r.b, at_v, query_weights_exact(static_cast<size_t>(r.c), r.b), sq);
+        break;
+      }
+      case DR::kQueryPoint: {
+        // a = source, b = the source's face halfedge g0, c = query index, d = the query's face halfedge h0
+        const SurfacePoint& sp = sources_[static_cast<size_t>(r.a)];
+        for (auto& [g0, sw] : face_weights<ExactNum>(sp))
+          if (g0 == r.b) v = straight_in_face(geoE_, r.d, rotate_to(r.d, g0, sw), query_weights_exact(static_cast<size_t>(r.c), r.d), sq);
+        break;
+      }
+    }
+    exact_drs_.emplace(id, v);
+    return v;
+  }
+  std::array<Expr, 3> query_weights_exact(size_t qi, Index h) {
+    for (auto& [h0, w] : face_weights<ExactNum>(queries_[qi]))
+      if (m_.face(h0) == m_.face(h)) return rotate_to(h, h0, w);
+    throw std::logic_error("query not in face");
+  }
+
+  // ---- offers ------------------------------------------------------------------
+  // Offers distance d (exact record dr) to vertex v; true if it improved.
+  bool offer_vertex(Index v, const T& d, int src, Prov how, std::int32_t dr) {
     auto& cur = dist_[static_cast<size_t>(v)];
-    if (cur && N::sign(d - *cur, st_) >= 0) return false;
+    if (cur) {
+      T diff = d - *cur;
+      int s = N::decide(diff, [&] { return exact_dr(dr) - exact_dr(dr_[static_cast<size_t>(v)]); }, st_);
+      if (s >= 0) return false;
+    }
     cur = d;
+    dr_[static_cast<size_t>(v)] = dr;
     double a = N::approx(d);
     dist_approx_[static_cast<size_t>(v)] = a;
     label_[static_cast<size_t>(v)] = src;
@@ -281,49 +599,44 @@ class Engine {
     queue_.push({a, static_cast<std::size_t>(v), true, version_[static_cast<size_t>(v)]});
     return true;
   }
-  void offer_query(size_t i, const T& d, int src, Prov how) {
+  void offer_query(size_t i, const T& d, int src, Prov how, std::int32_t dr) {
     auto& cur = qdist_[i];
-    if (cur && N::sign(d - *cur, st_) >= 0) return;
+    if (cur) {
+      T diff = d - *cur;
+      if (N::decide(diff, [&] { return exact_dr(dr) - exact_dr(qdr_[i]); }, st_) >= 0) return;
+    }
     cur = d;
+    qdr_[i] = dr;
     qlabel_[i] = src;
     qprov_[i] = how;
   }
 
-  // The vertex opposite g in the face on the right of g, i.e. face(twin(g)),
-  // laid out in frame(g).
-  void right_apex(Index g, T& x, T& y) {
-    Index t = HalfedgeMesh::twin(g);  // t runs tip(g)→origin(g) in the face on the right
-    const T& L2 = sq(g);
-    // apex a: |origin(g) a|² = sq(next(t)), |tip(g) a|² = sq(prev(t))
-    x = (L2 + sq(m_.next(t)) - sq(m_.prev(t))) / N::two();
-    y = -root_h_[static_cast<size_t>(m_.face(t))] / N::two();
-  }
-
-  std::int32_t new_root(Index g, std::int32_t origin, const T& sx, const T& sy) {
-    hist_.push_back({-1, g, origin});
-    root_s_[static_cast<std::int32_t>(hist_.size() - 1)] = {sx, sy};
+  // ---- window creation ------------------------------------------------------------
+  std::int32_t new_hist(Hist h) {
+    hist_.push_back(h);
     return static_cast<std::int32_t>(hist_.size() - 1);
   }
 
   // A point source inside the face of halfedge h0 (non-boundary), given by its
   // weights on the corners origin(h0), tip(h0), apex. Windows go out through
   // all three edges; the corners get their straight-line distances.
-  void face_source(Index h0, const T& w0, const T& w1, const T& w2, int src) {
+  void face_source(Index h0, const Weights& w, int src) {
     Index hs[3] = {h0, m_.next(h0), m_.prev(h0)};
-    T w[3] = {w0, w1, w2};
     for (int k = 0; k < 3; ++k) {
       Index h = hs[k];
       Index g = HalfedgeMesh::twin(h);  // frame(g): origin(g) = tip(h), tip(g) = origin(h)
-      T ax, ay;
-      right_apex(g, ax, ay);
-      const T& L2 = sq(g);
-      T wo = w[k], wa = w[(k + 2) % 3];
-      T sx = wo * L2 + wa * ax, sy = wa * ay;
+      Weights wk = {w[static_cast<size_t>(k)], w[static_cast<size_t>((k + 1) % 3)], w[static_cast<size_t>((k + 2) % 3)]};
+      T sx, sy;
+      point_image(geo_, g, wk, sx, sy);
+      const T& L2 = geo_.sq(g);
       Prov how{Prov::kFromPoint, src};
-      offer_vertex(m_.tip(h), N::sqrt((sx * sx + sy * sy) / L2), src, how);
+      offer_vertex(m_.tip(h), N::sqrt((sx * sx + sy * sy) / L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 0}));
       T dx = sx - L2;
-      offer_vertex(m_.origin(h), N::sqrt((dx * dx + sy * sy) / L2), src, how);
-      if (!m_.is_boundary(g)) add_window(g, sx, sy, N::zero(), N::one(), N::zero(), src, new_root(g, -1 - src, sx, sy));
+      offer_vertex(m_.origin(h), N::sqrt((dx * dx + sy * sy) / L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 1}));
+      if (!m_.is_boundary(g)) {
+        std::int32_t hr = new_hist({-1, g, -1 - src, new_dr({DR::kZero}), k, h0, kRoot, kZero, kOne});
+        add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr);
+      }
     }
   }
 
@@ -332,55 +645,81 @@ class Engine {
   void spawn(Index v) {
     ++st_.pseudo_source_spawns;
     T sigma = *dist_[static_cast<size_t>(v)];
+    std::int32_t vdr = dr_[static_cast<size_t>(v)];
     int src = label_[static_cast<size_t>(v)];
     for (Index h : m_.outgoing(v)) {
-      offer_vertex(m_.tip(h), sigma + len(m_.edge(h)), src, {Prov::kFromVertex, v});
+      offer_vertex(m_.tip(h), sigma + len(m_.edge(h)), src, {Prov::kFromVertex, v}, new_dr({DR::kEdge, vdr, h}));
       if (m_.is_boundary(h)) continue;
       for (const Query& q : face_queries_[static_cast<size_t>(m_.face(h))]) {
         Weights at_v{N::one(), N::zero(), N::zero()};
-        offer_query(q.index, sigma + straight_in_face(h, at_v, rotate_to(h, q.h0, {q.w[0], q.w[1], q.w[2]})), src,
-                    {Prov::kFromVertex, v});
+        T d = sigma + straight_in_face(geo_, h, at_v, rotate_to(h, q.h0, q.w), [](const T& x) { return N::sqrt(x); });
+        offer_query(q.index, d, src, {Prov::kFromVertex, v}, new_dr({DR::kQueryVertex, vdr, h, static_cast<std::int32_t>(q.index)}));
       }
       Index g = HalfedgeMesh::twin(m_.next(h));
       if (m_.is_boundary(g)) continue;
       T sx, sy;
-      right_apex(g, sx, sy);
-      add_window(g, sx, sy, N::zero(), N::one(), sigma, src, new_root(g, v, sx, sy));
+      geo_.right_apex(g, sx, sy);
+      std::int32_t hr = new_hist({-1, g, v, vdr, -1, mesh::kNone, kRoot, kZero, kOne});
+      add_window(g, {sx, sy, N::zero(), N::one(), sigma}, src, hr);
     }
   }
 
-  // Distance through window at the point of parameter p on its edge.
-  T through(const T& sx, const T& sy, const T& p, const T& L2, const T& sigma) {
-    T dx = sx - p * L2;
-    return sigma + N::sqrt((dx * dx + sy * sy) / L2);
+  T through(const W& w, const T& p, const T& L2) {
+    T dx = w.sx - p * L2;
+    return w.sigma + N::sqrt((dx * dx + w.sy * w.sy) / L2);
+  }
+  static Expr through_e(const WE& w, const Expr& p, const Expr& L2) {
+    Expr dx = w.sx - p * L2;
+    return w.sigma + exact::sqrt((dx * dx + w.sy * w.sy) / L2);
   }
 
-  void add_window(Index g, const T& sx, const T& sy, T p0, T p1, const T& sigma, int src, std::int32_t hist) {
-    if (!N::usable(p0) || !N::usable(p1)) return;
-    if (N::sign(p1 - p0, st_) <= 0) return;  // empty interval
-    const T& L2 = sq(g);
+  void add_window(Index g, W v, int src, std::int32_t hist) {
+    if (!N::usable(v.p0) || !N::usable(v.p1)) return;
+    if constexpr (std::is_same_v<T, Interval>) {
+      // Intervals widen along long chains of windows; re-tighten them from
+      // the exact values (certified Arb enclosures) when they get loose.
+      if (N::wide(v.sx) || N::wide(v.sy) || N::wide(v.p0) || N::wide(v.p1) || N::wide(v.sigma)) {
+        ++st_.refreshes;
+        const WE& e = exact_window(hist);
+        auto tight = [](const Expr& x) {
+          exact::Enclosure en = exact::enclose(x, 80);
+          return Interval(en.lo, en.hi);
+        };
+        v = {tight(e.sx), tight(e.sy), tight(e.p0), tight(e.p1), tight(e.sigma)};
+      }
+    }
+    if (N::decide(v.p1 - v.p0, [&] { const WE& e = exact_window(hist); return e.p1 - e.p0; }, st_) <= 0) return;  // empty
+    const T& L2 = geo_.sq(g);
     // Xin–Wang filter against the distances of the edge's endpoints.
     Index X = m_.origin(g), Y = m_.tip(g);
     if (dist_[static_cast<size_t>(X)]) {
-      T via = *dist_[static_cast<size_t>(X)] + p1 * len(m_.edge(g));
-      if (N::sign(through(sx, sy, p1, L2, sigma) - via, st_) > 0) {
+      T diff = through(v, v.p1, L2) - (*dist_[static_cast<size_t>(X)] + v.p1 * len(m_.edge(g)));
+      auto exact = [&] {
+        const WE& e = exact_window(hist);
+        return through_e(e, e.p1, sqE(g)) - (exact_dr(dr_[static_cast<size_t>(X)]) + e.p1 * exact::sqrt(sqE(g)));
+      };
+      if (N::decide(diff, exact, st_) > 0) {
         ++st_.windows_filtered;
         return;
       }
     }
     if (dist_[static_cast<size_t>(Y)]) {
-      T via = *dist_[static_cast<size_t>(Y)] + (N::one() - p0) * len(m_.edge(g));
-      if (N::sign(through(sx, sy, p0, L2, sigma) - via, st_) > 0) {
+      T diff = through(v, v.p0, L2) - (*dist_[static_cast<size_t>(Y)] + (N::one() - v.p0) * len(m_.edge(g)));
+      auto exact = [&] {
+        const WE& e = exact_window(hist);
+        return through_e(e, e.p0, sqE(g)) - (exact_dr(dr_[static_cast<size_t>(Y)]) + (Expr(1) - e.p0) * exact::sqrt(sqE(g)));
+      };
+      if (N::decide(diff, exact, st_) > 0) {
         ++st_.windows_filtered;
         return;
       }
     }
     // Key: smallest distance over the interval, approximately.
-    double lx = N::approx(L2), x = N::approx(sx), y = N::approx(sy), a = N::approx(p0), b = N::approx(p1);
+    double lx = N::approx(L2), x = N::approx(v.sx), y = N::approx(v.sy), a = N::approx(v.p0), b = N::approx(v.p1);
     double foot = x / lx;
     double q = foot < a ? a : foot > b ? b : foot;
     double dx = x - q * lx;
-    double key = N::approx(sigma) + std::sqrt((dx * dx + y * y) / lx);
+    double key = N::approx(v.sigma) + std::sqrt((dx * dx + y * y) / lx);
     std::size_t id;
     if (!free_.empty()) {
       id = free_.back();
@@ -389,65 +728,60 @@ class Engine {
       id = windows_.size();
       windows_.emplace_back();
     }
-    windows_[id] = Window{g, sx, sy, p0, p1, sigma, src, hist};
+    windows_[id] = Window{g, std::move(v), src, hist};
     queue_.push({key, id, false, 0});
     ++st_.windows_created;
   }
 
-  // Intersection parameter, on a child edge of squared length L2c, of the ray
-  // from S' through R' (both in the child's frame).
-  T hit(const T& sx, const T& sy, const T& rx, const T& ry, const T& L2c) {
-    T x = sx - sy * (rx - sx) / (ry - sy);
-    return x / L2c;
-  }
-
-  // Frame maps from frame(h) to the frames of the two other edges' twins.
-  void map_left(const T& cx, const T& cy, const T& L2, const T& x, const T& y, T& X, T& Y) {
-    X = (x * cx + y * cy) / L2;  // z·conj(C)/L2
-    Y = (y * cx - x * cy) / L2;
-  }
-  void map_right(const T& cx, const T& cy, const T& L2, const T& x, const T& y, T& X, T& Y) {
-    T ux = L2 - cx, uy = cy, dx = x - cx, dy = y - cy;  // (z - C)·conj(B - C)/L2
-    X = (dx * ux - dy * uy) / L2;
-    Y = (dx * uy + dy * ux) / L2;
-  }
-  void apex_of(Index h, T& cx, T& cy) {
-    cx = (sq(h) + sq(m_.prev(h)) - sq(m_.next(h))) / N::two();
-    cy = root_h_[static_cast<size_t>(m_.face(h))] / N::two();
-  }
-
   void propagate(const Window& w) {
     const Index h = w.h;
-    const T& L2 = sq(h);
+    const T& L2 = geo_.sq(h);
     // Face: A = origin(h) = (0,0), B = tip(h) = (L2, 0), C = apex (y > 0).
     T cx, cy;
-    apex_of(h, cx, cy);
-    T p0x = w.p0 * L2, p1x = w.p1 * L2;
-    // orient(S, P, Q) = cross(P - S, Q - S)
-    auto orient_to = [&](const T& px, const T& qx, const T& qy) { return (px - w.sx) * (qy - w.sy) - (-w.sy) * (qx - w.sx); };
+    geo_.apex_of(h, cx, cy);
+    const W& v = w.v;
+    T p0x = v.p0 * L2, p1x = v.p1 * L2;
+    auto orient_exact = [&](bool first, const std::array<Expr, 3>* qw) {
+      const WE& e = exact_window(w.hist);
+      Expr ecx, ecy;
+      geoE_.apex_of(h, ecx, ecy);
+      Expr qx = ecx, qy = ecy;
+      if (qw) qx = (*qw)[1] * sqE(h) + (*qw)[2] * ecx, qy = (*qw)[2] * ecy;
+      return geoE_.orient(e.sx, e.sy, (first ? e.p0 : e.p1) * sqE(h), qx, qy);
+    };
     // Query points in this face inside the window's cone.
     for (const Query& q : face_queries_[static_cast<size_t>(m_.face(h))]) {
-      Weights wq = rotate_to(h, q.h0, {q.w[0], q.w[1], q.w[2]});
+      Weights wq = rotate_to(h, q.h0, q.w);
       T qx = wq[1] * L2 + wq[2] * cx, qy = wq[2] * cy;
-      if (N::sign(orient_to(p0x, qx, qy), st_) <= 0 && N::sign(orient_to(p1x, qx, qy), st_) >= 0) {
-        T dx = qx - w.sx, dy = qy - w.sy;
-        offer_query(q.index, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist});
+      std::optional<std::array<Expr, 3>> qe;
+      auto qexact = [&](bool first) {
+        if (!qe) qe = query_weights_exact(q.index, h);
+        return orient_exact(first, &*qe);
+      };
+      if (N::decide(geo_.orient(v.sx, v.sy, p0x, qx, qy), [&] { return qexact(true); }, st_) <= 0 &&
+          N::decide(geo_.orient(v.sx, v.sy, p1x, qx, qy), [&] { return qexact(false); }, st_) >= 0) {
+        T dx = qx - v.sx, dy = qy - v.sy;
+        offer_query(q.index, v.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist},
+                    new_dr({DR::kQueryWindow, w.hist, static_cast<std::int32_t>(q.index)}));
       }
     }
-    int o0 = N::sign(orient_to(p0x, cx, cy), st_);
-    int o1 = N::sign(orient_to(p1x, cx, cy), st_);
+    T or0 = geo_.orient(v.sx, v.sy, p0x, cx, cy), or1 = geo_.orient(v.sx, v.sy, p1x, cx, cy);
+    int o0 = N::decide(or0, [&] { return orient_exact(true, nullptr); }, st_);
+    int o1 = N::decide(or1, [&] { return orient_exact(false, nullptr); }, st_);
     Index C = m_.origin(m_.prev(h));
+    auto offer_apex = [&] {
+      T dx = cx - v.sx, dy = cy - v.sy;
+      offer_vertex(C, v.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist},
+                   new_dr({DR::kApex, w.hist}));
+    };
     bool left = false, right = false;  // children on C–A and on C–B
-    if (!(o0 <= 0 && o1 >= 0)) {
-      T scale = (cx - w.sx) * (cx - w.sx) + (cy - w.sy) * (cy - w.sy) + L2 * L2;
-      if (N::grazes(orient_to(p0x, cx, cy), scale) || N::grazes(orient_to(p1x, cx, cy), scale)) {
-        T dx = cx - w.sx, dy = cy - w.sy;
-        offer_vertex(C, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist});
-      }
+    const bool split = o0 <= 0 && o1 >= 0;
+    if (!split) {
+      T scale = (cx - v.sx) * (cx - v.sx) + (cy - v.sy) * (cy - v.sy) + L2 * L2;
+      if (N::grazes(or0, scale) || N::grazes(or1, scale)) offer_apex();
     }
-    if (o0 <= 0 && o1 >= 0) {
-      T dx = cx - w.sx, dy = cy - w.sy;
-      offer_vertex(C, w.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist});
+    if (split) {
+      offer_apex();
       left = o0 < 0;
       right = o1 > 0;
     } else if (o1 < 0) {
@@ -455,62 +789,29 @@ class Engine {
     } else {
       right = true;
     }
-    const bool split = o0 <= 0 && o1 >= 0;
+    auto zero = [] { return N::zero(); };
+    auto one = [] { return N::one(); };
     if (left) {
-      // Child on g = twin(prev(h)): A → C.
       Index g = HalfedgeMesh::twin(m_.prev(h));
       if (!m_.is_boundary(g)) {
-        const T& L2c = sq(g);
-        T sx, sy;
-        map_left(cx, cy, L2, w.sx, w.sy, sx, sy);
-        T q0, q1;
-        if (N::is_exact_zero(w.p0)) {
-          q0 = N::zero();  // ray through A
-        } else {
-          T rx, ry;
-          map_left(cx, cy, L2, p0x, N::zero(), rx, ry);
-          q0 = hit(sx, sy, rx, ry, L2c);
-        }
-        if (split) {
-          q1 = N::one();  // ray through C
-        } else {
-          T rx, ry;
-          map_left(cx, cy, L2, p1x, N::zero(), rx, ry);
-          q1 = hit(sx, sy, rx, ry, L2c);
-        }
-        hist_.push_back({w.hist, g, 0});
-        add_window(g, sx, sy, q0, q1, w.sigma, w.src, static_cast<std::int32_t>(hist_.size() - 1));
+        End e0 = N::is_exact_zero(v.p0) ? kZero : kRayP0;  // ray through A
+        End e1 = split ? kOne : kRayP1;                      // ray through C
+        std::int32_t hr = new_hist({w.hist, g, 0, -1, -1, mesh::kNone, kLeft, e0, e1});
+        add_window(g, child_values<T>(geo_, v, h, kLeft, e0, e1, zero, one), w.src, hr);
       }
     }
     if (right) {
-      // Child on g = twin(next(h)): C → B.
       Index g = HalfedgeMesh::twin(m_.next(h));
       if (!m_.is_boundary(g)) {
-        const T& L2c = sq(g);
-        T sx, sy;
-        map_right(cx, cy, L2, w.sx, w.sy, sx, sy);
-        T q0, q1;
-        if (split) {
-          q0 = N::zero();  // ray through C
-        } else {
-          T rx, ry;
-          map_right(cx, cy, L2, p0x, N::zero(), rx, ry);
-          q0 = hit(sx, sy, rx, ry, L2c);
-        }
-        if (N::is_exact_one(w.p1)) {
-          q1 = N::one();  // ray through B
-        } else {
-          T rx, ry;
-          map_right(cx, cy, L2, p1x, N::zero(), rx, ry);
-          q1 = hit(sx, sy, rx, ry, L2c);
-        }
-        hist_.push_back({w.hist, g, 0});
-        add_window(g, sx, sy, q0, q1, w.sigma, w.src, static_cast<std::int32_t>(hist_.size() - 1));
+        End e0 = split ? kZero : kRayP0;                     // ray through C
+        End e1 = N::is_exact_one(v.p1) ? kOne : kRayP1;      // ray through B
+        std::int32_t hr = new_hist({w.hist, g, 0, -1, -1, mesh::kNone, kRight, e0, e1});
+        add_window(g, child_values<T>(geo_, v, h, kRight, e0, e1, zero, one), w.src, hr);
       }
     }
   }
 
-  // ---- back-tracing ----------------------------------------------------------
+  // ---- back-tracing (exact) -----------------------------------------------------
   PathPoint vertex_point(Index v) {
     PathPoint p;
     p.kind = SurfacePoint::Kind::kVertex;
@@ -518,60 +819,53 @@ class Engine {
     p.where = SurfacePoint::vertex(v);
     return p;
   }
+  PathPoint source_point(std::int32_t si) {
+    const SurfacePoint& sp = sources_[static_cast<size_t>(si)];
+    PathPoint s;
+    s.kind = sp.kind;
+    s.element = sp.element;
+    s.where = sp;
+    return s;
+  }
 
   // The straight segment of window record r from its root's image to the
-  // point Q (given in frame(h_r)): the edges it crosses, in root→leaf order,
-  // as edge points. Returns the root's origin.
-  std::int32_t segment(std::int32_t r, const T& qx, const T& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) {
+  // point Q (given in frame(h_r)): the edges it crosses, root→leaf, as edge
+  // points with exact parameters. Returns the root's origin.
+  std::int32_t segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) {
     std::vector<std::int32_t> chain;
     for (std::int32_t k = r; k >= 0; k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
     std::reverse(chain.begin(), chain.end());
-    // Forward: the root image in every frame of the chain.
-    std::vector<std::pair<T, T>> S(chain.size());
-    S[0] = root_s_.at(chain[0]);
-    for (size_t i = 0; i + 1 < chain.size(); ++i) {
-      Index h = hist_[static_cast<size_t>(chain[i])].h, g = hist_[static_cast<size_t>(chain[i + 1])].h;
-      T cx, cy;
-      apex_of(h, cx, cy);
-      if (g == HalfedgeMesh::twin(m_.prev(h)))
-        map_left(cx, cy, sq(h), S[i].first, S[i].second, S[i + 1].first, S[i + 1].second);
-      else
-        map_right(cx, cy, sq(h), S[i].first, S[i].second, S[i + 1].first, S[i + 1].second);
-    }
-    // Backward: Q in every frame (inverse maps), and the crossing of each edge.
-    std::vector<std::pair<T, T>> Q(chain.size());
+    // Q in every frame of the chain, by inverting the frame maps.
+    std::vector<std::pair<Expr, Expr>> Q(chain.size());
     Q.back() = {qx, qy};
     for (size_t i = chain.size() - 1; i > 0; --i) {
-      Index h = hist_[static_cast<size_t>(chain[i - 1])].h, g = hist_[static_cast<size_t>(chain[i])].h;
-      T cx, cy;
-      apex_of(h, cx, cy);
-      const T& L2 = sq(h);
-      // z' = α(z - β) with α = conj(C)/L2, β = 0 (left) or α = conj(B - C)/L2, β = C (right).
-      T ax, ay, bx = N::zero(), by = N::zero();
-      if (g == HalfedgeMesh::twin(m_.prev(h))) {
+      Index h = hist_[static_cast<size_t>(chain[i - 1])].h;
+      Expr cx, cy;
+      geoE_.apex_of(h, cx, cy);
+      const Expr& L2 = sqE(h);
+      // z' = α(z - β): left α = conj(C)/L2, β = 0; right α = conj(B - C)/L2, β = C.
+      Expr ax, ay, bx(0), by(0);
+      if (hist_[static_cast<size_t>(chain[i])].side == kLeft) {
         ax = cx / L2, ay = -cy / L2;
       } else {
         ax = (L2 - cx) / L2, ay = cy / L2;
         bx = cx, by = cy;
       }
-      // z = z'/α + β
-      T n2 = ax * ax + ay * ay;
-      const T &zx = Q[i].first, &zy = Q[i].second;
+      Expr n2 = ax * ax + ay * ay;
+      const Expr &zx = Q[i].first, &zy = Q[i].second;
       Q[i - 1] = {(zx * ax + zy * ay) / n2 + bx, (zy * ax - zx * ay) / n2 + by};
     }
     for (size_t i = 0; i < chain.size(); ++i) {
       Index h = hist_[static_cast<size_t>(chain[i])].h;
-      const T &sx = S[i].first, &sy = S[i].second, &zx = Q[i].first, &zy = Q[i].second;
-      T t = (sx - sy * (zx - sx) / (zy - sy)) / sq(h);  // crossing with the x axis, along h
+      const WE& S = exact_window(chain[i]);
+      Expr t = geoE_.hit(S.sx, S.sy, Q[i].first, Q[i].second, sqE(h));
       PathPoint p;
       p.kind = SurfacePoint::Kind::kEdge;
       Index e = m_.edge(h);
       bool fwd = h == HalfedgeMesh::halfedge(e);
-      T te = fwd ? t : N::one() - t;
       p.element = e;
-      p.t_value = N::approx(te);
-      if constexpr (std::is_same_v<T, Expr>) p.t = te;
-      else p.t = Expr(exact::rational_from_double(te));
+      p.t = fwd ? t : Expr(1) - t;
+      p.t_value = p.t.to_double();
       out.push_back(p);
       edges.push_back(e);
     }
@@ -579,13 +873,12 @@ class Engine {
   }
 
   // Walks provenance back to a source; builds the path target→source, then reverses.
-  Path trace(Prov how, const SurfacePoint& target, const std::optional<T>& d, int src) {
+  Path trace(Prov how, const SurfacePoint& target, const std::optional<Expr>& d, int src) {
     Path path;
     if (!d) return path;
     path.source = src;
-    if constexpr (std::is_same_v<T, Expr>) path.length = *d;
-    else path.length = Expr(exact::rational_from_double(*d));
-    path.length_value = N::approx(*d);
+    path.length = *d;
+    path.length_value = d->to_double();
     std::vector<PathPoint> rev;
     std::vector<Index> rev_edges;
     PathPoint end;
@@ -597,31 +890,26 @@ class Engine {
     for (int guard = 0; guard < 10 * (m_.num_vertices() + 2); ++guard) {
       if (how.kind == Prov::kSource || how.kind == Prov::kNone) break;
       if (how.kind == Prov::kFromPoint) {
-        PathPoint s;
-        s.kind = sources_[static_cast<size_t>(how.a)].kind;
-        s.element = sources_[static_cast<size_t>(how.a)].element;
-        s.where = sources_[static_cast<size_t>(how.a)];
-        rev.push_back(s);
+        rev.push_back(source_point(how.a));
         break;
       }
       Index next_vertex;
       if (how.kind == Prov::kFromVertex) {
         next_vertex = how.a;
       } else {
-        // Window: the end point in frame(h_r).
         std::int32_t r = how.a;
         Index h = hist_[static_cast<size_t>(r)].h;
-        T qx, qy;
-        if (at_vertex != mesh::kNone) {
-          apex_of(h, qx, qy);
-        } else {
-          Weights wq{};
-          for (auto& [h0, w] : face_weights(target))
-            if (m_.face(h0) == m_.face(h)) wq = rotate_to(h, h0, w);
-          T cx, cy;
-          apex_of(h, cx, cy);
-          qx = wq[1] * sq(h) + wq[2] * cx;
-          qy = wq[2] * cy;
+        Expr qx, qy;
+        geoE_.apex_of(h, qx, qy);
+        if (at_vertex == mesh::kNone) {
+          for (size_t qi = 0; qi < queries_.size(); ++qi) {
+            if (!(queries_[qi].kind == target.kind && queries_[qi].element == target.element)) continue;
+            auto wq = query_weights_exact(qi, h);
+            Expr cx = qx, cy = qy;
+            qx = wq[1] * sqE(h) + wq[2] * cx;
+            qy = wq[2] * cy;
+            break;
+          }
         }
         std::vector<PathPoint> seg;
         std::vector<Index> seg_edges;
@@ -629,19 +917,13 @@ class Engine {
         for (size_t i = seg.size(); i-- > 0;) rev.push_back(seg[i]);
         for (size_t i = seg_edges.size(); i-- > 0;) rev_edges.push_back(seg_edges[i]);
         if (origin < 0) {
-          const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - origin)];
-          PathPoint s;
-          s.kind = sp.kind;
-          s.element = sp.element;
-          s.where = sp;
-          rev.push_back(s);
+          rev.push_back(source_point(-1 - origin));
           break;
         }
         next_vertex = origin;
       }
       rev.push_back(vertex_point(next_vertex));
-      if (!is_source_[static_cast<size_t>(next_vertex)] || prov_[static_cast<size_t>(next_vertex)].kind != Prov::kSource)
-        path.vertices_passed.push_back(next_vertex);
+      if (prov_[static_cast<size_t>(next_vertex)].kind != Prov::kSource) path.vertices_passed.push_back(next_vertex);
       at_vertex = next_vertex;
       how = prov_[static_cast<size_t>(next_vertex)];
     }
@@ -655,9 +937,13 @@ class Engine {
   const HalfedgeMesh& m_;
   const std::vector<char>& pseudo_;
   Stats& st_;
+  Geo<T> geo_;
+  Geo<Expr> geoE_;
   std::vector<T> sq_, len_, root_h_;
+  std::vector<std::optional<Expr>> rootE_;
   std::vector<char> have_len_;
   std::vector<std::optional<T>> dist_;
+  std::vector<std::int32_t> dr_;
   std::vector<double> dist_approx_;
   std::vector<int> label_;
   std::vector<std::uint32_t> version_;
@@ -667,9 +953,12 @@ class Engine {
   std::vector<std::size_t> free_;
   std::priority_queue<Event> queue_;
   std::vector<Hist> hist_;
-  std::unordered_map<std::int32_t, std::pair<T, T>> root_s_;
+  std::vector<DR> drs_;
+  std::unordered_map<std::int32_t, WE> exact_windows_;
+  std::unordered_map<std::int32_t, Expr> exact_drs_;
   std::vector<SurfacePoint> sources_, queries_;
   std::vector<std::optional<T>> qdist_;
+  std::vector<std::int32_t> qdr_;
   std::vector<Prov> qprov_;
   std::vector<int> qlabel_;
   std::vector<std::vector<Query>> face_queries_;
@@ -678,25 +967,29 @@ class Engine {
 template <class N>
 void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::vector<SurfacePoint>& sources,
                 const Options& opt, DistanceField& out) {
-  exact::HashConsingScope no_table(false);  // millions of short-lived nodes: skip the table
+  exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats);
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);
   e.run(opt);
-  for (size_t i = 0; i < opt.query_points.size(); ++i) out.query_paths.push_back(e.query_path(i));
-  for (Index v : opt.targets) out.target_paths.push_back(e.vertex_path(v));
+  const size_t V = static_cast<size_t>(s.mesh().num_vertices());
   out.value = e.dist_approx();
   out.nearest_source = e.labels();
-  if constexpr (std::is_same_v<typename N::T, Expr>) {
-    out.exact = e.dist();
-    for (size_t v = 0; v < out.exact.size(); ++v)
-      if (out.exact[v]) out.value[v] = out.exact[v]->to_double();
+  if (opt.mode != Mode::kFast) {
+    out.exact.assign(V, std::nullopt);
+    for (size_t v = 0; v < V; ++v) {
+      if (!e.reached(static_cast<Index>(v))) continue;
+      if (opt.exact_values) out.exact[v] = e.exact_vertex(static_cast<Index>(v));
+      out.value[v] = out.exact[v] ? out.exact[v]->to_double() : e.value(static_cast<Index>(v));
+    }
   }
+  for (size_t i = 0; i < opt.query_points.size(); ++i) out.query_paths.push_back(e.query_path(i));
+  for (Index v : opt.targets) out.target_paths.push_back(e.vertex_path(v));
 }
 }  // namespace
 
 std::string DistanceField::digits(Index v, int n) const {
-  if (mode == Mode::kExact && static_cast<size_t>(v) < exact.size() && exact[static_cast<size_t>(v)])
+  if (mode != Mode::kFast && static_cast<size_t>(v) < exact.size() && exact[static_cast<size_t>(v)])
     return exact[static_cast<size_t>(v)]->decimal(n);
   double d = value[static_cast<size_t>(v)];
   if (!std::isfinite(d)) return "inf";
@@ -723,10 +1016,11 @@ DistanceField GeodesicSolver::solve(const std::vector<SurfacePoint>& sources, co
   auto t0 = std::chrono::steady_clock::now();
   DistanceField out;
   out.mode = opt.mode;
-  if (opt.mode == Mode::kExact)
-    solve_with<ExactNum>(s_, pseudo_, sources, opt, out);
-  else
-    solve_with<FastNum>(s_, pseudo_, sources, opt, out);
+  switch (opt.mode) {
+    case Mode::kExact: solve_with<FilteredNum>(s_, pseudo_, sources, opt, out); break;
+    case Mode::kExactUnfiltered: solve_with<ExactNum>(s_, pseudo_, sources, opt, out); break;
+    case Mode::kFast: solve_with<FastNum>(s_, pseudo_, sources, opt, out); break;
+  }
   out.stats.saddle_vertices = saddles_;
   out.stats.boundary_vertices = boundary_;
   out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -42,7 +42,7 @@ struct FilterOptions {
   long cap_bits = 4096;        // precision after which a tie is suspected
   long hard_cap_bits = 1L << 16;  // refining a (believed) non-zero stops here (NumericLimit)
   int calcium_max_radicals = 8;   // "small rank" for Calcium (square roots of rationals)
-  int calcium_max_nested = 32;    // the same when some radicand is itself irrational
+  int calcium_max_nested = 16;    // the same when some radicand is itself irrational
   int modular_primes = 4;
   bool allow_probabilistic = true;  // if false, an undecided tie throws NumericLimit
 };

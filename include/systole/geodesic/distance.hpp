@@ -40,7 +40,12 @@ using geometry::Surface;
 using geometry::SurfacePoint;
 using mesh::Index;
 
-enum class Mode { kExact, kFast };
+/// kExact: certified. Values are double intervals; a decision an interval
+/// cannot settle is re-decided exactly on expression-graph values replayed
+/// from the window's recorded ancestry. kExactUnfiltered: the same with every
+/// value an expression (slow; kept to cross-check the filter). kFast: plain
+/// doubles, same algorithm, no guarantee.
+enum class Mode { kExact, kFast, kExactUnfiltered };
 
 struct Options {
   Mode mode = Mode::kExact;
@@ -52,6 +57,9 @@ struct Options {
   std::function<void(std::size_t, std::size_t)> progress;
   /// Surface points whose distance (and shortest path) is wanted as well.
   std::vector<SurfacePoint> query_points;
+  /// Exact modes: also build every vertex distance as an exact expression
+  /// (DistanceField::exact). Off, distances are still certified doubles.
+  bool exact_values = true;
 };
 
 /// A point of a traced path: a vertex, or a point on an edge at parameter t
@@ -81,6 +89,8 @@ struct Stats {
   std::size_t windows_created = 0, windows_processed = 0, windows_filtered = 0;
   std::size_t pseudo_source_spawns = 0;
   std::size_t undecided = 0;  // comparisons the exact filter could not settle (treated as ties)
+  std::size_t replays = 0;    // exact mode: decisions the double intervals could not settle
+  std::size_t refreshes = 0;  // exact mode: windows whose intervals were re-tightened from exact values
   std::size_t saddle_vertices = 0, boundary_vertices = 0;
   double seconds = 0;
 };
