@@ -117,22 +117,23 @@ int main(int argc, char** argv) {
     auto ours = [&](geodesic::Mode mode) {
       geodesic::Options o;
       o.mode = mode;
+      o.exact_values = false;  // certified doubles; expressions are built only for undecided comparisons
       exact::reset_decision_counters();
       auto d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
       double sum = 0;
       for (double v : d.value) sum += v;
       if (mode == geodesic::Mode::kExact) {
         auto& c = exact::decision_counters();
-        std::fprintf(stderr, "  %s exact: %llu decisions, %llu escalated beyond doubles, %llu probabilistic, %zu windows\n",
-                     name.c_str(), (unsigned long long)c.total(), (unsigned long long)c.escalated(),
-                     (unsigned long long)c.probabilistic(), d.stats.windows_created);
+        std::fprintf(stderr, "  %s exact: %zu windows, %zu interval-undecided comparisons replayed exactly, %zu windows re-tightened; exact decisions: %llu (%llu beyond doubles, %llu probabilistic), %zu undecided ties\n",
+                     name.c_str(), d.stats.windows_created, d.stats.replays, d.stats.refreshes, (unsigned long long)c.total(),
+                     (unsigned long long)c.escalated(), (unsigned long long)c.probabilistic(), d.stats.undecided);
         return sum + 1e-300 * double(c.escalated()) / double(c.total() + 1);
       }
       std::fprintf(stderr, "  %s fast: %zu windows, %zu saddles\n", name.c_str(), d.stats.windows_created, d.stats.saddle_vertices);
       return sum;
     };
     Result fast = measure([&] { return ours(geodesic::Mode::kFast); }, 0);
-    Result ex = F <= 30000 ? measure([&] { return ours(geodesic::Mode::kExact); }, exact_limit) : Result{-1, 0, 0, true};
+    Result ex = F <= 80000 ? measure([&] { return ours(geodesic::Mode::kExact); }, exact_limit) : Result{-1, 0, 0, true};
     Result cg = measure(
         [&] {
           CgalMesh cm;
@@ -147,7 +148,7 @@ int main(int argc, char** argv) {
     std::remove(off.c_str());
     auto kb = [&](const Result& r) { return r.rss_kb / F; };
     char exs[32], exr[32];
-    if (ex.timed_out) std::snprintf(exs, sizeof exs, "%s", F <= 30000 ? ">limit" : "skipped"), std::snprintf(exr, sizeof exr, "-");
+    if (ex.timed_out) std::snprintf(exs, sizeof exs, "%s", F <= 80000 ? ">limit" : "skipped"), std::snprintf(exr, sizeof exr, "-");
     else std::snprintf(exs, sizeof exs, "%.3f", ex.cpu), std::snprintf(exr, sizeof exr, "%.2f", cg.cpu / ex.cpu);
     std::printf("%-20s %8.0f | %10.3f %8.2f | %10s %8.2f %6s | %10.3f %8.2f | %6.2f     %s   (sum diff %.2e)\n", name.c_str(), F,
                 fast.cpu, kb(fast), exs, kb(ex), "", cg.cpu, kb(cg), cg.cpu / fast.cpu, exr,

@@ -96,15 +96,8 @@ TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const
       r.points.push_back(e);
       return r;
     }
-    PathPoint x;
-    x.kind = SurfacePoint::Kind::kEdge;
-    Index e = m.edge(g);
-    bool fwd = g == HalfedgeMesh::halfedge(e);
-    x.element = e;
-    x.t = fwd ? best_t : Expr(1) - best_t;
-    x.t_value = x.t.to_double();
-    r.points.push_back(x);
-    r.edges_crossed.push_back(e);
+    r.points.push_back(edge_point(g, best_t));
+    r.edges_crossed.push_back(m.edge(g));
     s_prev = best_s;
     Index t = HalfedgeMesh::twin(g);
     if (m.is_boundary(t)) {

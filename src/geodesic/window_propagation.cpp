@@ -858,16 +858,8 @@ class Engine {
     for (size_t i = 0; i < chain.size(); ++i) {
       Index h = hist_[static_cast<size_t>(chain[i])].h;
       const WE& S = exact_window(chain[i]);
-      Expr t = geoE_.hit(S.sx, S.sy, Q[i].first, Q[i].second, sqE(h));
-      PathPoint p;
-      p.kind = SurfacePoint::Kind::kEdge;
-      Index e = m_.edge(h);
-      bool fwd = h == HalfedgeMesh::halfedge(e);
-      p.element = e;
-      p.t = fwd ? t : Expr(1) - t;
-      p.t_value = p.t.to_double();
-      out.push_back(p);
-      edges.push_back(e);
+      out.push_back(edge_point(h, geoE_.hit(S.sx, S.sy, Q[i].first, Q[i].second, sqE(h))));
+      edges.push_back(m_.edge(h));
     }
     return hist_[static_cast<size_t>(chain[0])].origin;
   }
@@ -987,6 +979,15 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   for (Index v : opt.targets) out.target_paths.push_back(e.vertex_path(v));
 }
 }  // namespace
+
+PathPoint edge_point(Index h, const Expr& t) {
+  PathPoint p;
+  p.kind = SurfacePoint::Kind::kEdge;
+  p.element = HalfedgeMesh::edge(h);
+  p.t = h == HalfedgeMesh::halfedge(p.element) ? t : Expr(1) - t;
+  p.t_value = p.t.to_double();
+  return p;
+}
 
 std::string DistanceField::digits(Index v, int n) const {
   if (mode != Mode::kFast && static_cast<size_t>(v) < exact.size() && exact[static_cast<size_t>(v)])

@@ -72,6 +72,10 @@ struct PathPoint {
   SurfacePoint where; // vertices and face points: the point itself
 };
 
+/// The point at parameter t along halfedge h (0 at origin(h)), as an edge
+/// point of edge(h) (whose parameter runs along halfedge 2e).
+PathPoint edge_point(Index h, const Expr& t);
+
 /// A shortest path from a source to a target, source first. Its
 /// combinatorics (edges crossed, vertices passed) is exact; its length is an
 /// exact expression in exact mode.
