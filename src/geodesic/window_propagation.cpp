@@ -265,8 +265,9 @@ class Engine {
   using Weights = std::array<T, 3>;
 
  public:
-  Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st)
-      : s_(s),
+  Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, bool keep_history)
+      : keep_history_(keep_history || std::is_same_v<T, Interval>),
+        s_(s),
         m_(s.mesh()),
         pseudo_(pseudo),
         st_(st),
@@ -425,6 +426,7 @@ class Engine {
     else return Expr(exact::rational_from_double(d));
   }
   std::int32_t new_dr(DR r) {
+    if (!keep_history_) return -1;  // nothing will be replayed or traced
     drs_.push_back(r);
     return static_cast<std::int32_t>(drs_.size() - 1);
   }
@@ -613,6 +615,7 @@ class Engine {
 
   // ---- window creation ------------------------------------------------------------
   std::int32_t new_hist(Hist h) {
+    if (!keep_history_) return -1;  // fast mode without paths: no records
     hist_.push_back(h);
     return static_cast<std::int32_t>(hist_.size() - 1);
   }
@@ -925,6 +928,7 @@ class Engine {
     return path;
   }
 
+  const bool keep_history_;
   const Surface& s_;
   const HalfedgeMesh& m_;
   const std::vector<char>& pseudo_;
@@ -960,7 +964,7 @@ template <class N>
 void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::vector<SurfacePoint>& sources,
                 const Options& opt, DistanceField& out) {
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
-  Engine<N> e(s, pseudo, out.stats);
+  Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty());
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);
   e.run(opt);
