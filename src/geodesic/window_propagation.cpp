@@ -91,7 +91,7 @@ struct FilteredNum {
   // Never drop a window on account of a wide interval: decisions replay exactly.
   static bool usable(T&) { return true; }
   static bool grazes(const T&, const T&) { return false; }
-  static inline double kWide = 1e-6;
+  static inline double kWide = 1e-4;
   static bool wide(const T& x) {
     if (!std::isfinite(x.inf()) || !std::isfinite(x.sup())) return true;
     return x.sup() - x.inf() > kWide * (std::fabs(x.inf()) + std::fabs(x.sup()) + 1e-300);
