@@ -14,7 +14,7 @@
 namespace systole::io {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
-  std::string tmpl = path + ".tmp-XXXXXX";
+  std::string tmpl = path + ".tmp-" + std::string(6, 'X');  // mkstemp pattern
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
   int fd = mkstemp(name.data());
