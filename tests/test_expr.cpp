@@ -44,7 +44,7 @@ TEST(Expr, ExactTextRoundTrips) {
 }
 
 TEST(Expr, ParserErrorsNameThePosition) {
-  for (const char* bad : {"", "1+", "sqrt 2", "(1", "2/0", "sqrt(-4)", "1..2", "abc", "1 2", "nan"}) {
+  for (const char* bad : {"", "1+", "sqrt 2", "(1", "2/0", "sqrt(-4)", "1..2", "abc", "1 2", "nan", "1/(sqrt(8)-2*sqrt(2))"}) {
     try {
       parse_expr(bad);
       ADD_FAILURE() << "accepted " << bad;

@@ -146,7 +146,11 @@ class Parser {
       } else if (eat('/')) {
         Expr d = unary();
         if (d.is_rational() && sgn(d.rational()) == 0) error("division by zero");
-        e = e / d;
+        try {
+          e = e / d;
+        } catch (const NumericLimit&) {
+          error("division by an expression that is exactly zero");  // e.g. 1/(sqrt(8)-2*sqrt(2))
+        }
       } else {
         break;
       }
