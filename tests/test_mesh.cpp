@@ -181,3 +181,24 @@ TEST(Gluing, SameSignTwiceIsReorientedOrNonorientable) {
   auto rk = mesh::analyze_gluing(3, k, false);
   EXPECT_FALSE(rk.orientable);
 }
+
+TEST(Components, OfHalfedgeMeshes) {
+  // Two disjoint tetrahedra, and a one-vertex torus from a gluing.
+  std::vector<std::array<Index, 3>> t = kTetra;
+  for (auto f : kTetra) t.push_back({f[0] + 4, f[1] + 4, f[2] + 4});
+  auto cs = mesh::components(HalfedgeMesh::from_triangles(8, t));
+  ASSERT_EQ(cs.size(), 2u);
+  for (auto& c : cs) {
+    EXPECT_EQ(c.vertices, 4);
+    EXPECT_EQ(c.edges, 6);
+    EXPECT_EQ(c.faces, 4);
+    EXPECT_EQ(c.genus, 0);
+  }
+  auto torus = mesh::components(HalfedgeMesh::from_gluing(3, {{0, 1, -3}, {2, -1, -2}}));
+  ASSERT_EQ(torus.size(), 1u);
+  EXPECT_EQ(torus[0].vertices, 1);
+  EXPECT_EQ(torus[0].genus, 1);
+  auto tri = mesh::components(HalfedgeMesh::from_triangles(3, {{0, 1, 2}}));
+  EXPECT_EQ(tri[0].boundary_loops, 1);
+  EXPECT_EQ(tri[0].genus, 0);
+}

@@ -107,66 +107,10 @@ InfoReport info(const Input& in) {
     if (in.kind == Input::Kind::kIntrinsic) {
       // Topology from the glued complex (vertices are classes of corners).
       r.vertices = m.num_vertices();
-      mesh::ComponentTopology c;
-      c.vertices = m.num_vertices();
-      c.edges = m.num_edges();
-      c.faces = m.num_faces();
-      c.boundary_loops = m.num_boundary_loops();
-      c.euler = static_cast<long>(c.vertices) - c.edges + c.faces;
-      c.genus = (2 - c.euler - c.boundary_loops) / 2;
-      r.components = {c};  // intrinsic inputs: components via the gluing
-      r.euler = c.euler;
-      r.boundary_loops = c.boundary_loops;
-      // Split into connected components.
-      std::vector<Index> comp(static_cast<size_t>(m.num_faces()), mesh::kNone);
-      std::vector<mesh::ComponentTopology> cs;
-      for (Index f0 = 0; f0 < m.num_faces(); ++f0) {
-        if (comp[static_cast<size_t>(f0)] != mesh::kNone) continue;
-        Index id = static_cast<Index>(cs.size());
-        cs.emplace_back();
-        std::vector<Index> stack{f0};
-        comp[static_cast<size_t>(f0)] = id;
-        while (!stack.empty()) {
-          Index f = stack.back();
-          stack.pop_back();
-          Index h = m.face_halfedge(f);
-          for (int k = 0; k < 3; ++k, h = m.next(h)) {
-            Index g2 = m.face(mesh::HalfedgeMesh::twin(h));
-            if (g2 != mesh::kNone && comp[static_cast<size_t>(g2)] == mesh::kNone) {
-              comp[static_cast<size_t>(g2)] = id;
-              stack.push_back(g2);
-            }
-          }
-        }
-      }
-      if (cs.size() > 1) {
-        std::vector<std::vector<char>> vseen(cs.size(), std::vector<char>(static_cast<size_t>(m.num_vertices()), 0));
-        for (Index f = 0; f < m.num_faces(); ++f) ++cs[static_cast<size_t>(comp[static_cast<size_t>(f)])].faces;
-        for (Index e = 0; e < m.num_edges(); ++e) {
-          Index h = 2 * e;
-          Index f = m.face(h) != mesh::kNone ? m.face(h) : m.face(h + 1);
-          ++cs[static_cast<size_t>(comp[static_cast<size_t>(f)])].edges;
-        }
-        for (Index h = 0; h < m.num_halfedges(); ++h) {
-          Index f = m.face(h) != mesh::kNone ? m.face(h) : m.face(h ^ 1);
-          auto& seen = vseen[static_cast<size_t>(comp[static_cast<size_t>(f)])];
-          if (!seen[static_cast<size_t>(m.origin(h))]) {
-            seen[static_cast<size_t>(m.origin(h))] = 1;
-            ++cs[static_cast<size_t>(comp[static_cast<size_t>(f)])].vertices;
-          }
-        }
-        std::vector<char> hseen(static_cast<size_t>(m.num_halfedges()), 0);
-        for (Index h = 0; h < m.num_halfedges(); ++h) {
-          if (!m.is_boundary(h) || hseen[static_cast<size_t>(h)]) continue;
-          ++cs[static_cast<size_t>(comp[static_cast<size_t>(m.face(h ^ 1))])].boundary_loops;
-          for (Index g2 = h; !hseen[static_cast<size_t>(g2)]; g2 = m.next(g2)) hseen[static_cast<size_t>(g2)] = 1;
-        }
-        for (auto& cc : cs) {
-          cc.euler = static_cast<long>(cc.vertices) - cc.edges + cc.faces;
-          cc.genus = (2 - cc.euler - cc.boundary_loops) / 2;
-        }
-        r.components = cs;
-      }
+      r.components = mesh::components(m);
+      r.euler = 0;
+      r.boundary_loops = 0;
+      for (auto& c : r.components) r.euler += c.euler, r.boundary_loops += c.boundary_loops;
     }
     r.geometry = geometry_of(s);
   } catch (const UnsupportedSurface& e) {

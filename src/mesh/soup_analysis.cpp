@@ -195,6 +195,48 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
   return r;
 }
 
+std::vector<ComponentTopology> components(const HalfedgeMesh& m) {
+  // Label faces by component (flood fill across edges).
+  std::vector<Index> comp(static_cast<size_t>(m.num_faces()), kNone);
+  std::vector<ComponentTopology> cs;
+  for (Index f0 = 0; f0 < m.num_faces(); ++f0) {
+    if (comp[static_cast<size_t>(f0)] != kNone) continue;
+    Index id = static_cast<Index>(cs.size());
+    cs.emplace_back();
+    std::vector<Index> stack{f0};
+    comp[static_cast<size_t>(f0)] = id;
+    while (!stack.empty()) {
+      Index f = stack.back();
+      stack.pop_back();
+      ++cs[static_cast<size_t>(id)].faces;
+      Index h = m.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = m.next(h)) {
+        Index g = m.face(HalfedgeMesh::twin(h));
+        if (g != kNone && comp[static_cast<size_t>(g)] == kNone) {
+          comp[static_cast<size_t>(g)] = id;
+          stack.push_back(g);
+        }
+      }
+    }
+  }
+  // The component of a halfedge is that of its face, or of its twin's face.
+  auto of = [&](Index h) { return comp[static_cast<size_t>(m.is_boundary(h) ? m.face(HalfedgeMesh::twin(h)) : m.face(h))]; };
+  for (Index e = 0; e < m.num_edges(); ++e) ++cs[static_cast<size_t>(of(2 * e))].edges;
+  for (Index v = 0; v < m.num_vertices(); ++v)
+    if (m.vertex_halfedge(v) != kNone) ++cs[static_cast<size_t>(of(m.vertex_halfedge(v)))].vertices;
+  std::vector<char> seen(static_cast<size_t>(m.num_halfedges()), 0);
+  for (Index h = 0; h < m.num_halfedges(); ++h) {
+    if (!m.is_boundary(h) || seen[static_cast<size_t>(h)]) continue;
+    ++cs[static_cast<size_t>(of(h))].boundary_loops;
+    for (Index g = h; !seen[static_cast<size_t>(g)]; g = m.next(g)) seen[static_cast<size_t>(g)] = 1;
+  }
+  for (auto& c : cs) {
+    c.euler = static_cast<long>(c.vertices) - c.edges + c.faces;
+    c.genus = (2 - c.euler - c.boundary_loops) / 2;
+  }
+  return cs;
+}
+
 HalfedgeMesh require_manifold(const TriangleSoup& soup, const std::string& what, SoupReport* report) {
   std::vector<std::array<Index, 3>> oriented;
   SoupReport r = analyze_soup(soup, &oriented);

@@ -49,6 +49,10 @@ struct SoupReport {
 /// triangles with reoriented_faces flipped so that they agree.
 SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 3>>* oriented = nullptr);
 
+/// Topology of every connected component of a halfedge mesh (oriented and
+/// manifold by construction; isolated vertices are not counted).
+std::vector<ComponentTopology> components(const HalfedgeMesh& m);
+
 /// Builds the halfedge mesh, reorienting faces when needed; throws
 /// UnsupportedSurface listing the problems if the soup is not an orientable
 /// manifold with boundary. `what` names the input in the message.
