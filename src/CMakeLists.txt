@@ -9,6 +9,7 @@ add_library(systole
   exact/expr_modular.cpp
   exact/expr_text.cpp
   exact/real_functions.cpp
+  exact/sign_sum_sqrt.cpp
   mesh/halfedge_mesh.cpp
   mesh/soup_analysis.cpp
   geometry/surface.cpp
@@ -16,6 +17,8 @@ add_library(systole
   geometry/layout.cpp
   geometry/surface_point.cpp
   mesh/gluing.cpp
+  intrinsic/intrinsic_triangulation.cpp
+  intrinsic/delaunay.cpp
   geodesic/window_propagation.cpp
   geodesic/trace.cpp
   io/read_off.cpp

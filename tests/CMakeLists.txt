@@ -10,6 +10,7 @@ add_executable(systole_tests
   test_builtin.cpp
   test_cli.cpp
   test_geodesic.cpp
+  test_intrinsic.cpp
 )
 target_link_libraries(systole_tests PRIVATE systole GTest::gtest GTest::gtest_main mpfr)
 target_compile_definitions(systole_tests PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOLE_SHARED_MESHES}"

@@ -1,6 +1,7 @@
 #include "systole/exact/integer.hpp"
 
 #include <limits>
+#include <stdexcept>
 
 namespace systole::exact {
 
@@ -71,6 +72,34 @@ Integer& Integer::operator*=(const Integer& o) {
 }
 
 Integer Integer::operator-() const { return Integer(0) - *this; }
+
+Integer Integer::half() const {
+  if (!big_) {
+    if (small_ % 2 != 0) throw std::logic_error("Integer::half of the odd value " + std::to_string(small_));
+    return Integer(small_ / 2);
+  }
+  if (mpz_odd_p(big_->get_mpz_t())) throw std::logic_error("Integer::half of an odd value");
+  mpz_class r;
+  mpz_divexact_ui(r.get_mpz_t(), big_->get_mpz_t(), 2);
+  return Integer(r);
+}
+
+std::int64_t Integer::mod(std::int64_t m) const {
+  if (!big_) {
+    std::int64_t r = small_ % m;
+    return r < 0 ? r + m : r;
+  }
+  return static_cast<std::int64_t>(mpz_fdiv_ui(big_->get_mpz_t(), static_cast<unsigned long>(m)));
+}
+
+std::size_t Integer::bit_length() const {
+  if (!big_) {
+    if (small_ == 0) return 0;
+    std::uint64_t a = small_ < 0 ? static_cast<std::uint64_t>(-(small_ + 1)) + 1 : static_cast<std::uint64_t>(small_);
+    return 64 - static_cast<std::size_t>(__builtin_clzll(a));
+  }
+  return mpz_sizeinbase(big_->get_mpz_t(), 2);
+}
 
 bool operator==(const Integer& a, const Integer& b) {
   if (!a.big_ && !b.big_) return a.small_ == b.small_;

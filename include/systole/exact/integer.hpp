@@ -4,6 +4,7 @@
 #pragma once
 #include <gmpxx.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -30,6 +31,13 @@ class Integer {
   friend Integer operator-(Integer a, const Integer& b) { return a -= b; }
   friend Integer operator*(Integer a, const Integer& b) { return a *= b; }
   Integer operator-() const;
+  /// Exact half; throws std::logic_error if the value is odd (callers use it
+  /// where parity is an invariant, e.g. corner coordinates of normal curves).
+  Integer half() const;
+  /// Residue in [0, m) for m > 0.
+  std::int64_t mod(std::int64_t m) const;
+  /// Number of bits of |value| (0 for zero).
+  std::size_t bit_length() const;
   friend bool operator==(const Integer& a, const Integer& b);
   friend bool operator<(const Integer& a, const Integer& b);
   friend bool operator!=(const Integer& a, const Integer& b) { return !(a == b); }

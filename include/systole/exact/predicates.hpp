@@ -56,3 +56,10 @@ Decision decide_compare(const Expr& a, const Expr& b);
 inline int compare(const Expr& a, const Expr& b) { return decide_compare(a, b).sign; }
 
 }  // namespace systole::exact
+
+namespace systole::exact {
+/// Sign of a·√p + b·√q for p, q ≥ 0, decided without taking the square roots
+/// (comparing a²p with b²q when the terms have opposite signs), so values of
+/// a non-nested field stay non-nested and ties are decided soundly there.
+int sign_sum_sqrt(const Expr& a, const Expr& p, const Expr& b, const Expr& q);
+}  // namespace systole::exact

@@ -1,0 +1,324 @@
+// Intrinsic triangulation with normal coordinates and roundabouts; see the
+// header. The flip update of the normal coordinates is derived from the arc
+// types inside the two triangles (the same bookkeeping as Gillespie, Sharp &
+// Crane 2021, §4, written with explicit emanating counts):
+//
+//   quad i, j (the edge), k (opposite in face A = ijk), l (opposite in
+//   B = jil); along ij from i, A has corner_i(A) arcs on the i side, then
+//   emanating_k(A) arcs from k, then corner_j(A); B likewise with l. An arc
+//   crosses the new edge kl iff it joins the i half of the quad to the j half:
+//     n(kl) = corner_k(A) + eman_i(A) + eman_j(A) + corner_l(B) + eman_i(B) + eman_j(B)
+//           + max(0, corner_i(A) - corner_i(B) - eman_l(B))
+//           + max(0, corner_i(B) - corner_i(A) - eman_k(A))
+//           + [ij is an input edge]
+//   and kl is an input edge iff an arc from k and an arc from l meet on ij.
+#include "systole/intrinsic/intrinsic_triangulation.hpp"
+
+#include <CGAL/Interval_nt.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+#include "systole/exact/real_functions.hpp"
+#include "systole/geometry/layout.hpp"
+
+namespace systole::intrinsic {
+
+namespace {
+using Interval = CGAL::Interval_nt<true>;
+
+// A squared length above this relative width is re-tightened from its exact
+// value, so the filter does not decay along chains of flips.
+constexpr double kWide = 1e-7;
+
+Interval iv(const Bounds& b) { return Interval(b.lo, b.hi); }
+Interval isqrt(const Interval& x) {
+  if (x.sup() <= 0) return Interval(0);
+  return CGAL::sqrt(x.inf() < 0 ? Interval(0, x.sup()) : x);
+}
+// 16·area² from squared side lengths (Heron).
+template <class T>
+T heron16(const T& a, const T& b, const T& c) {
+  return T(2) * (a * b + b * c + c * a) - (a * a + b * b + c * c);
+}
+Integer max0(const Integer& x) { return x.sign() > 0 ? x : Integer(0); }
+Integer imin(const Integer& a, const Integer& b) { return a < b ? a : b; }
+std::int64_t small(const Integer& x, const char* what) {
+  auto v = x.to_int64();
+  if (!v) throw NumericLimit(std::string("intrinsic tracing: ") + what + " does not fit in 64 bits");
+  return *v;
+}
+}  // namespace
+
+IntrinsicTriangulation::IntrinsicTriangulation(const Surface& input) : input_(&input), mesh_(input.mesh()) {
+  const auto& m = input.mesh();
+  for (Index f = 0; f < m.num_faces(); ++f)
+    if (exact::sign(input.heron16(f)) == 0)
+      throw UnsupportedSurface("face " + std::to_string(f) +
+                               " has zero area: an intrinsic triangulation needs non-degenerate triangles");
+  const auto E = static_cast<size_t>(m.num_edges());
+  n_.assign(E, Integer(0));
+  shared_.assign(E, 1);
+  len2_.resize(E);
+  exact_.resize(E);
+  for (size_t e = 0; e < E; ++e) {
+    const Expr& x = input.squared_length(static_cast<Index>(e));
+    len2_[e] = {x.lo(), x.hi()};
+    exact_[e] = x;
+  }
+  round_.assign(static_cast<size_t>(m.num_halfedges()), 0);
+  in_offset_.assign(static_cast<size_t>(m.num_vertices()) + 1, 0);
+  in_out_.reserve(static_cast<size_t>(m.num_halfedges()));
+  for (Index v = 0; v < m.num_vertices(); ++v) {
+    auto out = m.outgoing(v);
+    for (size_t k = 0; k < out.size(); ++k) {
+      round_[static_cast<size_t>(out[k])] = static_cast<std::int32_t>(k);
+      in_out_.push_back(out[k]);
+    }
+    in_offset_[static_cast<size_t>(v) + 1] = static_cast<std::int32_t>(in_out_.size());
+  }
+}
+
+Index IntrinsicTriangulation::input_outgoing(Index v, std::int64_t k) const {
+  std::int64_t d = input_degree(v);
+  std::int64_t r = k % d;
+  if (r < 0) r += d;
+  return in_out_[static_cast<size_t>(in_offset_[static_cast<size_t>(v)] + r)];
+}
+
+Index IntrinsicTriangulation::shared_input_halfedge(Index h) const {
+  if (!shared(HalfedgeMesh::edge(h))) return mesh::kNone;
+  return input_outgoing(mesh_.origin(h), roundabout(h));
+}
+
+CornerCounts IntrinsicTriangulation::corner_counts(Index h) const {
+  const Index s[3] = {h, mesh_.next(h), mesh_.prev(h)};
+  Integer n[3] = {side_n(s[0]), side_n(s[1]), side_n(s[2])};
+  CornerCounts cc;
+  for (int k = 0; k < 3; ++k) cc.emanating[k] = max0(n[(k + 1) % 3] - n[k] - n[(k + 2) % 3]);
+  Integer m[3];
+  for (int k = 0; k < 3; ++k) m[k] = n[k] - cc.emanating[(k + 2) % 3];
+  for (int k = 0; k < 3; ++k) cc.corner[k] = (m[k] + m[(k + 2) % 3] - m[(k + 1) % 3]).half();
+  return cc;
+}
+
+Index IntrinsicTriangulation::walk_to_origin(Index s, std::int64_t p) const {
+  // Each step moves along the input edge towards its origin, so the loop
+  // ends; the bound only guards against corrupted coordinates.
+  const std::uint64_t guard = 4ull * static_cast<std::uint64_t>(mesh_.num_edges()) + 1000000ull;
+  for (std::uint64_t step = 0; step < guard; ++step) {
+    CornerCounts cc = corner_counts(s);
+    std::int64_t c0 = small(cc.corner[0], "a corner count"), e2 = small(cc.emanating[2], "an emanating count");
+    if (p <= c0) {  // cuts off origin(s): continue across prev(s), same distance from that corner
+      s = HalfedgeMesh::twin(mesh_.prev(s));
+    } else if (p <= c0 + e2) {  // starts at the corner opposite s
+      Index g = mesh_.prev(s);
+      return input_outgoing(mesh_.origin(g), roundabout(g) + (shared(HalfedgeMesh::edge(g)) ? 1 : 0) + (p - c0 - 1));
+    } else {  // cuts off tip(s): continue across next(s)
+      std::int64_t q = small(side_n(s), "a normal coordinate") - p + 1;  // from tip(s)
+      Index g = mesh_.next(s);
+      p = small(side_n(g), "a normal coordinate") - q + 1;
+      s = HalfedgeMesh::twin(g);
+    }
+    if (mesh_.is_boundary(s)) throw std::logic_error("intrinsic tracing: an input edge crosses the boundary");
+  }
+  throw std::logic_error("intrinsic tracing: walk did not end (inconsistent normal coordinates)");
+}
+
+IntrinsicTriangulation::CrossingSequence IntrinsicTriangulation::crossing_sequence(Index h, std::uint64_t limit) const {
+  CrossingSequence cs;
+  Index i = mesh_.origin(h);
+  if (shared(HalfedgeMesh::edge(h))) {
+    cs.start = shared_input_halfedge(h);
+    return cs;
+  }
+  const Integer& n = side_n(h);
+  auto nn = n.to_int64();
+  if (!nn || static_cast<std::uint64_t>(*nn) > limit)
+    throw NumericLimit("intrinsic edge " + std::to_string(HalfedgeMesh::edge(h)) + " crosses " + n.to_string() +
+                       " input edges, more than the enumeration limit " + std::to_string(limit));
+  cs.start = input_outgoing(i, static_cast<std::int64_t>(roundabout(h)) - 1);
+  cs.crossed.reserve(static_cast<size_t>(*nn));
+  // h's positions count from its origin; each crossing input edge starts on
+  // h's left (the walk goes through face(h)), so h enters the face of that
+  // input halfedge a: the halfedge of the face before crossing is twin(a).
+  for (std::int64_t p = 1; p <= *nn; ++p) cs.crossed.push_back(HalfedgeMesh::twin(walk_to_origin(h, p)));
+  return cs;
+}
+
+const Expr& IntrinsicTriangulation::exact_squared_length(Index e) {
+  auto& slot = exact_[static_cast<size_t>(e)];
+  if (slot) return *slot;
+  Index h = HalfedgeMesh::halfedge(e);
+  CrossingSequence cs = crossing_sequence(h);
+  geometry::Unfolding u = geometry::unfold_strip(*input_, cs.start, cs.crossed);
+  if (u.vertices.back() != mesh_.tip(h) || u.vertices.front() != mesh_.origin(h))
+    throw std::logic_error("intrinsic edge " + std::to_string(e) + ": crossing sequence ends at the wrong vertex");
+  slot = u.squared_distance(0, u.points.size() - 1);
+  return *slot;
+}
+
+void IntrinsicTriangulation::tighten(Index e) {
+  exact::Enclosure b = exact::enclose(exact_squared_length(e), 80);
+  len2_[static_cast<size_t>(e)] = {b.lo, b.hi};
+}
+
+int IntrinsicTriangulation::cot_pair_sign(Index e, int which) {
+  Index h = HalfedgeMesh::halfedge(e), t = HalfedgeMesh::twin(h);
+  if (mesh_.is_boundary(h) || mesh_.is_boundary(t)) return 1;
+  // a = ij, b = jk, c = ki (face of h); d = il, f = lj (face of t).
+  const Index ids[5] = {e, mesh_.edge(mesh_.next(h)), mesh_.edge(mesh_.prev(h)), mesh_.edge(mesh_.next(t)),
+                        mesh_.edge(mesh_.prev(t))};
+  auto numerators = [which](const auto& a, const auto& b, const auto& c, const auto& d, const auto& f) {
+    using T = std::decay_t<decltype(a)>;
+    if (which == 0) return std::pair<T, T>(b + c - a, d + f - a);
+    if (which == 1) return std::pair<T, T>(a + c - b, a + d - f);
+    return std::pair<T, T>(a + b - c, a + f - d);
+  };
+  {
+    Interval x[5];
+    for (int k = 0; k < 5; ++k) x[k] = iv(len2_[static_cast<size_t>(ids[k])]);
+    auto [nA, nB] = numerators(x[0], x[1], x[2], x[3], x[4]);
+    Interval s = nA * isqrt(heron16(x[0], x[3], x[4])) + nB * isqrt(heron16(x[0], x[1], x[2]));
+    if (s.inf() > 0) return 1;
+    if (s.sup() < 0) return -1;
+  }
+  Expr x[5];
+  bool rational = true;
+  for (int k = 0; k < 5; ++k) {
+    x[k] = exact_squared_length(ids[k]);
+    rational = rational && x[k].is_rational();
+  }
+  auto [nA, nB] = numerators(x[0], x[1], x[2], x[3], x[4]);
+  Expr hA = heron16(x[0], x[1], x[2]), hB = heron16(x[0], x[3], x[4]);
+  if (rational && nA.is_rational() && nB.is_rational() && hA.is_rational() && hB.is_rational())
+    return exact::sign_sum_sqrt(nA.rational(), hB.rational(), nB.rational(), hA.rational());
+  return exact::sign_sum_sqrt(nA, hB, nB, hA);
+}
+
+int IntrinsicTriangulation::delaunay_sign(Index e) { return cot_pair_sign(e, 0); }
+
+bool IntrinsicTriangulation::flippable(Index e) {
+  Index h = HalfedgeMesh::halfedge(e), t = HalfedgeMesh::twin(h);
+  if (mesh_.is_boundary(h) || mesh_.is_boundary(t) || mesh_.face(h) == mesh_.face(t)) return false;
+  return cot_pair_sign(e, 1) > 0 && cot_pair_sign(e, 2) > 0;
+}
+
+void IntrinsicTriangulation::flip(Index e) {
+  Index h = HalfedgeMesh::halfedge(e), t = HalfedgeMesh::twin(h);
+  if (mesh_.is_boundary(h) || mesh_.is_boundary(t) || mesh_.face(h) == mesh_.face(t))
+    throw std::logic_error("IntrinsicTriangulation::flip: edge " + std::to_string(e) + " cannot be flipped");
+  const Index s2 = mesh_.prev(h), t2 = mesh_.prev(t);  // k→i and l→j
+  const Index k = mesh_.origin(s2), l = mesh_.origin(t2);
+  CornerCounts A = corner_counts(h), B = corner_counts(t);
+  // A: corners i, j, k; B: corners j, i, l.
+  const Integer &cAi = A.corner[0], &cAj = A.corner[1], &cAk = A.corner[2];
+  const Integer &eAi = A.emanating[0], &eAj = A.emanating[1], &eAk = A.emanating[2];
+  const Integer &cBj = B.corner[0], &cBi = B.corner[1], &cBl = B.corner[2];
+  const Integer &eBj = B.emanating[0], &eBi = B.emanating[1], &eBl = B.emanating[2];
+  const bool old_shared = shared(e);
+  Integer n_new = cAk + eAi + eAj + cBl + eBi + eBj + max0(cAi - cBi - eBl) + max0(cBi - cAi - eAk) +
+                  Integer(old_shared ? 1 : 0);
+  // Arcs from k and from l meeting on ij are one input edge: kl itself.
+  Integer overlap = imin(cAi + eAk, cBi + eBl) - (cAi < cBi ? cBi : cAi);
+  const bool new_shared = overlap.sign() > 0;
+  if (new_shared && n_new.sign() != 0) throw std::logic_error("flip: a shared edge with crossings");
+  // Roundabouts: arcs from k that pass ij on the i half of kl come before kl
+  // counterclockwise at k (after k→i); likewise at l after l→j.
+  Integer before_k = max0(imin(cAi + eAk, cBi) - cAi);
+  Integer before_l = max0(imin(cBj + eBl, cAj) - cBj);
+  std::int64_t r_kl = (roundabout(s2) + (shared(mesh_.edge(s2)) ? 1 : 0) + before_k.mod(input_degree(k))) %
+                      input_degree(k);
+  std::int64_t r_lk = (roundabout(t2) + (shared(mesh_.edge(t2)) ? 1 : 0) + before_l.mod(input_degree(l))) %
+                      input_degree(l);
+
+  // Geometry of the quad before the flip: a = ij, b = jk, c = ki, d = il, f = lj.
+  const Index ids[5] = {e, mesh_.edge(mesh_.next(h)), mesh_.edge(s2), mesh_.edge(mesh_.next(t)), mesh_.edge(t2)};
+  Bounds q[5];
+  for (int j = 0; j < 5; ++j) q[j] = len2_[static_cast<size_t>(ids[j])];
+  std::optional<Expr> exact_new;
+  {
+    bool rational = true;
+    for (int j = 0; j < 5 && rational; ++j) {
+      const auto& x = exact_[static_cast<size_t>(ids[j])];
+      rational = x && x->is_rational();
+    }
+    if (rational) {
+      // The flip formula is exact; when it folds to a rational (flat lattice
+      // quads: both √h are rational) it is the same number the unfolding
+      // gives, with no nesting, so it is kept.
+      Expr a = *exact_[static_cast<size_t>(ids[0])], b = *exact_[static_cast<size_t>(ids[1])],
+           c = *exact_[static_cast<size_t>(ids[2])], d = *exact_[static_cast<size_t>(ids[3])],
+           f = *exact_[static_cast<size_t>(ids[4])];
+      Expr dx = c - b - d + f;
+      Expr dy = exact::sqrt(heron16(a, b, c)) + exact::sqrt(heron16(a, d, f));
+      Expr v = (dx * dx + dy * dy) / (Expr(4) * a);
+      if (v.is_rational()) exact_new = v;
+    }
+  }
+
+  mesh_.flip(e);  // h: l→k, t: k→l
+  n_[static_cast<size_t>(e)] = n_new;
+  shared_[static_cast<size_t>(e)] = new_shared ? 1 : 0;
+  round_[static_cast<size_t>(t)] = static_cast<std::int32_t>(r_kl);
+  round_[static_cast<size_t>(h)] = static_cast<std::int32_t>(r_lk);
+  ++flips_;
+  exact_[static_cast<size_t>(e)] = exact_new;
+  if (exact_new) {
+    len2_[static_cast<size_t>(e)] = {exact_new->lo(), exact_new->hi()};
+    if (len2_[static_cast<size_t>(e)].hi - len2_[static_cast<size_t>(e)].lo > kWide * len2_[static_cast<size_t>(e)].hi)
+      tighten(e);
+    return;
+  }
+  if (new_shared) {
+    Index a = shared_input_halfedge(h);
+    exact_[static_cast<size_t>(e)] = input_->squared_length(HalfedgeMesh::edge(a));
+    const Expr& x = *exact_[static_cast<size_t>(e)];
+    len2_[static_cast<size_t>(e)] = {x.lo(), x.hi()};
+    return;
+  }
+  recompute_after_flip(e, q);
+}
+
+void IntrinsicTriangulation::recompute_after_flip(Index e, const Bounds q[5]) {
+  // |kl|² = ((c - b - d + f)² + (√h_A + √h_B)²) / (4a) with the quad laid
+  // out along ij; evaluated in intervals, it is a certified filter value.
+  Interval a = iv(q[0]), b = iv(q[1]), c = iv(q[2]), d = iv(q[3]), f = iv(q[4]);
+  Interval dx = c - b - d + f;
+  Interval dy = isqrt(heron16(a, b, c)) + isqrt(heron16(a, d, f));
+  Interval v = (CGAL::square(dx) + CGAL::square(dy)) / (Interval(4) * a);
+  Bounds& out = len2_[static_cast<size_t>(e)];
+  out = {std::max(0.0, v.inf()), v.sup()};
+  if (!(out.hi - out.lo <= kWide * out.hi)) tighten(e);
+}
+
+double IntrinsicTriangulation::opposite_angle(Index h) const {
+  auto mid = [this](Index g) {
+    const Bounds& b = len2_[static_cast<size_t>(HalfedgeMesh::edge(g))];
+    return 0.5 * (b.lo + b.hi);
+  };
+  double a = mid(h), b = mid(mesh_.next(h)), c = mid(mesh_.prev(h));
+  double cosv = (b + c - a) / (2 * std::sqrt(b * c));
+  return std::acos(std::clamp(cosv, -1.0, 1.0));
+}
+
+Surface IntrinsicTriangulation::surface() {
+  std::vector<Expr> sq(static_cast<size_t>(mesh_.num_edges()));
+  for (Index e = 0; e < mesh_.num_edges(); ++e) sq[static_cast<size_t>(e)] = exact_squared_length(e);
+  Surface s(mesh_, std::move(sq));
+  s.name = input_->name;
+  s.vertex_names = input_->vertex_names;
+  return s;
+}
+
+Integer IntrinsicTriangulation::max_normal_coordinate() const {
+  Integer best(0);
+  for (const auto& x : n_)
+    if (best < x) best = x;
+  return best;
+}
+
+}  // namespace systole::intrinsic
