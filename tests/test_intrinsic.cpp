@@ -1,11 +1,13 @@
 // Intrinsic triangulations: flips, normal coordinates, Delaunay, tracing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "systole/builtin/surfaces.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
+#include "systole/exact/real_functions.hpp"
 #include "systole/geometry/angles.hpp"
 #include "systole/geometry/layout.hpp"
 #include "systole/intrinsic/delaunay.hpp"
@@ -110,7 +112,8 @@ void check_delaunay_on(const geometry::Surface& s, const std::string& label, boo
   auto st = intrinsic::flip_to_delaunay(t);
   std::cerr << label << ": " << st.flips << " flips, min angle " << st.min_angle_before << " -> "
             << st.min_angle_after << " deg, " << st.seconds << " s, max n = " << t.max_normal_coordinate().to_string()
-            << "\n";
+            << "; predicates " << t.counters().interval_decisions << " by intervals, " << t.counters().exact_decisions
+            << " exact; " << t.counters().unfolded_lengths << " lengths unfolded, " << t.counters().tightened << " tightened\n";
   Index bad = -1;
   EXPECT_TRUE(intrinsic::is_delaunay(t, &bad)) << label << ": edge " << bad;
   EXPECT_EQ(t.mesh().check_invariants(), "");
@@ -133,6 +136,162 @@ TEST(IntrinsicDelaunay, SharedMeshes) {
     SYSTOLE_REQUIRE_SHARED(name);
     check_delaunay_on(io::load_surface(test::shared_mesh(name)), name, false);
   }
+}
+
+}  // namespace
+}  // namespace systole
+
+namespace systole {
+namespace {
+
+// T(n): the square unit torus with basis (F(n+1),F(n)), (F(n),F(n-1)). Its
+// Delaunay triangulation is the square torus's (edges of squared length 1,
+// 1, 2); flips are O(n) and the normal coordinates grow like F(n).
+TEST(IntrinsicDelaunay, FibonacciTorusReachesTheSquareTorus) {
+  for (int n : {5, 20, 100}) {
+    auto s = io::to_surface(io::input_from_intrinsic(builtin::fibonacci_torus(n)));
+    IntrinsicTriangulation t(s);
+    auto t0 = std::chrono::steady_clock::now();
+    auto st = intrinsic::flip_to_delaunay(t);
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << "T(" << n << "): " << st.flips << " flips in " << secs << " s, largest normal coordinate "
+              << t.max_normal_coordinate().to_string() << " (" << t.max_normal_coordinate().bit_length() << " bits)\n";
+    EXPECT_TRUE(intrinsic::is_delaunay(t));
+    EXPECT_LE(st.flips, static_cast<std::uint64_t>(2 * n + 4));
+    EXPECT_GE(st.flips, static_cast<std::uint64_t>(n / 2));
+    std::vector<std::string> lens;
+    for (Index e = 0; e < 3; ++e) {
+      const auto& x = t.exact_squared_length(e);
+      ASSERT_TRUE(x.is_rational());
+      lens.push_back(exact::exact_text(x.rational()));
+    }
+    std::sort(lens.begin(), lens.end());
+    EXPECT_EQ(lens, (std::vector<std::string>{"1", "1", "2"}));
+    // Closed form: on R²/Z² the closed geodesics of primitive classes w and
+    // a meet |det(w, a)| times, once at the vertex, so edge w crosses the
+    // input edges u, v, u+v  Σ (|det(w, a)| - 1) times.
+    mpz_class F[4];  // F(n-1), F(n), F(n+1), F(n+2)
+    {
+      mpz_class a = 0, b = 1;  // F(0), F(1)
+      for (int k = 1; k < n - 1; ++k) std::swap(a, b), b += a;  // b = F(n-1)
+      if (n == 1) b = 0;
+      F[0] = b;
+      F[1] = n == 1 ? mpz_class(1) : a + b;
+      if (n == 1) F[0] = 0;
+      F[2] = F[0] + F[1];
+      F[3] = F[1] + F[2];
+    }
+    const mpz_class in[3][2] = {{F[2], F[1]}, {F[1], F[0]}, {F[3], F[2]}};
+    auto crossings = [&](long wx, long wy) {
+      mpz_class sum = 0;
+      for (auto& a : in) sum += abs(wx * a[1] - wy * a[0]) - 1;
+      return sum.get_str();
+    };
+    std::vector<std::string> unit, diag;
+    for (Index e = 0; e < 3; ++e)
+      (t.exact_squared_length(e).rational() == 1 ? unit : diag).push_back(t.normal_coordinate(e).to_string());
+    std::sort(unit.begin(), unit.end());
+    std::vector<std::string> want_unit = {crossings(1, 0), crossings(0, 1)};
+    std::sort(want_unit.begin(), want_unit.end());
+    EXPECT_EQ(unit, want_unit) << "n = " << n;
+    ASSERT_EQ(diag.size(), 1u);
+    EXPECT_TRUE(diag[0] == crossings(1, 1) || diag[0] == crossings(1, -1)) << "n = " << n << ": " << diag[0];
+    // Normal coordinates of size ~F(n): at n = 100 far beyond 64 bits.
+    if (n == 100) EXPECT_GT(t.max_normal_coordinate().bit_length(), 64u);
+    // Total area is unchanged, exactly (rational here).
+    exact::Expr area_in = s.total_area(), area_out = t.surface().total_area();
+    EXPECT_EQ(exact::compare(area_in, area_out), 0);
+  }
+}
+
+}  // namespace
+}  // namespace systole
+
+namespace systole {
+namespace {
+
+// Flips to Delaunay recording the order; returns the flipped edges.
+std::vector<Index> delaunay_with_log(IntrinsicTriangulation& t) {
+  std::vector<Index> log;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (Index e = 0; e < t.mesh().num_edges(); ++e)
+      if (t.delaunay_sign(e) < 0) {
+        t.flip(e);
+        log.push_back(e);
+        again = true;
+      }
+  }
+  return log;
+}
+
+TEST(IntrinsicDelaunay, FlipsThenFlipsBackRestoreTheInput) {
+  for (const char* name : {"fandisk.off", "holes.off"}) {
+    SYSTOLE_REQUIRE_SHARED(name);
+    auto s = io::load_surface(test::shared_mesh(name));
+    IntrinsicTriangulation t(s);
+    auto log = delaunay_with_log(t);
+    ASSERT_FALSE(log.empty());
+    for (auto it = log.rbegin(); it != log.rend(); ++it) {
+      ASSERT_TRUE(t.flippable(*it));
+      t.flip(*it);
+    }
+    // Flipping an edge twice reverses its halfedges (HalfedgeMesh::flip), so
+    // the input comes back up to the direction of the flipped edges.
+    const auto& m = t.mesh();
+    EXPECT_EQ(m.check_invariants(), "");
+    for (Index e = 0; e < m.num_edges(); ++e) {
+      ASSERT_TRUE(t.shared(e)) << name << " edge " << e;
+      ASSERT_EQ(t.normal_coordinate(e).sign(), 0);
+      for (Index h : {2 * e, 2 * e + 1}) {
+        Index a = t.shared_input_halfedge(h);
+        ASSERT_EQ(mesh::HalfedgeMesh::edge(a), e) << name;
+        ASSERT_EQ(s.mesh().origin(a), m.origin(h)) << name;
+        ASSERT_EQ(s.mesh().tip(a), m.tip(h)) << name;
+      }
+      ASSERT_EQ(exact::compare(t.exact_squared_length(e), s.squared_length(e)), 0);
+    }
+  }
+}
+
+// Lengths from the traced crossing sequence (exact, by unfolding) against
+// chained law-of-cosines updates of the same flips, evaluated as certified
+// high-precision enclosures of the nested expressions: they must agree.
+TEST(IntrinsicDelaunay, UnfoldedLengthsMatchChainedLawOfCosines) {
+  SYSTOLE_REQUIRE_SHARED("cheese.off");
+  auto s = io::load_surface(test::shared_mesh("cheese.off"));
+  IntrinsicTriangulation t(s);
+  mesh::HalfedgeMesh m = s.mesh();
+  std::vector<exact::Expr> chained(static_cast<size_t>(m.num_edges()));
+  for (Index e = 0; e < m.num_edges(); ++e) chained[static_cast<size_t>(e)] = s.squared_length(e);
+  auto heron = [](const exact::Expr& a, const exact::Expr& b, const exact::Expr& c) {
+    return exact::Expr(2) * (a * b + b * c + c * a) - (a * a + b * b + c * c);
+  };
+  std::size_t flipped = 0;
+  for (int pass = 0; pass < 3; ++pass)
+    for (Index e = 0; e < m.num_edges(); ++e) {
+      if (t.delaunay_sign(e) >= 0) continue;
+      Index h = 2 * e, tw = 2 * e + 1;
+      auto L = [&](Index g) { return chained[static_cast<size_t>(m.edge(g))]; };
+      exact::Expr a = L(h), b = L(m.next(h)), c = L(m.prev(h)), d = L(m.next(tw)), f = L(m.prev(tw));
+      exact::Expr dx = c - b - d + f, dy = exact::sqrt(heron(a, b, c)) + exact::sqrt(heron(a, d, f));
+      chained[static_cast<size_t>(e)] = (dx * dx + dy * dy) / (exact::Expr(4) * a);
+      t.flip(e);
+      m.flip(e);
+      ++flipped;
+    }
+  ASSERT_GT(flipped, 100u);
+  std::size_t compared = 0;
+  for (Index e = 0; e < m.num_edges(); ++e) {
+    if (t.shared(e)) continue;
+    auto u = exact::enclose(t.exact_squared_length(e), 200);
+    auto c = exact::enclose(chained[static_cast<size_t>(e)], 200);
+    ASSERT_TRUE(u.lo <= c.hi && c.lo <= u.hi) << "edge " << e;
+    ASSERT_LE(u.hi - u.lo, 1e-12 * u.hi);
+    ++compared;
+  }
+  EXPECT_GT(compared, 100u);
 }
 
 }  // namespace

@@ -158,10 +158,13 @@ const Expr& IntrinsicTriangulation::exact_squared_length(Index e) {
   if (u.vertices.back() != mesh_.tip(h) || u.vertices.front() != mesh_.origin(h))
     throw std::logic_error("intrinsic edge " + std::to_string(e) + ": crossing sequence ends at the wrong vertex");
   slot = u.squared_distance(0, u.points.size() - 1);
+  ++counters_.unfolded_lengths;
+  counters_.faces_unfolded += u.faces.size() + 1;
   return *slot;
 }
 
 void IntrinsicTriangulation::tighten(Index e) {
+  ++counters_.tightened;
   exact::Enclosure b = exact::enclose(exact_squared_length(e), 80);
   len2_[static_cast<size_t>(e)] = {b.lo, b.hi};
 }
@@ -183,9 +186,12 @@ int IntrinsicTriangulation::cot_pair_sign(Index e, int which) {
     for (int k = 0; k < 5; ++k) x[k] = iv(len2_[static_cast<size_t>(ids[k])]);
     auto [nA, nB] = numerators(x[0], x[1], x[2], x[3], x[4]);
     Interval s = nA * isqrt(heron16(x[0], x[3], x[4])) + nB * isqrt(heron16(x[0], x[1], x[2]));
-    if (s.inf() > 0) return 1;
-    if (s.sup() < 0) return -1;
+    if (s.inf() > 0 || s.sup() < 0) {
+      ++counters_.interval_decisions;
+      return s.inf() > 0 ? 1 : -1;
+    }
   }
+  ++counters_.exact_decisions;
   Expr x[5];
   bool rational = true;
   for (int k = 0; k < 5; ++k) {
@@ -256,7 +262,10 @@ void IntrinsicTriangulation::flip(Index e) {
       Expr dx = c - b - d + f;
       Expr dy = exact::sqrt(heron16(a, b, c)) + exact::sqrt(heron16(a, d, f));
       Expr v = (dx * dx + dy * dy) / (Expr(4) * a);
-      if (v.is_rational()) exact_new = v;
+      if (v.is_rational()) {
+        exact_new = v;
+        ++counters_.rational_lengths;
+      }
     }
   }
 

@@ -103,6 +103,16 @@ class IntrinsicTriangulation {
   /// Number of flips done so far.
   std::uint64_t flips() const { return flips_; }
 
+  /// How decisions were made (for reports): predicates settled by the
+  /// double intervals, predicates that needed exact values, exact lengths
+  /// made by unfolding (with the input faces crossed), lengths made by the
+  /// rational flip formula, intervals re-tightened.
+  struct Counters {
+    std::uint64_t interval_decisions = 0, exact_decisions = 0;
+    std::uint64_t unfolded_lengths = 0, faces_unfolded = 0, rational_lengths = 0, tightened = 0;
+  };
+  const Counters& counters() const { return counters_; }
+
   /// Sign of cot(angle at the corner opposite h) + cot(angle opposite
   /// twin(h)), decided exactly (filtered): > 0 strictly Delaunay,
   /// 0 co-circular, < 0 not Delaunay. Boundary edges count as Delaunay (+1).
@@ -146,6 +156,7 @@ class IntrinsicTriangulation {
   std::vector<std::int32_t> in_offset_;  // CSR: input outgoing halfedges per vertex
   std::vector<Index> in_out_;
   std::uint64_t flips_ = 0;
+  Counters counters_;
 };
 
 }  // namespace systole::intrinsic
