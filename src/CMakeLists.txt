@@ -19,6 +19,7 @@ add_library(systole
   mesh/gluing.cpp
   intrinsic/intrinsic_triangulation.cpp
   intrinsic/delaunay.cpp
+  intrinsic/tracing.cpp
   geodesic/window_propagation.cpp
   geodesic/trace.cpp
   io/read_off.cpp

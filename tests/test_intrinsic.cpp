@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "systole/builtin/surfaces.hpp"
 #include "systole/errors.hpp"
@@ -292,6 +293,106 @@ TEST(IntrinsicDelaunay, UnfoldedLengthsMatchChainedLawOfCosines) {
     ++compared;
   }
   EXPECT_GT(compared, 100u);
+}
+
+}  // namespace
+}  // namespace systole
+
+#include "systole/geodesic/distance.hpp"
+#include "systole/intrinsic/tracing.hpp"
+
+namespace systole {
+namespace {
+
+double polyline_length(const geometry::Surface& s, const intrinsic::InputCurve& c) {
+  double L = 0;
+  for (size_t i = 0; i + 1 < c.points.size(); ++i) {
+    auto a = c.points[i].position(s), b = c.points[i + 1].position(s);
+    L += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  }
+  return L;
+}
+
+TEST(IntrinsicTracing, FlippedDiagonalCrossesTheOtherAtItsMidpoint) {
+  auto s = surf("grid", {{"nx", "1"}, {"ny", "1"}});
+  IntrinsicTriangulation t(s);
+  Index diag = -1;
+  for (Index e = 0; e < s.mesh().num_edges(); ++e)
+    if (!s.mesh().is_boundary_edge(e)) diag = e;
+  t.flip(diag);
+  auto c = intrinsic::trace_edge(t, 2 * diag);
+  ASSERT_EQ(c.points.size(), 3u);
+  EXPECT_EQ(c.points[0].kind, intrinsic::InputPoint::Kind::kVertex);
+  ASSERT_EQ(c.points[1].kind, intrinsic::InputPoint::Kind::kEdge);
+  EXPECT_EQ(c.points[1].element, diag);
+  EXPECT_EQ(exact::compare(c.points[1].t, exact::Expr(exact::Rational(1, 2))), 0);
+  EXPECT_EQ(c.edges_crossed, std::vector<Index>{diag});
+  // The located midpoint of the intrinsic edge is the same input point.
+  auto mid = intrinsic::locate(t, {false, diag, exact::Expr(exact::Rational(1, 2))});
+  ASSERT_EQ(mid.kind, intrinsic::InputPoint::Kind::kEdge);
+  EXPECT_EQ(exact::compare(mid.t, exact::Expr(exact::Rational(1, 2))), 0);
+}
+
+TEST(IntrinsicTracing, TracedEdgesHaveTheirLengthOnTheInput) {
+  SYSTOLE_REQUIRE_SHARED("cheese.off");
+  auto s = io::load_surface(test::shared_mesh("cheese.off"));
+  IntrinsicTriangulation t(s);
+  intrinsic::flip_to_delaunay(t);
+  std::size_t traced = 0;
+  for (Index e = 0; e < t.mesh().num_edges(); ++e) {
+    if (t.shared(e)) continue;
+    auto c = intrinsic::trace_edge(t, 2 * e);
+    ASSERT_EQ(exact::Integer(static_cast<std::int64_t>(c.edges_crossed.size())), t.normal_coordinate(e));
+    for (size_t i = 1; i + 1 < c.points.size(); ++i) {
+      ASSERT_EQ(c.points[i].kind, intrinsic::InputPoint::Kind::kEdge);
+      ASSERT_GT(exact::sign(c.points[i].t), 0);
+      ASSERT_LT(exact::compare(c.points[i].t, exact::Expr(1)), 0);
+    }
+    double L = std::sqrt(t.exact_squared_length(e).to_double());
+    ASSERT_NEAR(polyline_length(s, c), L, 1e-9 * L) << "edge " << e;
+    ++traced;
+  }
+  EXPECT_GT(traced, 1000u);
+}
+
+// A geodesic path computed on the intrinsic Delaunay triangulation, traced
+// back onto the input, has the length of the path the engine finds on the
+// input itself.
+TEST(IntrinsicTracing, GeodesicPathsOnTheDelaunayTriangulationTraceBack) {
+  for (const char* name : {"fandisk.off", "cheese.off"}) {
+    SYSTOLE_REQUIRE_SHARED(name);
+    auto s = io::load_surface(test::shared_mesh(name));
+    IntrinsicTriangulation t(s);
+    intrinsic::flip_to_delaunay(t);
+    auto is = t.surface();
+    geodesic::Options opt;
+    opt.mode = geodesic::Mode::kFast;
+    for (Index target : {s.mesh().num_vertices() / 3, s.mesh().num_vertices() - 1}) opt.targets.push_back(target);
+    auto on_idt = geodesic::vertex_distances(is, {geometry::SurfacePoint::vertex(0)}, opt);
+    auto on_input = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, opt);
+    for (size_t k = 0; k < opt.targets.size(); ++k) {
+      const auto& p = on_idt.target_paths[k];
+      ASSERT_TRUE(p.reachable());
+      std::vector<intrinsic::IntrinsicPoint> pts;
+      for (const auto& q : p.points) {
+        if (q.kind == geometry::SurfacePoint::Kind::kVertex) pts.push_back({true, q.where.element, exact::Expr(0)});
+        else pts.push_back({false, q.element, exact::Expr(q.t_value == 0 ? exact::Rational(0) : exact::rational_from_double(q.t_value))});
+      }
+      auto c = intrinsic::trace_polyline(t, pts);
+      if (std::getenv("SYSTOLE_DEBUG_TRACE")) {
+        for (auto& q : pts) std::cerr << (q.is_vertex ? "v" : "e") << q.element << ":" << q.t.to_double() << " ";
+        std::cerr << "\n";
+        for (auto& q : c.points) std::cerr << int(q.kind) << "/" << q.element << " ";
+        std::cerr << "\n";
+      }
+      double want = on_input.target_paths[k].length_value;
+      EXPECT_NEAR(polyline_length(s, c), want, 1e-8 * want) << name << " target " << opt.targets[k];
+      EXPECT_NEAR(p.length_value, want, 1e-9 * want);
+      // The same straight runs: the same input edges, unless the shortest
+      // path is not unique (not the case for these targets).
+      EXPECT_EQ(c.edges_crossed, on_input.target_paths[k].edges_crossed) << name << " target " << opt.targets[k];
+    }
+  }
 }
 
 }  // namespace

@@ -32,33 +32,43 @@ Unfolding layout_face(const Surface& s, Index h) {
   return u;
 }
 
-Unfolding unfold_strip(const Surface& s, Index h, const std::vector<Index>& crossed) {
+StripBuilder::StripBuilder(const Surface& s, Index h) : s_(&s), u_(layout_face(s, h)) {
   const auto& m = s.mesh();
-  Unfolding u = layout_face(s, h);
-  // Map from the current face's halfedges to point indices.
-  Index cur[3] = {h, m.next(h), m.prev(h)};
-  size_t idx[3] = {0, 1, 2};  // point index of origin(cur[k])
-  for (Index g : crossed) {
-    int k = -1;
-    for (int i = 0; i < 3; ++i)
-      if (cur[i] == g) k = i;
-    if (k < 0) throw InvalidInput("unfold_strip: halfedge " + std::to_string(g) + " is not on the current face");
-    Index t = mesh::HalfedgeMesh::twin(g);
-    if (m.is_boundary(t)) throw InvalidInput("unfold_strip: cannot cross boundary edge " + std::to_string(m.edge(g)));
-    size_t pa = idx[k], pb = idx[(k + 1) % 3];  // g runs pa→pb; t runs pb→pa
-    Point2 r = apex(u.points[pb], u.points[pa], s.squared_length(m.edge(t)), s.squared_length(m.edge(m.prev(t))),
-                    s.squared_length(m.edge(m.next(t))), s.heron16(m.face(t)));
-    u.points.push_back(r);
-    u.vertices.push_back(m.origin(m.prev(t)));
-    u.faces.push_back(m.face(t));
-    cur[0] = t;
-    cur[1] = m.next(t);
-    cur[2] = m.prev(t);
-    idx[0] = pb;
-    idx[1] = pa;
-    idx[2] = u.points.size() - 1;
-  }
-  return u;
+  cur_[0] = h;
+  cur_[1] = m.next(h);
+  cur_[2] = m.prev(h);
+}
+
+int StripBuilder::side(Index g) const {
+  for (int k = 0; k < 3; ++k)
+    if (cur_[k] == g) return k;
+  return -1;
+}
+
+void StripBuilder::cross(Index g) {
+  const auto& m = s_->mesh();
+  int k = side(g);
+  if (k < 0) throw InvalidInput("unfold_strip: halfedge " + std::to_string(g) + " is not on the current face");
+  Index t = mesh::HalfedgeMesh::twin(g);
+  if (m.is_boundary(t)) throw InvalidInput("unfold_strip: cannot cross boundary edge " + std::to_string(m.edge(g)));
+  size_t pa = idx_[k], pb = idx_[(k + 1) % 3];  // g runs pa→pb; t runs pb→pa
+  Point2 r = apex(u_.points[pb], u_.points[pa], s_->squared_length(m.edge(t)), s_->squared_length(m.edge(m.prev(t))),
+                  s_->squared_length(m.edge(m.next(t))), s_->heron16(m.face(t)));
+  u_.points.push_back(r);
+  u_.vertices.push_back(m.origin(m.prev(t)));
+  u_.faces.push_back(m.face(t));
+  cur_[0] = t;
+  cur_[1] = m.next(t);
+  cur_[2] = m.prev(t);
+  idx_[0] = pb;
+  idx_[1] = pa;
+  idx_[2] = u_.points.size() - 1;
+}
+
+Unfolding unfold_strip(const Surface& s, Index h, const std::vector<Index>& crossed) {
+  StripBuilder b(s, h);
+  for (Index g : crossed) b.cross(g);
+  return b.take();
 }
 
 }  // namespace systole::geometry

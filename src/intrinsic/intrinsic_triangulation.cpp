@@ -149,7 +149,7 @@ IntrinsicTriangulation::CrossingSequence IntrinsicTriangulation::crossing_sequen
   return cs;
 }
 
-const Expr& IntrinsicTriangulation::exact_squared_length(Index e) {
+const Expr& IntrinsicTriangulation::exact_squared_length(Index e) const {
   auto& slot = exact_[static_cast<size_t>(e)];
   if (slot) return *slot;
   Index h = HalfedgeMesh::halfedge(e);

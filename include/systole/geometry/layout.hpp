@@ -36,6 +36,30 @@ struct Unfolding {
 /// positive x axis.
 Unfolding layout_face(const Surface& s, Index h);
 
+/// Incremental unfolding: lays out the face of h, then one face per cross().
+/// Tracers use it to walk face by face while deciding where to go next.
+class StripBuilder {
+ public:
+  StripBuilder(const Surface& s, Index h);
+  /// Unfolds across g, a halfedge of the current face (not a boundary edge).
+  void cross(Index g);
+  const Unfolding& unfolding() const { return u_; }
+  Unfolding take() { return std::move(u_); }
+  /// The current face's halfedges (cur(0) is the one entered through, or h
+  /// at the start) and the point index of each one's origin.
+  Index cur(int k) const { return cur_[k]; }
+  size_t point(int k) const { return idx_[k]; }
+  const Point2& corner(int k) const { return u_.points[idx_[k]]; }
+  /// k with cur(k) == g, or -1.
+  int side(Index g) const;
+
+ private:
+  const Surface* s_;
+  Unfolding u_;
+  Index cur_[3];
+  size_t idx_[3] = {0, 1, 2};
+};
+
 /// Starting with the face of h, unfolds across each halfedge of `crossed`
 /// (each must be an edge of the face reached so far, not a boundary edge),
 /// adding the opposite corner of every new face.

@@ -77,7 +77,7 @@ class IntrinsicTriangulation {
   /// Certified enclosure of the squared length of e.
   Bounds squared_length_bounds(Index e) const { return len2_[static_cast<size_t>(e)]; }
   /// Exact squared length of e (made and cached on first use).
-  const Expr& exact_squared_length(Index e);
+  const Expr& exact_squared_length(Index e) const;
   /// Whether the exact value is already known.
   bool has_exact_squared_length(Index e) const { return exact_[static_cast<size_t>(e)].has_value(); }
 
@@ -152,11 +152,11 @@ class IntrinsicTriangulation {
   std::vector<char> shared_;
   std::vector<std::int32_t> round_;
   std::vector<Bounds> len2_;
-  std::vector<std::optional<Expr>> exact_;
+  mutable std::vector<std::optional<Expr>> exact_;  // a cache
   std::vector<std::int32_t> in_offset_;  // CSR: input outgoing halfedges per vertex
   std::vector<Index> in_out_;
   std::uint64_t flips_ = 0;
-  Counters counters_;
+  mutable Counters counters_;
 };
 
 }  // namespace systole::intrinsic
