@@ -20,6 +20,7 @@ add_library(systole
   intrinsic/intrinsic_triangulation.cpp
   intrinsic/delaunay.cpp
   intrinsic/tracing.cpp
+  intrinsic/common_subdivision.cpp
   geodesic/window_propagation.cpp
   geodesic/trace.cpp
   io/read_off.cpp

@@ -397,3 +397,50 @@ TEST(IntrinsicTracing, GeodesicPathsOnTheDelaunayTriangulationTraceBack) {
 
 }  // namespace
 }  // namespace systole
+
+#include "systole/intrinsic/common_subdivision.hpp"
+
+namespace systole {
+namespace {
+
+TEST(IntrinsicCommonSubdivision, IsAConformingMeshOfTheSameSurface) {
+  for (const char* name : {"fandisk.off", "cheese.off", "holes.off"}) {
+    SYSTOLE_REQUIRE_SHARED(name);
+    auto s = io::load_surface(test::shared_mesh(name));
+    IntrinsicTriangulation t(s);
+    intrinsic::flip_to_delaunay(t);
+    auto cs = intrinsic::common_subdivision(t);
+    exact::Integer crossings(0);
+    for (Index e = 0; e < t.mesh().num_edges(); ++e) crossings += t.normal_coordinate(e);
+    EXPECT_EQ(exact::Integer(static_cast<std::int64_t>(cs.vertices.size())),
+              exact::Integer(s.mesh().num_vertices()) + crossings);
+    // An oriented manifold triangle mesh with the input's Euler characteristic.
+    auto sub = mesh::HalfedgeMesh::from_triangles(static_cast<Index>(cs.vertices.size()), cs.triangles);
+    EXPECT_EQ(sub.num_vertices() - sub.num_edges() + sub.num_faces(),
+              s.mesh().num_vertices() - s.mesh().num_edges() + s.mesh().num_faces()) << name;
+    EXPECT_EQ(sub.num_boundary_loops(), s.mesh().num_boundary_loops());
+    // Same area, every triangle proper.
+    double area = 0, want = s.total_area().to_double();
+    for (const auto& tri : cs.triangles) {
+      auto a = cs.vertices[static_cast<size_t>(tri[0])].on_input.position(s);
+      auto b = cs.vertices[static_cast<size_t>(tri[1])].on_input.position(s);
+      auto c = cs.vertices[static_cast<size_t>(tri[2])].on_input.position(s);
+      double u[3], v[3];
+      for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
+      double n0 = u[1] * v[2] - u[2] * v[1], n1 = u[2] * v[0] - u[0] * v[2], n2 = u[0] * v[1] - u[1] * v[0];
+      double A = 0.5 * std::sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+      ASSERT_GT(A, 0) << name;
+      area += A;
+    }
+    EXPECT_NEAR(area, want, 1e-9 * want) << name;
+    // Crossing vertices lie strictly inside their input and intrinsic edges.
+    for (size_t i = static_cast<size_t>(s.mesh().num_vertices()); i < cs.vertices.size(); ++i) {
+      ASSERT_GT(exact::sign(cs.vertices[i].on_input.t), 0);
+      ASSERT_GT(exact::sign(cs.vertices[i].on_intrinsic.t), 0);
+      ASSERT_LT(exact::compare(cs.vertices[i].on_intrinsic.t, exact::Expr(1)), 0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace systole
