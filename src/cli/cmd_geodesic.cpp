@@ -9,6 +9,7 @@
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/geodesic/distance.hpp"
+#include "systole/geodesic/intrinsic_delaunay.hpp"
 #include "systole/geodesic/trace.hpp"
 #include "systole/io/writers.hpp"
 
@@ -19,6 +20,7 @@ namespace {
 struct Common {
   std::string file;
   bool exact = false, fast = false, json = false;
+  bool idt = false, no_idt = false;
   int digits = 17;
   std::string out;
 };
@@ -29,7 +31,36 @@ void add_common(CLI::App* sub, Common& c) {
   sub->add_flag("--fast", c.fast, "double precision, same algorithm, no guarantee");
   sub->add_option("--digits", c.digits, "correct digits printed for exact values (default 17)")->check(CLI::Range(1, 10000));
   sub->add_flag("--json", c.json, "print JSON on stdout");
+  sub->add_flag("--intrinsic-delaunay", c.idt,
+                "compute on the intrinsic Delaunay triangulation (vertex points only; paths are traced back on the input)");
+  sub->add_flag("--no-intrinsic-delaunay", c.no_idt, "compute on the input triangulation (the default: measured faster, README)");
 }
+
+// Runs the engine on the input or on its intrinsic Delaunay triangulation.
+struct Engine {
+  std::unique_ptr<geodesic::DelaunayGeodesics> idt;
+  geodesic::DistanceField run(const geometry::Surface& s, const Common& c, const std::vector<geometry::SurfacePoint>& src,
+                              const geodesic::Options& o) {
+    if (c.idt && c.no_idt) throw InvalidInput("--intrinsic-delaunay and --no-intrinsic-delaunay exclude each other");
+    if (!c.idt) return geodesic::vertex_distances(s, src, o);
+    idt = std::make_unique<geodesic::DelaunayGeodesics>(s);
+    return idt->solve(src, o);
+  }
+  void report(nlohmann::ordered_json& j) const {
+    if (!idt) {
+      j["triangulation"] = "input";
+      return;
+    }
+    const auto& st = idt->delaunay_stats();
+    j["triangulation"] = "intrinsic-delaunay";
+    j["delaunay"] = {{"flips", st.flips}, {"seconds", st.seconds}, {"min_angle_before", st.min_angle_before},
+                     {"min_angle_after", st.min_angle_after}};
+  }
+  std::string text() const {
+    if (!idt) return "input triangulation";
+    return "intrinsic Delaunay triangulation (" + std::to_string(idt->delaunay_stats().flips) + " flips)";
+  }
+};
 
 geodesic::Options options_of(const Common& c) {
   if (c.exact && c.fast) throw InvalidInput("--exact and --fast exclude each other");
@@ -91,7 +122,8 @@ Runner add_distance(CLI::App& app) {
     o.radius = *radius;
     o.exact_values = c->json;  // exact expressions only when digits are printed
     exact::reset_decision_counters();
-    geodesic::DistanceField d = geodesic::vertex_distances(s, src, o);
+    Engine eng;
+    geodesic::DistanceField d = eng.run(s, *c, src, o);
     if (isatty(2)) std::cerr << "\n";
     if (!c->out.empty()) {
       if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no vertex positions to write; use --json");
@@ -121,6 +153,7 @@ Runner add_distance(CLI::App& app) {
       j["distance"] = dist;
       j["nearest_source"] = d.nearest_source;
       j["reached_vertices"] = reached;
+      eng.report(j);
       j["stats"] = stats_json(d.stats);
       if (!c->out.empty()) j["output"] = c->out;
       std::cout << j.dump(1) << "\n";
@@ -128,7 +161,7 @@ Runner add_distance(CLI::App& app) {
       std::cout << "distances from " << sources->size() << " source(s) on " << c->file << " ("
                 << (o.mode == geodesic::Mode::kExact ? "exact" : "fast") << ")\n"
                 << "  reached " << reached << " of " << d.value.size() << " vertices, farthest " << far << "\n"
-                << "  " << d.stats.windows_created << " windows, " << d.stats.seconds << " s\n";
+                << "  " << d.stats.windows_created << " windows, " << d.stats.seconds << " s, on the " << eng.text() << "\n";
       if (!c->out.empty()) std::cout << "  wrote " << c->out << "\n";
     }
     return 0;
@@ -151,7 +184,8 @@ Runner add_path(CLI::App& app) {
     geodesic::Options o = options_of(*c);
     o.query_points = {b};
     exact::reset_decision_counters();
-    geodesic::DistanceField d = geodesic::vertex_distances(s, {a}, o);
+    Engine eng;
+    geodesic::DistanceField d = eng.run(s, *c, {a}, o);
     if (isatty(2)) std::cerr << "\n";
     const geodesic::Path& p = d.query_paths[0];
     if (!c->out.empty()) {
@@ -185,11 +219,13 @@ Runner add_path(CLI::App& app) {
       j["points"] = pts;
       j["edges_crossed"] = p.edges_crossed;
       j["vertices_passed"] = p.vertices_passed;
+      eng.report(j);
       j["stats"] = stats_json(d.stats);
       std::cout << j.dump(1) << "\n";
     } else {
       std::cout << "path " << *from << " -> " << *to << " on " << c->file << "\n  length " << value_text(p, o.mode, c->digits)
-                << "\n  crosses " << p.edges_crossed.size() << " edges, bends at " << p.vertices_passed.size() << " vertices\n";
+                << "\n  crosses " << p.edges_crossed.size() << " edges, bends at " << p.vertices_passed.size()
+                << " vertices (computed on the " << eng.text() << ")\n";
       if (!c->out.empty()) std::cout << "  wrote " << c->out << "\n";
     }
     return 0;
