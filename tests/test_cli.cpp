@@ -1,6 +1,7 @@
 // The `systole` command end to end: exit codes, outputs, messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -145,4 +146,68 @@ TEST(Cli, Trace) {
   EXPECT_EQ(j["edges_crossed"].size(), 6u);
   EXPECT_EQ(run("trace builtin:grid --from v:0 --direction 1,0 --length 1").code, 3);
   EXPECT_EQ(run("trace builtin:grid --from f:0:1/3,1/3,1/3 --direction 1 --length 1").code, 3);
+}
+
+TEST(Cli, Delaunay) {
+  SYSTOLE_REQUIRE_SHARED("fandisk.off");
+  auto dir = systole::test::temp_dir("cli-delaunay");
+  std::string ov = (dir / "overlay.obj").string(), sub = (dir / "sub.off").string();
+  CliRun r = run("delaunay --json " + systole::test::shared_mesh("fandisk.off") + " -o " + ov + " --subdivision " + sub);
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["delaunay"], true);
+  EXPECT_GT(j["flips"].get<int>(), 0);
+  EXPECT_GE(j["min_angle_after"].get<double>(), j["min_angle_before"].get<double>());
+  // One polyline per intrinsic edge that is not an input edge.
+  std::ifstream in(ov);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) lines += line.rfind("l ", 0) == 0;
+  EXPECT_EQ(lines, j["edges_not_in_input"].get<int>());
+  CliRun info = run("info --json " + sub);
+  ASSERT_EQ(info.code, 0) << info.out;
+  auto ji = nlohmann::json::parse(info.out);
+  EXPECT_EQ(ji["genus"], 0);
+  EXPECT_EQ(ji["manifold"], true);
+  EXPECT_EQ(ji["faces"], j["subdivision"]["triangles"]);
+
+  // Fibonacci torus T(100): normal coordinates beyond 64 bits, lengths exact.
+  r = run("delaunay --json --edges builtin:fibonacci-torus:n=100");
+  ASSERT_EQ(r.code, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["largest_normal_coordinate_bits"].get<int>(), 64);
+  std::vector<std::string> lens;
+  for (auto& e : j["intrinsic_edges"]) lens.push_back(e["squared_length_exact"]);
+  std::sort(lens.begin(), lens.end());
+  EXPECT_EQ(lens, (std::vector<std::string>{"1", "1", "2"}));
+  // Small T(n): crossings are enumerated, and add up to the normal coordinate.
+  r = run("delaunay --json --edges builtin:fibonacci-torus:n=8");
+  ASSERT_EQ(r.code, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  for (auto& e : j["intrinsic_edges"]) {
+    ASSERT_TRUE(e["input_edges_crossed"].is_array());
+    EXPECT_EQ(std::to_string(e["input_edges_crossed"].size()), e["normal_coordinate"].get<std::string>());
+  }
+  // Nothing to draw for an intrinsic surface; a wrong overlay extension.
+  EXPECT_EQ(run("delaunay builtin:fibonacci-torus:n=8 -o " + ov).code, 3);
+  EXPECT_EQ(run("delaunay " + systole::test::shared_mesh("fandisk.off") + " -o " + (dir / "x.ply").string()).code, 3);
+  EXPECT_FALSE(fs::exists(dir / "x.ply"));
+}
+
+TEST(Cli, PathOnTheIntrinsicDelaunayTriangulation) {
+  SYSTOLE_REQUIRE_SHARED("fandisk.off");
+  std::string f = systole::test::shared_mesh("fandisk.off");
+  CliRun a = run("path --json --fast " + f + " --from v:0 --to v:2158");
+  CliRun b = run("path --json --fast --intrinsic-delaunay " + f + " --from v:0 --to v:2158");
+  ASSERT_EQ(a.code, 0) << a.out;
+  ASSERT_EQ(b.code, 0) << b.out;
+  auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(jb["triangulation"], "intrinsic-delaunay");
+  EXPECT_EQ(ja["triangulation"], "input");
+  EXPECT_EQ(ja["edges_crossed"], jb["edges_crossed"]);
+  EXPECT_NEAR(std::stod(ja["length"].get<std::string>()), std::stod(jb["length"].get<std::string>()), 1e-12);
+  // Face points are not located on the iDT: a clear error, exit 3.
+  CliRun c = run("path --intrinsic-delaunay " + f + " --from v:0 --to f:3:1/3,1/3,1/3");
+  EXPECT_EQ(c.code, 3);
+  EXPECT_NE(c.out.find("not a vertex"), std::string::npos) << c.out;
 }

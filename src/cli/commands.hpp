@@ -16,6 +16,7 @@ Runner add_make(CLI::App& app);
 Runner add_distance(CLI::App& app);
 Runner add_path(CLI::App& app);
 Runner add_trace(CLI::App& app);
+Runner add_delaunay(CLI::App& app);
 
 /// A FILE argument: a path, or builtin:KIND[:k=v,...].
 io::Input read_any(const std::string& spec);

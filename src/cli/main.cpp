@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   reg(cli::add_distance);
   reg(cli::add_path);
   reg(cli::add_trace);
+  reg(cli::add_delaunay);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

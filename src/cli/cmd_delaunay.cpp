@@ -1,0 +1,154 @@
+// `systole delaunay`: flip to the intrinsic Delaunay triangulation and report.
+#include <unistd.h>
+
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+#include "systole/intrinsic/common_subdivision.hpp"
+#include "systole/intrinsic/delaunay.hpp"
+#include "systole/io/writers.hpp"
+
+namespace systole::cli {
+using mesh::Index;
+
+namespace {
+std::array<double, 3> to3(const geometry::Point3& p) {
+  return {exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])};
+}
+}  // namespace
+
+Runner add_delaunay(CLI::App& app) {
+  auto* sub = app.add_subcommand("delaunay", "Flip to the intrinsic Delaunay triangulation (exact predicates, normal coordinates)");
+  struct Opts {
+    std::string file, overlay, subdivision;
+    bool json = false, edges = false;
+    std::uint64_t limit = 100000;
+    int digits = 17;
+  };
+  auto o = std::make_shared<Opts>();
+  sub->add_option("FILE", o->file, "surface: mesh, intrinsic .json or builtin:KIND[:k=v,...] (default: builtin:fibonacci-torus:n=30)");
+  sub->add_option("-o,--output", o->overlay, "OBJ: the input mesh with the intrinsic edges traced on it as polylines");
+  sub->add_option("--subdivision", o->subdivision, "mesh file (.obj .off .ply): the common subdivision, triangulated");
+  sub->add_flag("--json", o->json, "print JSON on stdout");
+  sub->add_flag("--edges", o->edges, "list every intrinsic edge: ends, normal coordinate, length, input edges crossed");
+  sub->add_option("--crossing-limit", o->limit,
+                  "with --edges: enumerate the crossings of an edge only up to this many (default 100000); larger "
+                  "edges are reported by their normal coordinate alone");
+  sub->add_option("--digits", o->digits, "correct digits of edge lengths with --edges (default 17)")->check(CLI::Range(1, 10000));
+  return [o]() {
+    // The default surface has skinny triangles, so flipping has work to do.
+    std::string spec = o->file.empty() ? std::string("builtin:fibonacci-torus:n=30") : o->file;
+    if (o->file.empty()) std::cerr << "systole delaunay: no FILE given, using the built-in surface " << spec << "\n";
+    geometry::Surface s = io::to_surface(read_any(spec));
+    if ((!o->overlay.empty() || !o->subdivision.empty()) && !s.embedded())
+      throw InvalidInput("an intrinsic surface has no vertex positions to draw: use --json (and --edges)");
+    if (!o->overlay.empty() && io::extension(o->overlay) != "obj")
+      throw InvalidInput(o->overlay + ": the overlay is written as .obj (triangles and polylines)");
+    exact::reset_decision_counters();
+    intrinsic::IntrinsicTriangulation t(s);
+    std::function<void(std::uint64_t)> progress;
+    if (isatty(2)) progress = [](std::uint64_t f) { std::cerr << "\r  " << f << " flips" << std::flush; };
+    intrinsic::DelaunayStats st = intrinsic::flip_to_delaunay(t, progress);
+    if (isatty(2)) std::cerr << "\n";
+    Index offending = -1;
+    bool ok = intrinsic::is_delaunay(t, &offending);
+    if (!ok) throw std::logic_error("flipping ended on a non-Delaunay edge " + std::to_string(offending));
+    std::size_t flipped = 0;
+    for (Index e = 0; e < t.mesh().num_edges(); ++e) flipped += !t.shared(e);
+    exact::Integer biggest = t.max_normal_coordinate();
+
+    if (!o->overlay.empty()) {
+      io::MeshOutput m;
+      for (auto& p : s.positions()) m.positions.push_back(to3(p));
+      for (Index f = 0; f < s.mesh().num_faces(); ++f) m.triangles.push_back(s.mesh().face_vertices(f));
+      for (Index e = 0; e < t.mesh().num_edges(); ++e) {
+        if (t.shared(e)) continue;
+        auto c = intrinsic::trace_edge(t, 2 * e);
+        std::vector<std::array<double, 3>> line;
+        for (auto& q : c.points) line.push_back(q.position(s));
+        m.polylines.push_back(std::move(line));
+      }
+      io::write_mesh(o->overlay, m);
+    }
+    std::size_t sub_triangles = 0, sub_vertices = 0;
+    if (!o->subdivision.empty()) {
+      auto cs = intrinsic::common_subdivision(t);
+      io::MeshOutput m;
+      for (auto& v : cs.vertices) m.positions.push_back(v.on_input.position(s));
+      m.triangles = cs.triangles;
+      io::write_mesh(o->subdivision, m);
+      sub_triangles = cs.triangles.size();
+      sub_vertices = cs.vertices.size();
+    }
+    const auto& c = t.counters();
+    if (o->json) {
+      nlohmann::ordered_json j;
+      j["file"] = spec;
+      j["faces"] = s.mesh().num_faces();
+      j["edges"] = s.mesh().num_edges();
+      j["flips"] = st.flips;
+      j["edges_not_in_input"] = flipped;
+      j["largest_normal_coordinate"] = biggest.to_string();
+      j["largest_normal_coordinate_bits"] = biggest.bit_length();
+      j["min_angle_before"] = st.min_angle_before;
+      j["min_angle_after"] = st.min_angle_after;
+      j["seconds"] = st.seconds;
+      j["delaunay"] = ok;
+      j["predicates"] = {{"by_intervals", c.interval_decisions}, {"exact", c.exact_decisions},
+                         {"lengths_unfolded", c.unfolded_lengths}, {"faces_unfolded", c.faces_unfolded},
+                         {"rational_lengths", c.rational_lengths}, {"intervals_tightened", c.tightened},
+                         {"probabilistic_ties", exact::decision_counters().probabilistic()}};
+      if (o->edges) {
+        auto arr = nlohmann::ordered_json::array();
+        for (Index e = 0; e < t.mesh().num_edges(); ++e) {
+          nlohmann::ordered_json x;
+          Index h = 2 * e;
+          x["edge"] = e;
+          x["from"] = t.mesh().origin(h);
+          x["to"] = t.mesh().tip(h);
+          x["normal_coordinate"] = t.normal_coordinate(e).to_string();
+          if (t.shared(e)) x["input_edge"] = mesh::HalfedgeMesh::edge(t.shared_input_halfedge(h));
+          const exact::Expr& L2 = t.exact_squared_length(e);
+          x["squared_length"] = L2.decimal(o->digits);
+          if (L2.is_rational()) x["squared_length_exact"] = exact::exact_text(L2.rational());
+          auto n = t.normal_coordinate(e).to_int64();
+          if (!t.shared(e) && n && static_cast<std::uint64_t>(*n) <= o->limit) {
+            auto cs = t.crossing_sequence(h, o->limit);
+            std::vector<Index> seq;
+            std::map<Index, std::uint64_t> count;
+            for (Index g : cs.crossed) seq.push_back(mesh::HalfedgeMesh::edge(g)), ++count[seq.back()];
+            x["input_edges_crossed"] = seq;
+            nlohmann::ordered_json per = nlohmann::ordered_json::object();
+            for (auto& [a, k] : count) per[std::to_string(a)] = k;
+            x["crossings_per_input_edge"] = per;
+          } else if (!t.shared(e)) {
+            x["input_edges_crossed"] = "not enumerated: more than --crossing-limit";
+          }
+          arr.push_back(x);
+        }
+        j["intrinsic_edges"] = arr;
+      }
+      if (!o->overlay.empty()) j["overlay"] = o->overlay;
+      if (!o->subdivision.empty()) j["subdivision"] = {{"file", o->subdivision}, {"vertices", sub_vertices}, {"triangles", sub_triangles}};
+      std::cout << j.dump(1) << "\n";
+    } else {
+      std::cout << "intrinsic Delaunay triangulation of " << spec << "\n"
+                << "  " << st.flips << " flips in " << st.seconds << " s; " << flipped << " of " << s.mesh().num_edges()
+                << " edges are not input edges\n"
+                << "  largest normal coordinate " << biggest.to_string() << " (" << biggest.bit_length() << " bits)\n"
+                << "  minimum angle " << st.min_angle_before << " -> " << st.min_angle_after << " degrees\n"
+                << "  predicates: " << c.interval_decisions << " settled by double intervals, " << c.exact_decisions
+                << " exactly; " << exact::decision_counters().probabilistic() << " probabilistic ties\n";
+      if (!o->overlay.empty()) std::cout << "  wrote " << o->overlay << "\n";
+      if (!o->subdivision.empty())
+        std::cout << "  wrote " << o->subdivision << " (" << sub_vertices << " vertices, " << sub_triangles << " triangles)\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace systole::cli
