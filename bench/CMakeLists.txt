@@ -8,3 +8,8 @@ add_executable(bench_geodesic bench_geodesic.cpp)
 target_link_libraries(bench_geodesic PRIVATE systole)
 target_include_directories(bench_geodesic PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR})
 target_compile_definitions(bench_geodesic PRIVATE SYSTOLE_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
+
+add_executable(bench_intrinsic bench_intrinsic.cpp)
+target_link_libraries(bench_intrinsic PRIVATE systole)
+target_include_directories(bench_intrinsic PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR})
+target_compile_definitions(bench_intrinsic PRIVATE SYSTOLE_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")

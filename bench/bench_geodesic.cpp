@@ -20,79 +20,15 @@
 #include "systole/geodesic/distance.hpp"
 #include "systole/io/input.hpp"
 #include "systole/io/writers.hpp"
+#include "bench_support.hpp"
 
 using namespace systole;
+using bench::measure;
+using bench::Result;
 using mesh::Index;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalMesh = CGAL::Surface_mesh<K::Point_3>;
 using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<K, CgalMesh>>;
-
-namespace {
-// 1-to-4 midpoint subdivision, exact (midpoints of rationals are rationals).
-io::MeshData subdivide(const io::MeshData& in) {
-  io::MeshData out;
-  out.path = in.path + "+sub";
-  out.positions = in.positions;
-  std::map<std::pair<Index, Index>, Index> mid;
-  auto m = [&](Index a, Index b) {
-    auto k = std::minmax(a, b);
-    auto it = mid.find(k);
-    if (it != mid.end()) return it->second;
-    geometry::Point3 p;
-    for (int i = 0; i < 3; ++i) p[i] = (in.positions[a][i] + in.positions[b][i]) / 2;
-    out.positions.push_back(p);
-    return mid[k] = static_cast<Index>(out.positions.size() - 1);
-  };
-  for (auto& t : in.polygons) {
-    Index a = t[0], b = t[1], c = t[2], ab = m(a, b), bc = m(b, c), ca = m(c, a);
-    for (auto tri : {std::vector<Index>{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}}) {
-      out.polygons.push_back(tri);
-      out.polygon_lines.push_back(0);
-    }
-  }
-  return out;
-}
-
-struct Result {
-  double cpu = -1;
-  long rss_kb = 0;
-  double checksum = 0;
-  bool timed_out = false;
-};
-
-template <class F>
-Result measure(F body, int limit_s) {
-  int fd[2];
-  if (pipe(fd) != 0) return {};
-  pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    if (limit_s > 0) alarm(static_cast<unsigned>(limit_s));
-    std::clock_t c0 = std::clock();
-    double sum = body();
-    double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
-    double msg[2] = {cpu, sum};
-    (void)!write(fd[1], msg, sizeof msg);
-    _exit(0);
-  }
-  close(fd[1]);
-  double msg[2] = {-1, 0};
-  ssize_t n = read(fd[0], msg, sizeof msg);
-  close(fd[0]);
-  int status = 0;
-  struct rusage ru;
-  wait4(pid, &status, 0, &ru);
-  Result r;
-  r.rss_kb = ru.ru_maxrss;
-  if (n == static_cast<ssize_t>(sizeof msg)) {
-    r.cpu = msg[0];
-    r.checksum = msg[1];
-  } else {
-    r.timed_out = true;
-  }
-  return r;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   int exact_limit = 120;
@@ -108,7 +44,7 @@ int main(int argc, char** argv) {
   for (const std::string& name : names) {
     std::string base = name.substr(0, name.find('+'));
     io::MeshData md = io::read_mesh(dir + "/" + base + ".off");
-    for (size_t pos = name.find("+sub"); pos != std::string::npos; pos = name.find("+sub", pos + 1)) md = subdivide(md);
+    md = bench::refine_by_name(std::move(md), name);
     io::Input in = io::input_from_mesh(md);
     geometry::Surface s = io::to_surface(in);
     const double F = s.mesh().num_faces();
@@ -132,17 +68,19 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "  %s fast: %zu windows, %zu saddles\n", name.c_str(), d.stats.windows_created, d.stats.saddle_vertices);
       return sum;
     };
-    Result fast = measure([&] { return ours(geodesic::Mode::kFast); }, 0);
-    Result ex = F <= 80000 ? measure([&] { return ours(geodesic::Mode::kExact); }, exact_limit) : Result{-1, 0, 0, true};
+    Result fast = measure([&](double* v) { v[0] = ours(geodesic::Mode::kFast); }, 0);
+    Result ex;
+    ex.timed_out = true;
+    if (F <= 80000) ex = measure([&](double* v) { v[0] = ours(geodesic::Mode::kExact); }, exact_limit);
     Result cg = measure(
-        [&] {
+        [&](double* out) {
           CgalMesh cm;
           CGAL::IO::read_polygon_mesh(off, cm);
           SP sp(cm);
           sp.add_source_point(*vertices(cm).begin());
           double sum = 0;
           for (auto v : vertices(cm)) sum += sp.shortest_distance_to_source_points(v).first;
-          return sum;
+          out[0] = sum;
         },
         0);
     std::remove(off.c_str());
@@ -152,7 +90,7 @@ int main(int argc, char** argv) {
     else std::snprintf(exs, sizeof exs, "%.3f", ex.cpu), std::snprintf(exr, sizeof exr, "%.2f", cg.cpu / ex.cpu);
     std::printf("%-20s %8.0f | %10.3f %8.2f | %10s %8.2f %6s | %10.3f %8.2f | %6.2f     %s   (sum diff %.2e)\n", name.c_str(), F,
                 fast.cpu, kb(fast), exs, kb(ex), "", cg.cpu, kb(cg), cg.cpu / fast.cpu, exr,
-                std::fabs(fast.checksum - cg.checksum) / cg.checksum);
+                std::fabs(fast.value[0] - cg.value[0]) / cg.value[0]);
     std::fflush(stdout);
   }
   return 0;

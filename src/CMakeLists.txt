@@ -7,6 +7,7 @@ add_library(systole
   exact/expr_calcium.cpp
   exact/calcium_bridge.c
   exact/expr_modular.cpp
+  exact/expr_multiquadratic.cpp
   exact/expr_text.cpp
   exact/real_functions.cpp
   exact/sign_sum_sqrt.cpp

@@ -34,6 +34,6 @@ set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 
 # The examples must run.
 add_test(NAME example_exact_torus COMMAND example_exact_torus)
-set_tests_properties(example_exact_torus PROPERTIES PASS_REGULAR_EXPRESSION "decided by calcium")
+set_tests_properties(example_exact_torus PROPERTIES PASS_REGULAR_EXPRESSION "decided by field")
 add_test(NAME example_validate COMMAND example_validate)
 set_tests_properties(example_validate PROPERTIES PASS_REGULAR_EXPRESSION "genus 2")

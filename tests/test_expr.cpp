@@ -85,19 +85,44 @@ TEST(Predicates, NearTieOrderedCorrectly) {
   EXPECT_EQ(compare(s, s2 - eps), 1);
 }
 
-TEST(Predicates, TrueTiesDecidedByCalcium) {
-  // √2·√3 = √6 and √(2+√3) = (√6+√2)/2: different nodes, equal values.
+TEST(Predicates, TrueTiesDecidedExactly) {
+  // √2·√3 = √6 (square roots of rationals: exact field arithmetic) and
+  // √(2+√3) = (√6+√2)/2 (nested: Calcium): different nodes, equal values.
   Decision d = decide_compare(sqrt(Expr(2)) * sqrt(Expr(3)), sqrt(Expr(6)));
   EXPECT_EQ(d.sign, 0);
-  EXPECT_EQ(d.method, Method::kCalcium);
+  EXPECT_EQ(d.method, Method::kField);
   Decision n = decide_compare(sqrt(Expr(2) + sqrt(Expr(3))), (sqrt(Expr(6)) + sqrt(Expr(2))) / Expr(2));
   EXPECT_EQ(n.sign, 0);
   EXPECT_FALSE(n.probabilistic());
 }
 
+TEST(Predicates, MultiquadraticFieldDecidesTiesWithManyRadicals) {
+  // (√2+√3+√5+√7+√11)² = 28 + 2·Σ_{i<j} √(p_i p_j), and the same with one
+  // cross term off by 2^-200 (non-zero, proven so exactly).
+  const long p[5] = {2, 3, 5, 7, 11};
+  Expr s, cross;
+  for (long a : p) s += sqrt(Expr(a));
+  for (int i = 0; i < 5; ++i)
+    for (int j = i + 1; j < 5; ++j) cross += sqrt(Expr(p[i] * p[j]));
+  Expr rhs = Expr(28) + Expr(2) * cross;
+  Decision d = decide_compare(s * s, rhs);
+  EXPECT_EQ(d.sign, 0);
+  EXPECT_EQ(d.method, Method::kField);
+  Rational tiny(1);
+  mpz_class two = 2;
+  mpz_pow_ui(two.get_mpz_t(), two.get_mpz_t(), 200);
+  tiny /= Rational(two);
+  Decision n = decide_compare(s * s / (Expr(1) + Expr(tiny) * sqrt(Expr(13))), rhs / (Expr(1) + Expr(tiny) * sqrt(Expr(13))));
+  EXPECT_EQ(n.sign, 0);  // equal after dividing both by the same irrational
+  Decision m = decide_compare(s * s, rhs + Expr(tiny) * sqrt(Expr(17)));
+  EXPECT_EQ(m.sign, -1);
+  EXPECT_FALSE(m.probabilistic());
+}
+
 TEST(Predicates, ModularTestWhenRankIsLarge) {
   RestoreOptions keep;
   filter_options().calcium_max_radicals = 0;  // force the modular path
+  filter_options().field_max_base = 0;
   filter_options().calcium_max_nested = 0;
   // √8 - 2√2 = 0: the coprime base must make the two radicals consistent.
   Decision z = decide_sign(sqrt(Expr(8)) - Expr(2) * sqrt(Expr(2)));

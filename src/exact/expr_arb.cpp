@@ -98,6 +98,7 @@ const char* method_name(Method m) {
     case Method::kBall: return "ball";
     case Method::kCalcium: return "calcium";
     case Method::kModular: return "modular";
+    case Method::kField: return "field";
   }
   return "?";
 }
@@ -109,7 +110,7 @@ std::uint64_t DecisionCounters::total() const {
 }
 std::uint64_t DecisionCounters::escalated() const {
   return by_method[static_cast<int>(Method::kBall)] + by_method[static_cast<int>(Method::kCalcium)] +
-         by_method[static_cast<int>(Method::kModular)];
+         by_method[static_cast<int>(Method::kModular)] + by_method[static_cast<int>(Method::kField)];
 }
 DecisionCounters& decision_counters() {
   static DecisionCounters c;
@@ -155,9 +156,14 @@ Decision decide_sign(const Expr& x) {
   slong cap = (std::max)(static_cast<slong>(opt.cap_bits), 8 * start);
   Decision d = refine(n, start, cap);
   if (d.sign != 2) return record(d);
-  // Tie suspected: the graded procedure.
-  detail::ZeroTest z = detail::calcium_zero_test(n, opt.calcium_max_radicals, opt.calcium_max_nested);
-  Method zero_method = Method::kCalcium;
+  // Tie suspected: the graded procedure. Square roots of rationals first go
+  // to exact arithmetic in their multiquadratic field (no factoring).
+  detail::ZeroTest z = detail::multiquadratic_zero_test(n, opt.field_max_base, opt.field_max_terms);
+  Method zero_method = Method::kField;
+  if (z == detail::ZeroTest::kUnknown) {
+    z = detail::calcium_zero_test(n, opt.calcium_max_radicals, opt.calcium_max_nested);
+    zero_method = Method::kCalcium;
+  }
   if (z == detail::ZeroTest::kUnknown && opt.allow_probabilistic) {
     z = detail::modular_zero_test(n, opt.modular_primes);
     zero_method = Method::kModular;

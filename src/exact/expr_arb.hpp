@@ -2,6 +2,8 @@
 #pragma once
 #include <arb.h>
 
+#include <vector>
+
 #include "expr_node.hpp"
 
 namespace systole::exact::detail {
@@ -19,5 +21,21 @@ const arb_struct* eval_arb(const Node* root, slong prec);
 enum class ZeroTest { kZero, kNonzero, kUnknown };
 ZeroTest calcium_zero_test(const Node* root, int max_radicals, int max_nested);
 ZeroTest modular_zero_test(const Node* root, int primes);
+/// Exact arithmetic in the multiquadratic field Q(√b_1..√b_k) over a coprime
+/// base of the graph's radicands (square roots of rationals only, k ≤
+/// max_base): a proof either way, no factoring. kUnknown when out of reach.
+ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms);
+
+/// Splits positive integers into a coprime base: pairwise coprime factors
+/// (> 1, none a perfect square) such that every input is a product of powers
+/// of them.
+std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs);
+/// √q = c · Π_{j ∈ odd} √base[j] for a rational q ≥ 0 whose numerator and
+/// denominator factor over the base.
+struct RadicalForm {
+  Rational c;
+  std::vector<int> odd;  // indices into the base
+};
+RadicalForm factor_radical(const Rational& q, const std::vector<mpz_class>& base);
 
 }  // namespace systole::exact::detail

@@ -160,8 +160,8 @@ const std::vector<u64>& primes_3_mod_4() {
   return ps;
 }
 
-// Splits a set of positive integers into a coprime base: pairwise coprime
-// factors (> 1) such that every input is a product of powers of them.
+}  // namespace
+
 std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs) {
   std::vector<mpz_class> base;
   while (!xs.empty()) {
@@ -190,11 +190,6 @@ std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs) {
 }
 
 // √(n/d) = √(n·d)/d = c · Π √b_j over the odd exponents.
-struct RadicalForm {
-  Rational c;
-  std::vector<int> odd;  // indices into the base
-};
-
 RadicalForm factor_radical(const Rational& q, const std::vector<mpz_class>& base) {
   mpz_class n = q.get_num() * q.get_den();
   mpz_class square_part = 1;
@@ -213,7 +208,6 @@ RadicalForm factor_radical(const Rational& q, const std::vector<mpz_class>& base
   f.c.canonicalize();
   return f;
 }
-}  // namespace
 
 ZeroTest modular_zero_test(const Node* root, int primes) {
   std::vector<const Node*> order = topological_order(root);

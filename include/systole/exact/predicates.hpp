@@ -1,5 +1,6 @@
 // Filtered, certified sign decisions on Expr values (DESIGN.md, Numbers §3-4).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -16,7 +17,9 @@ enum class Method : std::uint8_t {
   kBall,       // Arb ball excluded zero at some precision
   kCalcium,    // Calcium proved the value is zero
   kModular,    // zero in several prime fields: declared a tie, probabilistic
+  kField,      // exact arithmetic in Q(√b_1..√b_k) (square roots of rationals): exact
 };
+inline constexpr int kNumMethods = 7;
 const char* method_name(Method m);
 
 struct Decision {
@@ -28,7 +31,7 @@ struct Decision {
 
 /// Counts of decisions by method since the last reset (process-wide).
 struct DecisionCounters {
-  std::uint64_t by_method[6] = {0, 0, 0, 0, 0, 0};
+  std::uint64_t by_method[kNumMethods] = {};
   std::uint64_t total() const;
   std::uint64_t probabilistic() const { return by_method[static_cast<int>(Method::kModular)]; }
   std::uint64_t escalated() const;  // decisions that needed more than doubles
@@ -41,6 +44,8 @@ struct FilterOptions {
   long min_bits = 64;          // first Arb precision (plus the node depth)
   long cap_bits = 4096;        // precision after which a tie is suspected
   long hard_cap_bits = 1L << 16;  // refining a (believed) non-zero stops here (NumericLimit)
+  int field_max_base = 12;        // multiquadratic exact test: at most this many independent radicals
+  std::size_t field_max_terms = 4096;  // ... and elements of at most this many terms
   int calcium_max_radicals = 8;   // "small rank" for Calcium (square roots of rationals)
   int calcium_max_nested = 16;    // the same when some radicand is itself irrational
   int modular_primes = 4;

@@ -1,0 +1,129 @@
+// Tie procedure, exact stage for square roots of rationals: arithmetic in
+// K = Q(√b_1..√b_k), b_j a coprime base of the radicands (pairwise coprime,
+// none a square). The products √b_S = Π_{j∈S} √b_j over subsets S form a
+// basis of K over Q (Besicovitch 1940: square roots of pairwise coprime
+// non-squares are linearly independent), so a value is zero exactly when
+// all its coordinates are. Unlike Calcium it never factors an integer (the
+// base comes from gcds), which is what made Calcium slow on mesh ties.
+#include <algorithm>
+#include <cstdint>
+#include <unordered_map>
+
+#include "expr_arb.hpp"
+
+namespace systole::exact::detail {
+
+namespace {
+using Mask = std::uint32_t;
+// Sparse element: (S, coefficient) sorted by S, no zero coefficients.
+using Elem = std::vector<std::pair<Mask, Rational>>;
+
+struct Field {
+  std::vector<mpz_class> base;
+  std::size_t max_terms;
+  bool overflow = false;
+
+  Elem normalize(std::unordered_map<Mask, Rational>& acc) const {
+    Elem r;
+    r.reserve(acc.size());
+    for (auto& [m, q] : acc)
+      if (sgn(q) != 0) r.push_back({m, std::move(q)});
+    std::sort(r.begin(), r.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    return r;
+  }
+  Elem add(const Elem& a, const Elem& b, bool negate_b) {
+    std::unordered_map<Mask, Rational> acc;
+    for (auto& [m, q] : a) acc[m] += q;
+    for (auto& [m, q] : b) acc[m] += negate_b ? Rational(-q) : q;
+    Elem r = normalize(acc);
+    if (r.size() > max_terms) overflow = true;
+    return r;
+  }
+  Elem mul(const Elem& a, const Elem& b) {
+    if (a.size() * b.size() > 64 * max_terms) {
+      overflow = true;
+      return {};
+    }
+    std::unordered_map<Mask, Rational> acc;
+    for (auto& [ma, qa] : a)
+      for (auto& [mb, qb] : b) {
+        Rational c = qa * qb;
+        Mask both = ma & mb;
+        for (std::size_t j = 0; both; ++j, both >>= 1)
+          if (both & 1) c *= base[j];
+        acc[ma ^ mb] += c;
+      }
+    Elem r = normalize(acc);
+    if (r.size() > max_terms) overflow = true;
+    return r;
+  }
+  static Elem conj(const Elem& a, std::size_t j) {
+    Elem r = a;
+    for (auto& [m, q] : r)
+      if (m >> j & 1) q = -q;
+    return r;
+  }
+  // a / b: multiply by the conjugates of b until b is rational.
+  Elem div(Elem a, Elem b) {
+    for (std::size_t j = 0; j < base.size() && !overflow; ++j) {
+      bool has = false;
+      for (auto& t : b) has = has || (t.first >> j & 1);
+      if (!has) continue;
+      Elem c = conj(b, j);
+      a = mul(a, c);
+      b = mul(b, c);
+    }
+    if (overflow || b.empty()) {
+      overflow = true;
+      return {};
+    }
+    Rational inv = 1 / b[0].second;  // b is rational now: its only term has S = ∅
+    for (auto& t : a) t.second *= inv;
+    return a;
+  }
+};
+}  // namespace
+
+ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms) {
+  std::vector<const Node*> order = topological_order(root);
+  std::vector<mpz_class> radicands;
+  for (const Node* n : order) {
+    if (n->op != Op::kSqrt) continue;
+    if (n->a->op != Op::kRational) return ZeroTest::kUnknown;  // nested
+    radicands.push_back((*n->a->q).get_num() * (*n->a->q).get_den());
+  }
+  Field F{coprime_base(radicands), max_terms};
+  if (F.base.size() > static_cast<std::size_t>(max_base) || F.base.size() > 31) return ZeroTest::kUnknown;
+  std::unordered_map<const Node*, Elem> val;
+  for (const Node* n : order) {
+    Elem r;
+    switch (n->op) {
+      case Op::kRational:
+        if (sgn(*n->q) != 0) r.push_back({0, *n->q});
+        break;
+      case Op::kAdd: r = F.add(val[n->a], val[n->b], false); break;
+      case Op::kSub: r = F.add(val[n->a], val[n->b], true); break;
+      case Op::kMul: r = F.mul(val[n->a], val[n->b]); break;
+      case Op::kDiv:
+        if (val[n->b].empty()) return ZeroTest::kUnknown;  // division by zero: not ours to judge
+        r = F.div(val[n->a], val[n->b]);
+        break;
+      case Op::kNeg:
+        r = val[n->a];
+        for (auto& t : r) t.second = -t.second;
+        break;
+      case Op::kSqrt: {
+        RadicalForm f = factor_radical(*n->a->q, F.base);
+        Mask m = 0;
+        for (int j : f.odd) m |= Mask(1) << j;
+        if (sgn(f.c) != 0) r.push_back({m, f.c});
+        break;
+      }
+    }
+    if (F.overflow) return ZeroTest::kUnknown;
+    val[n] = std::move(r);
+  }
+  return val[root].empty() ? ZeroTest::kZero : ZeroTest::kNonzero;
+}
+
+}  // namespace systole::exact::detail
