@@ -3,7 +3,7 @@
 // (the floating-point iDT of CGAL's heat method: lengths only, no normal
 // coordinates, lengths mollified) in one run; then the common subdivision.
 // Each measurement runs in a forked child; memory is the child's peak minus
-// what it inherited.
+// what it inherited. CGAL's time is its iDT construction alone (no file reading).
 //   ./build/bench/bench_intrinsic [mesh names...]
 // Names: a file of ../shared/meshes without .off, then +sub (1-to-4),
 // +loop (Loop subdivision), +split3 (1-to-3 centroid split), in order.
@@ -62,12 +62,12 @@ int main(int argc, char** argv) {
         },
         0);
     bench::Result cg = bench::measure(
-        [&](double*) {
+        [&](double* v) {
           CgalMesh cm;
           CGAL::IO::read_polygon_mesh(off, cm);
           std::clock_t c0 = std::clock();
           CgalIdt idt(cm);
-          std::fprintf(stderr, "  CGAL iDT construction alone: %.3f s\n", double(std::clock() - c0) / CLOCKS_PER_SEC);
+          v[0] = double(std::clock() - c0) / CLOCKS_PER_SEC;  // construction alone, without reading the file
         },
         0);
     bench::Result sub;
@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
           0);
     std::remove(off.c_str());
     std::printf("%-28s %8.0f | %8.0f %8.3f %8.2f %7.2f%% | %8.3f %8.2f | %8.2f | %9.3f %8.2f\n", name.c_str(), F,
-                ours.value[0], ours.cpu, double(ours.extra_kb) / F, ours.value[1], cg.cpu, double(cg.extra_kb) / F,
-                cg.cpu / ours.cpu, subdivision ? sub.value[0] : -1.0, subdivision ? double(sub.extra_kb) / F : 0.0);
+                ours.value[0], ours.cpu, double(ours.extra_kb) / F, ours.value[1], cg.value[0], double(cg.extra_kb) / F,
+                cg.value[0] / ours.cpu, subdivision ? sub.value[0] : -1.0, subdivision ? double(sub.extra_kb) / F : 0.0);
     std::fflush(stdout);
   }
   return 0;

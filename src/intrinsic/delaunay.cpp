@@ -1,5 +1,6 @@
 #include "systole/intrinsic/delaunay.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -8,11 +9,22 @@
 namespace systole::intrinsic {
 
 double min_angle_degrees(const IntrinsicTriangulation& t) {
+  // The smallest angle has the largest cosine: one acos at the end.
   const auto& m = t.mesh();
-  double best = 180;
-  for (Index h = 0; h < m.num_halfedges(); ++h)
-    if (!m.is_boundary(h)) best = std::min(best, t.opposite_angle(h) * 180 / std::numbers::pi);
-  return best;
+  double best_cos = -1;
+  bool any = false;
+  for (Index h = 0; h < m.num_halfedges(); ++h) {
+    if (m.is_boundary(h)) continue;
+    auto mid = [&](Index g) {
+      Bounds b = t.squared_length_bounds(m.edge(g));
+      return 0.5 * (b.lo + b.hi);
+    };
+    double a = mid(h), b = mid(m.next(h)), c = mid(m.prev(h));
+    best_cos = std::max(best_cos, (b + c - a) / (2 * std::sqrt(b * c)));
+    any = true;
+  }
+  if (!any) return 0;
+  return std::acos(std::clamp(best_cos, -1.0, 1.0)) * 180 / std::numbers::pi;
 }
 
 DelaunayStats flip_to_delaunay(IntrinsicTriangulation& t, const std::function<void(std::uint64_t)>& progress) {

@@ -28,7 +28,11 @@
 namespace systole::intrinsic {
 
 namespace {
-using Interval = CGAL::Interval_nt<true>;
+// Intervals without per-operation rounding-mode switches: every function
+// that computes with them holds a Protect_FPU_rounding scope (one switch
+// per predicate instead of one per operation).
+using Interval = CGAL::Interval_nt<false>;
+using Protect = CGAL::Protect_FPU_rounding<true>;
 
 // A squared length above this relative width is re-tightened from its exact
 // value, so the filter does not decay along chains of flips.
@@ -55,10 +59,31 @@ std::int64_t small(const Integer& x, const char* what) {
 
 IntrinsicTriangulation::IntrinsicTriangulation(const Surface& input) : input_(&input), mesh_(input.mesh()) {
   const auto& m = input.mesh();
-  for (Index f = 0; f < m.num_faces(); ++f)
+  Protect guard;
+  // Zero-area faces: the interval of 16·area² decides almost every face; the
+  // exact Heron value only the doubtful ones.
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    Index h = m.face_halfedge(f);
+    auto I = [&](Index g) {
+      const Expr& x = input.squared_length(m.edge(g));
+      return Interval(x.lo(), x.hi());
+    };
+    if (heron16(I(h), I(m.next(h)), I(m.prev(h))).inf() > 0) continue;
     if (exact::sign(input.heron16(f)) == 0)
       throw UnsupportedSurface("face " + std::to_string(f) +
                                " has zero area: an intrinsic triangulation needs non-degenerate triangles");
+  }
+  // A rational metric (rational squared lengths and areas: flat lattice
+  // surfaces, planar meshes) stays rational under flips, so new lengths can
+  // be made exactly by the flip formula; otherwise they are left to the
+  // unfolding, when a decision needs them.
+  rational_metric_ = true;
+  for (Index e = 0; e < m.num_edges() && rational_metric_; ++e) rational_metric_ = input.squared_length(e).is_rational();
+  for (Index f = 0; f < m.num_faces() && rational_metric_; ++f) {
+    exact::Rational root;
+    const Expr h = input.heron16(f);
+    rational_metric_ = h.is_rational() && exact::rational_sqrt(h.rational(), &root);
+  }
   const auto E = static_cast<size_t>(m.num_edges());
   n_.assign(E, Integer(0));
   shared_.assign(E, 1);
@@ -182,6 +207,7 @@ int IntrinsicTriangulation::cot_pair_sign(Index e, int which) {
     return std::pair<T, T>(a + b - c, a + f - d);
   };
   {
+    Protect guard;
     Interval x[5];
     for (int k = 0; k < 5; ++k) x[k] = iv(len2_[static_cast<size_t>(ids[k])]);
     auto [nA, nB] = numerators(x[0], x[1], x[2], x[3], x[4]);
@@ -246,7 +272,7 @@ void IntrinsicTriangulation::flip(Index e) {
   Bounds q[5];
   for (int j = 0; j < 5; ++j) q[j] = len2_[static_cast<size_t>(ids[j])];
   std::optional<Expr> exact_new;
-  {
+  if (rational_metric_) {
     bool rational = true;
     for (int j = 0; j < 5 && rational; ++j) {
       const auto& x = exact_[static_cast<size_t>(ids[j])];
@@ -295,12 +321,15 @@ void IntrinsicTriangulation::flip(Index e) {
 void IntrinsicTriangulation::recompute_after_flip(Index e, const Bounds q[5]) {
   // |kl|² = ((c - b - d + f)² + (√h_A + √h_B)²) / (4a) with the quad laid
   // out along ij; evaluated in intervals, it is a certified filter value.
-  Interval a = iv(q[0]), b = iv(q[1]), c = iv(q[2]), d = iv(q[3]), f = iv(q[4]);
-  Interval dx = c - b - d + f;
-  Interval dy = isqrt(heron16(a, b, c)) + isqrt(heron16(a, d, f));
-  Interval v = (CGAL::square(dx) + CGAL::square(dy)) / (Interval(4) * a);
   Bounds& out = len2_[static_cast<size_t>(e)];
-  out = {std::max(0.0, v.inf()), v.sup()};
+  {
+    Protect guard;
+    Interval a = iv(q[0]), b = iv(q[1]), c = iv(q[2]), d = iv(q[3]), f = iv(q[4]);
+    Interval dx = c - b - d + f;
+    Interval dy = isqrt(heron16(a, b, c)) + isqrt(heron16(a, d, f));
+    Interval v = (CGAL::square(dx) + CGAL::square(dy)) / (Interval(4) * a);
+    out = {std::max(0.0, v.inf()), v.sup()};
+  }
   if (!(out.hi - out.lo <= kWide * out.hi)) tighten(e);
 }
 

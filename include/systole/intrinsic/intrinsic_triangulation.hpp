@@ -156,6 +156,7 @@ class IntrinsicTriangulation {
   std::vector<std::int32_t> in_offset_;  // CSR: input outgoing halfedges per vertex
   std::vector<Index> in_out_;
   std::uint64_t flips_ = 0;
+  bool rational_metric_ = false;
   mutable Counters counters_;
 };
 
