@@ -211,3 +211,22 @@ TEST(Cli, PathOnTheIntrinsicDelaunayTriangulation) {
   EXPECT_EQ(c.code, 3);
   EXPECT_NE(c.out.find("not a vertex"), std::string::npos) << c.out;
 }
+
+TEST(Cli, DelaunayBadInputs) {
+  auto dir = systole::test::temp_dir("cli-delaunay-bad");
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  // Zero-area triangles (lengths 1, 1, 2): refused with the face named.
+  std::string flat = write("flat.json", R"J({"triangles": [[0, 1, 2], ["~0", "~2", "~1"]], "lengths": ["1", "1", "2"]})J");
+  CliRun r = run("delaunay " + flat);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("zero area"), std::string::npos) << r.out;
+  // Lengths violating the triangle inequality: the reader names it.
+  std::string bad = write("bad.json", R"J({"triangles": [[0, 1, 2], ["~0", "~2", "~1"]], "lengths": ["1", "1", "3"]})J");
+  r = run("delaunay " + bad);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("triangle inequality"), std::string::npos) << r.out;
+  EXPECT_EQ(run("delaunay " + (dir / "missing.off").string()).code, 3);
+}

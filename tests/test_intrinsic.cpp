@@ -444,3 +444,82 @@ TEST(IntrinsicCommonSubdivision, IsAConformingMeshOfTheSameSurface) {
 
 }  // namespace
 }  // namespace systole
+
+namespace systole {
+namespace {
+
+// A planar n×n grid whose triangles are split 1-to-3 at their centroids
+// (skinny triangles, rational metric).
+geometry::Surface split_grid(int n) {
+  io::MeshData md;
+  md.path = "split-grid";
+  auto id = [n](int i, int j) { return static_cast<Index>(i * (n + 1) + j); };
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) md.positions.push_back({exact::Rational(i), exact::Rational(j), exact::Rational(0)});
+  auto tri = [&](Index a, Index b, Index c) {
+    geometry::Point3 m;
+    for (int k = 0; k < 3; ++k) m[k] = (md.positions[a][k] + md.positions[b][k] + md.positions[c][k]) / 3;
+    md.positions.push_back(m);
+    Index x = static_cast<Index>(md.positions.size() - 1);
+    for (auto f : {std::vector<Index>{a, b, x}, {b, c, x}, {c, a, x}}) {
+      md.polygons.push_back(f);
+      md.polygon_lines.push_back(0);
+    }
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      tri(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+      tri(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  return io::to_surface(io::input_from_mesh(md));
+}
+
+void expect_same_metric(const geometry::Surface& s, IntrinsicTriangulation& t, geodesic::Mode mode, const char* label) {
+  auto is = t.surface();
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
+    ASSERT_EQ(geometry::classify_vertex(s, v), geometry::classify_vertex(is, v)) << label << " vertex " << v;
+    auto a = geometry::cone_angle(s, v), b = geometry::cone_angle(is, v);
+    ASSERT_TRUE(a.lo <= b.hi && b.lo <= a.hi) << label << " vertex " << v;
+  }
+  auto A = exact::enclose(s.total_area(), 200), B = exact::enclose(is.total_area(), 200);
+  EXPECT_TRUE(A.lo <= B.hi && B.lo <= A.hi) << label;
+  EXPECT_LE(A.hi - A.lo, 1e-14 * A.hi) << label;
+  geodesic::Options o;
+  o.mode = mode;
+  auto din = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
+  auto didt = geodesic::vertex_distances(is, {geometry::SurfacePoint::vertex(0)}, o);
+  for (Index v = 1; v < s.mesh().num_vertices(); ++v) {
+    if (mode == geodesic::Mode::kExact) {
+      auto d = exact::decide_compare(*din.exact[static_cast<size_t>(v)], *didt.exact[static_cast<size_t>(v)]);
+      ASSERT_EQ(d.sign, 0) << label << " vertex " << v;
+      ASSERT_FALSE(d.probabilistic());
+    } else {
+      double x = din.value[static_cast<size_t>(v)];
+      ASSERT_NEAR(didt.value[static_cast<size_t>(v)], x, 1e-12 * x) << label << " vertex " << v;
+    }
+  }
+}
+
+// The metric is unchanged: flatness of every vertex (decided exactly), cone
+// angles (certified enclosures), total area, and the geodesic distance from
+// a vertex to every other vertex — compared exactly where the metric is
+// rational (the exact engine on the iDT of a curved mesh meets ties between
+// nested radicals; see README), in double precision on a curved torus.
+TEST(IntrinsicDelaunay, FlippingPreservesTheMetric) {
+  {
+    auto s = split_grid(4);
+    IntrinsicTriangulation t(s);
+    ASSERT_GT(intrinsic::flip_to_delaunay(t).flips, 0u);
+    EXPECT_EQ(exact::compare(s.total_area(), t.surface().total_area()), 0);
+    expect_same_metric(s, t, geodesic::Mode::kExact, "split grid");
+  }
+  {
+    auto s = surf("torus", {{"around", "16"}, {"tube", "5"}, {"R", "3"}, {"r", "1"}});
+    IntrinsicTriangulation t(s);
+    ASSERT_GT(intrinsic::flip_to_delaunay(t).flips, 0u);
+    expect_same_metric(s, t, geodesic::Mode::kFast, "torus");
+  }
+}
+
+}  // namespace
+}  // namespace systole
