@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <gmpxx.h>
+
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -177,7 +179,13 @@ TEST(Cli, Delaunay) {
   j = nlohmann::json::parse(r.out);
   EXPECT_GT(j["largest_normal_coordinate_bits"].get<int>(), 64);
   std::vector<std::string> lens;
-  for (auto& e : j["intrinsic_edges"]) lens.push_back(e["squared_length_exact"]);
+  for (auto& e : j["intrinsic_edges"]) {
+    lens.push_back(e["squared_length_exact"]);
+    // Counts per input edge without enumeration: they add up to the normal coordinate.
+    mpz_class sum = 0;
+    for (auto& [a, k] : e["crossings_per_input_edge"].items()) sum += mpz_class(k.get<std::string>());
+    EXPECT_EQ(sum.get_str(), e["normal_coordinate"].get<std::string>());
+  }
   std::sort(lens.begin(), lens.end());
   EXPECT_EQ(lens, (std::vector<std::string>{"1", "1", "2"}));
   // Small T(n): crossings are enumerated, and add up to the normal coordinate.

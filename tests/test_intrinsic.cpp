@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "systole/builtin/surfaces.hpp"
 #include "systole/errors.hpp"
@@ -518,6 +519,66 @@ TEST(IntrinsicDelaunay, FlippingPreservesTheMetric) {
     IntrinsicTriangulation t(s);
     ASSERT_GT(intrinsic::flip_to_delaunay(t).flips, 0u);
     expect_same_metric(s, t, geodesic::Mode::kFast, "torus");
+  }
+}
+
+}  // namespace
+}  // namespace systole
+
+namespace systole {
+namespace {
+
+// Crossings per input edge, kept through the flips without enumerating
+// them: on T(n) edge w crosses input edge a exactly |det(w, a)| - 1 times.
+TEST(IntrinsicDelaunay, CrossingsPerInputEdgeOnFibonacciTori) {
+  for (int n : {6, 7, 40, 100}) {
+    auto d = builtin::fibonacci_torus(n);
+    auto s = io::to_surface(io::input_from_intrinsic(d));
+    IntrinsicTriangulation t(s, true);
+    intrinsic::flip_to_delaunay(t);
+    mpz_class f[4];  // F(n-1), F(n), F(n+1), F(n+2)
+    {
+      mpz_class a = 0, b = 1;
+      for (int k = 1; k < n; ++k) std::swap(a, b), b += a;  // a = F(n-1), b = F(n)
+      f[0] = a, f[1] = b, f[2] = a + b, f[3] = b + f[2];
+    }
+    // Edge vectors of the input: 0 = A, 1 = B, 2 = A + B with det(A, B) > 0.
+    mpz_class u[2] = {f[2], f[1]}, v[2] = {f[1], f[0]};
+    mpz_class det = u[0] * v[1] - u[1] * v[0];
+    const mpz_class* A = det > 0 ? u : v;
+    const mpz_class* B = det > 0 ? v : u;
+    const mpz_class in[3][2] = {{A[0], A[1]}, {B[0], B[1]}, {A[0] + B[0], A[1] + B[1]}};
+    auto expected = [&](long wx, long wy) {
+      std::vector<std::string> r;
+      for (auto& a : in) r.push_back(mpz_class(abs(wx * a[1] - wy * a[0]) - 1).get_str());
+      return r;
+    };
+    std::vector<std::vector<std::string>> got_unit, got_diag;
+    for (Index e = 0; e < 3; ++e) {
+      std::vector<std::string> c(3, "0");
+      for (auto& [a, k] : t.crossings_per_input_edge(e)) c[static_cast<size_t>(a)] = k.to_string();
+      (t.exact_squared_length(e).rational() == 1 ? got_unit : got_diag).push_back(c);
+    }
+    std::sort(got_unit.begin(), got_unit.end());
+    std::vector<std::vector<std::string>> want_unit = {expected(1, 0), expected(0, 1)};
+    std::sort(want_unit.begin(), want_unit.end());
+    EXPECT_EQ(got_unit, want_unit) << "n = " << n;
+    ASSERT_EQ(got_diag.size(), 1u);
+    EXPECT_TRUE(got_diag[0] == expected(1, 1) || got_diag[0] == expected(1, -1)) << "n = " << n;
+  }
+}
+
+TEST(IntrinsicDelaunay, CrossingsPerInputEdgeMatchTheEnumeration) {
+  SYSTOLE_REQUIRE_SHARED("cheese.off");
+  auto s = io::load_surface(test::shared_mesh("cheese.off"));
+  IntrinsicTriangulation t(s, true);
+  intrinsic::flip_to_delaunay(t);
+  for (Index e = 0; e < t.mesh().num_edges(); ++e) {
+    std::map<Index, std::int64_t> count;
+    for (Index g : t.crossing_sequence(2 * e).crossed) ++count[mesh::HalfedgeMesh::edge(g)];
+    IntrinsicTriangulation::PerInput want;
+    for (auto& [a, k] : count) want.push_back({a, exact::Integer(k)});
+    ASSERT_EQ(t.crossings_per_input_edge(e), want) << "edge " << e;
   }
 }
 

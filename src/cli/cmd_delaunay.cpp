@@ -2,7 +2,6 @@
 #include <unistd.h>
 
 #include <iostream>
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -34,7 +33,8 @@ Runner add_delaunay(CLI::App& app) {
   sub->add_option("-o,--output", o->overlay, "OBJ: the input mesh with the intrinsic edges traced on it as polylines");
   sub->add_option("--subdivision", o->subdivision, "mesh file (.obj .off .ply): the common subdivision, triangulated");
   sub->add_flag("--json", o->json, "print JSON on stdout");
-  sub->add_flag("--edges", o->edges, "list every intrinsic edge: ends, normal coordinate, length, input edges crossed");
+  sub->add_flag("--edges", o->edges,
+                "list every intrinsic edge: ends, normal coordinate, length, crossings per input edge, input edges crossed");
   sub->add_option("--crossing-limit", o->limit,
                   "with --edges: enumerate the crossings of an edge only up to this many (default 100000); larger "
                   "edges are reported by their normal coordinate alone");
@@ -49,7 +49,7 @@ Runner add_delaunay(CLI::App& app) {
     if (!o->overlay.empty() && io::extension(o->overlay) != "obj")
       throw InvalidInput(o->overlay + ": the overlay is written as .obj (triangles and polylines)");
     exact::reset_decision_counters();
-    intrinsic::IntrinsicTriangulation t(s);
+    intrinsic::IntrinsicTriangulation t(s, o->edges);
     std::function<void(std::uint64_t)> progress;
     if (isatty(2)) progress = [](std::uint64_t f) { std::cerr << "\r  " << f << " flips" << std::flush; };
     intrinsic::DelaunayStats st = intrinsic::flip_to_delaunay(t, progress);
@@ -116,17 +116,19 @@ Runner add_delaunay(CLI::App& app) {
           x["squared_length"] = L2.decimal(o->digits);
           if (L2.is_rational()) x["squared_length_exact"] = exact::exact_text(L2.rational());
           auto n = t.normal_coordinate(e).to_int64();
-          if (!t.shared(e) && n && static_cast<std::uint64_t>(*n) <= o->limit) {
-            auto cs = t.crossing_sequence(h, o->limit);
-            std::vector<Index> seq;
-            std::map<Index, std::uint64_t> count;
-            for (Index g : cs.crossed) seq.push_back(mesh::HalfedgeMesh::edge(g)), ++count[seq.back()];
-            x["input_edges_crossed"] = seq;
+          if (!t.shared(e)) {
+            // Counts per input edge are kept exactly through the flips (no
+            // enumeration); the ordered sequence is enumerated up to the limit.
             nlohmann::ordered_json per = nlohmann::ordered_json::object();
-            for (auto& [a, k] : count) per[std::to_string(a)] = k;
+            for (auto& [a, k] : t.crossings_per_input_edge(e)) per[std::to_string(a)] = k.to_string();
             x["crossings_per_input_edge"] = per;
-          } else if (!t.shared(e)) {
-            x["input_edges_crossed"] = "not enumerated: more than --crossing-limit";
+            if (n && static_cast<std::uint64_t>(*n) <= o->limit) {
+              std::vector<Index> seq;
+              for (Index g : t.crossing_sequence(h, o->limit).crossed) seq.push_back(mesh::HalfedgeMesh::edge(g));
+              x["input_edges_crossed"] = seq;
+            } else {
+              x["input_edges_crossed"] = "not enumerated: more than --crossing-limit";
+            }
           }
           arr.push_back(x);
         }

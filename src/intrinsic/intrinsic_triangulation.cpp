@@ -57,7 +57,25 @@ std::int64_t small(const Integer& x, const char* what) {
 }
 }  // namespace
 
-IntrinsicTriangulation::IntrinsicTriangulation(const Surface& input) : input_(&input), mesh_(input.mesh()) {
+FlipCounts flip_counts(const CornerCounts& A, const CornerCounts& B, bool diagonal_shared) {
+  // A: corners i, j, k; B: corners j, i, l.
+  const Integer &cAi = A.corner[0], &cAj = A.corner[1], &cAk = A.corner[2];
+  const Integer &eAi = A.emanating[0], &eAj = A.emanating[1], &eAk = A.emanating[2];
+  const Integer &cBj = B.corner[0], &cBi = B.corner[1], &cBl = B.corner[2];
+  const Integer &eBj = B.emanating[0], &eBi = B.emanating[1], &eBl = B.emanating[2];
+  FlipCounts r;
+  r.n = cAk + eAi + eAj + cBl + eBi + eBj + max0(cAi - cBi - eBl) + max0(cBi - cAi - eAk) +
+        Integer(diagonal_shared ? 1 : 0);
+  // Arcs from k and from l meeting on ij are one input edge: kl itself.
+  r.shared = (imin(cAi + eAk, cBi + eBl) - (cAi < cBi ? cBi : cAi)).sign() > 0;
+  // Roundabouts: arcs from k that pass ij on the i half of kl come before kl
+  // counterclockwise at k (after k→i); likewise at l after l→j.
+  r.before_k = max0(imin(cAi + eAk, cBi) - cAi);
+  r.before_l = max0(imin(cBj + eBl, cAj) - cBj);
+  return r;
+}
+
+IntrinsicTriangulation::IntrinsicTriangulation(const Surface& input, bool per_input_edge_counts) : input_(&input), mesh_(input.mesh()) {
   const auto& m = input.mesh();
   Protect guard;
   // Zero-area faces: the interval of 16·area² decides almost every face; the
@@ -94,6 +112,7 @@ IntrinsicTriangulation::IntrinsicTriangulation(const Surface& input) : input_(&i
     len2_[e] = {x.lo(), x.hi()};
     exact_[e] = x;
   }
+  if (per_input_edge_counts) per_input_ = std::make_unique<std::vector<PerInput>>(E);
   round_.assign(static_cast<size_t>(m.num_halfedges()), 0);
   in_offset_.assign(static_cast<size_t>(m.num_vertices()) + 1, 0);
   in_out_.reserve(static_cast<size_t>(m.num_halfedges()));
@@ -121,7 +140,11 @@ Index IntrinsicTriangulation::shared_input_halfedge(Index h) const {
 
 CornerCounts IntrinsicTriangulation::corner_counts(Index h) const {
   const Index s[3] = {h, mesh_.next(h), mesh_.prev(h)};
-  Integer n[3] = {side_n(s[0]), side_n(s[1]), side_n(s[2])};
+  const Integer n[3] = {side_n(s[0]), side_n(s[1]), side_n(s[2])};
+  return corner_counts_of(n);
+}
+
+CornerCounts corner_counts_of(const Integer n[3]) {
   CornerCounts cc;
   for (int k = 0; k < 3; ++k) cc.emanating[k] = max0(n[(k + 1) % 3] - n[k] - n[(k + 2) % 3]);
   Integer m[3];
@@ -246,22 +269,12 @@ void IntrinsicTriangulation::flip(Index e) {
   const Index s2 = mesh_.prev(h), t2 = mesh_.prev(t);  // k→i and l→j
   const Index k = mesh_.origin(s2), l = mesh_.origin(t2);
   CornerCounts A = corner_counts(h), B = corner_counts(t);
-  // A: corners i, j, k; B: corners j, i, l.
-  const Integer &cAi = A.corner[0], &cAj = A.corner[1], &cAk = A.corner[2];
-  const Integer &eAi = A.emanating[0], &eAj = A.emanating[1], &eAk = A.emanating[2];
-  const Integer &cBj = B.corner[0], &cBi = B.corner[1], &cBl = B.corner[2];
-  const Integer &eBj = B.emanating[0], &eBi = B.emanating[1], &eBl = B.emanating[2];
-  const bool old_shared = shared(e);
-  Integer n_new = cAk + eAi + eAj + cBl + eBi + eBj + max0(cAi - cBi - eBl) + max0(cBi - cAi - eAk) +
-                  Integer(old_shared ? 1 : 0);
-  // Arcs from k and from l meeting on ij are one input edge: kl itself.
-  Integer overlap = imin(cAi + eAk, cBi + eBl) - (cAi < cBi ? cBi : cAi);
-  const bool new_shared = overlap.sign() > 0;
+  FlipCounts fc = flip_counts(A, B, shared(e));
+  const Integer& n_new = fc.n;
+  const bool new_shared = fc.shared;
   if (new_shared && n_new.sign() != 0) throw std::logic_error("flip: a shared edge with crossings");
-  // Roundabouts: arcs from k that pass ij on the i half of kl come before kl
-  // counterclockwise at k (after k→i); likewise at l after l→j.
-  Integer before_k = max0(imin(cAi + eAk, cBi) - cAi);
-  Integer before_l = max0(imin(cBj + eBl, cAj) - cBj);
+  const Integer &before_k = fc.before_k, &before_l = fc.before_l;
+  if (per_input_) update_per_input(e, n_new);
   std::int64_t r_kl = (roundabout(s2) + (shared(mesh_.edge(s2)) ? 1 : 0) + before_k.mod(input_degree(k))) %
                       input_degree(k);
   std::int64_t r_lk = (roundabout(t2) + (shared(mesh_.edge(t2)) ? 1 : 0) + before_l.mod(input_degree(l))) %
@@ -350,6 +363,46 @@ Surface IntrinsicTriangulation::surface() {
   s.name = input_->name;
   s.vertex_names = input_->vertex_names;
   return s;
+}
+
+// The flip formula holds for any family of disjoint input edges, in
+// particular for each input edge alone: its counts are updated with its own
+// corner counts (Σ over the family must give n, which is checked).
+void IntrinsicTriangulation::update_per_input(Index e, const Integer& n_total) {
+  Index h = HalfedgeMesh::halfedge(e), t = HalfedgeMesh::twin(h);
+  const Index sides[5] = {h, mesh_.next(h), mesh_.prev(h), mesh_.next(t), mesh_.prev(t)};
+  auto& P = *per_input_;
+  std::vector<Index> family;
+  for (Index g : sides) {
+    for (auto& [a, c] : P[static_cast<size_t>(HalfedgeMesh::edge(g))]) family.push_back(a);
+    if (shared(HalfedgeMesh::edge(g))) family.push_back(HalfedgeMesh::edge(shared_input_halfedge(g)));
+  }
+  std::sort(family.begin(), family.end());
+  family.erase(std::unique(family.begin(), family.end()), family.end());
+  auto count = [&](Index g, Index a) {
+    for (auto& [b, c] : P[static_cast<size_t>(HalfedgeMesh::edge(g))])
+      if (b == a) return c;
+    return Integer(0);
+  };
+  PerInput out;
+  Integer sum(0);
+  for (Index a : family) {
+    const Integer nA[3] = {count(h, a), count(sides[1], a), count(sides[2], a)};
+    const Integer nB[3] = {count(t, a), count(sides[3], a), count(sides[4], a)};
+    bool diag_is_a = shared(e) && HalfedgeMesh::edge(shared_input_halfedge(h)) == a;
+    Integer k = flip_counts(corner_counts_of(nA), corner_counts_of(nB), diag_is_a).n;
+    if (k.sign() > 0) {
+      sum += k;
+      out.push_back({a, k});
+    }
+  }
+  if (sum != n_total) throw std::logic_error("per-input-edge crossing counts do not add up to the normal coordinate");
+  P[static_cast<size_t>(e)] = std::move(out);
+}
+
+const IntrinsicTriangulation::PerInput& IntrinsicTriangulation::crossings_per_input_edge(Index e) const {
+  if (!per_input_) throw std::logic_error("per-input-edge crossing counts were not requested at construction");
+  return (*per_input_)[static_cast<size_t>(e)];
 }
 
 Integer IntrinsicTriangulation::max_normal_coordinate() const {

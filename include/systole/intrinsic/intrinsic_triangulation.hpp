@@ -24,6 +24,7 @@
 // flip formula folds to a rational (flat lattices such as Fibonacci tori).
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -48,6 +49,19 @@ struct CornerCounts {
   Integer corner[3], emanating[3];
 };
 
+/// Counts from the three normal coordinates n_k of the sides s_k.
+CornerCounts corner_counts_of(const Integer n[3]);
+
+/// The flip of the edge between triangles A (corners i, j, k, given from the
+/// halfedge i→j) and B (corners j, i, l, from j→i): crossings of the new
+/// edge kl, whether kl is an input edge, and the input halfedges at k (after
+/// k→i) and at l (after l→j) that come before the new edge.
+struct FlipCounts {
+  Integer n, before_k, before_l;
+  bool shared = false;
+};
+FlipCounts flip_counts(const CornerCounts& A, const CornerCounts& B, bool diagonal_shared);
+
 /// Certified double enclosure [lo, hi].
 struct Bounds {
   double lo = 0, hi = 0;
@@ -58,7 +72,12 @@ class IntrinsicTriangulation {
   /// Starts equal to the input (every edge shared). Throws
   /// UnsupportedSurface naming the face if an input face has zero area
   /// (degenerate triangles have no angles to flip by).
-  explicit IntrinsicTriangulation(const Surface& input);
+  ///
+  /// With per_input_edge_counts, every intrinsic edge also keeps how many
+  /// times it crosses each input edge, updated exactly on each flip (the flip
+  /// formula holds for each input edge alone) — counts without enumerating
+  /// the crossings (e.g. ~10²¹ on the Fibonacci torus T(100)).
+  explicit IntrinsicTriangulation(const Surface& input, bool per_input_edge_counts = false);
 
   const Surface& input() const { return *input_; }
   const HalfedgeMesh& mesh() const { return mesh_; }
@@ -73,6 +92,12 @@ class IntrinsicTriangulation {
   /// The input halfedge that intrinsic halfedge h coincides with, or kNone.
   Index shared_input_halfedge(Index h) const;
   CornerCounts corner_counts(Index h) const;
+
+  /// (input edge, number of crossings) for intrinsic edge e, sorted by input
+  /// edge; empty for shared edges. Only with per_input_edge_counts.
+  using PerInput = std::vector<std::pair<Index, Integer>>;
+  const PerInput& crossings_per_input_edge(Index e) const;
+  bool has_crossings_per_input_edge() const { return per_input_ != nullptr; }
 
   /// Certified enclosure of the squared length of e.
   Bounds squared_length_bounds(Index e) const { return len2_[static_cast<size_t>(e)]; }
@@ -141,6 +166,7 @@ class IntrinsicTriangulation {
   Index walk_to_origin(Index s, std::int64_t p) const;
   void tighten(Index e);
   void recompute_after_flip(Index e, const Bounds q[5]);
+  void update_per_input(Index e, const Integer& n_total);
   /// Sign of the sum of two cotangents in the quadrilateral of e: which = 0
   /// the corners opposite e (Delaunay), 1 the two corners at origin(2e),
   /// 2 the two corners at tip(2e) (convexity).
@@ -157,6 +183,7 @@ class IntrinsicTriangulation {
   std::vector<Index> in_out_;
   std::uint64_t flips_ = 0;
   bool rational_metric_ = false;
+  std::unique_ptr<std::vector<PerInput>> per_input_;
   mutable Counters counters_;
 };
 
