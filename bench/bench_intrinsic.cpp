@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
             intrinsic::IntrinsicTriangulation t(s);
             intrinsic::flip_to_delaunay(t);
             std::clock_t c0 = std::clock();
-            auto cs = intrinsic::common_subdivision(t);
+            auto cs = intrinsic::common_subdivision(t, false);  // combinatorics + double parameters
             v[0] = double(std::clock() - c0) / CLOCKS_PER_SEC;
             v[1] = double(cs.triangles.size());
           },

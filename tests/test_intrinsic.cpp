@@ -199,7 +199,9 @@ TEST(IntrinsicDelaunay, FibonacciTorusReachesTheSquareTorus) {
     ASSERT_EQ(diag.size(), 1u);
     EXPECT_TRUE(diag[0] == crossings(1, 1) || diag[0] == crossings(1, -1)) << "n = " << n << ": " << diag[0];
     // Normal coordinates of size ~F(n): at n = 100 far beyond 64 bits.
-    if (n == 100) EXPECT_GT(t.max_normal_coordinate().bit_length(), 64u);
+    if (n == 100) {
+      EXPECT_GT(t.max_normal_coordinate().bit_length(), 64u);
+    }
     // Total area is unchanged, exactly (rational here).
     exact::Expr area_in = s.total_area(), area_out = t.surface().total_area();
     EXPECT_EQ(exact::compare(area_in, area_out), 0);
@@ -426,6 +428,11 @@ TEST(IntrinsicCommonSubdivision, IsAConformingMeshOfTheSameSurface) {
       auto a = cs.vertices[static_cast<size_t>(tri[0])].on_input.position(s);
       auto b = cs.vertices[static_cast<size_t>(tri[1])].on_input.position(s);
       auto c = cs.vertices[static_cast<size_t>(tri[2])].on_input.position(s);
+      // The double-precision positions agree with the exact parameters.
+      for (Index x : tri) {
+        auto p = cs.position(s, static_cast<size_t>(x)), q = cs.vertices[static_cast<size_t>(x)].on_input.position(s);
+        for (int k = 0; k < 3; ++k) ASSERT_NEAR(p[k], q[k], 1e-9);
+      }
       double u[3], v[3];
       for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - a[k];
       double n0 = u[1] * v[2] - u[2] * v[1], n1 = u[2] * v[0] - u[0] * v[2], n2 = u[0] * v[1] - u[1] * v[0];
@@ -434,8 +441,12 @@ TEST(IntrinsicCommonSubdivision, IsAConformingMeshOfTheSameSurface) {
       area += A;
     }
     EXPECT_NEAR(area, want, 1e-9 * want) << name;
-    // Crossing vertices lie strictly inside their input and intrinsic edges.
+    // Crossing vertices lie strictly inside their input and intrinsic edges,
+    // and the double-precision layout (independent code) agrees with the
+    // exact parameters.
     for (size_t i = static_cast<size_t>(s.mesh().num_vertices()); i < cs.vertices.size(); ++i) {
+      ASSERT_NEAR(cs.vertices[i].input_t, cs.vertices[i].on_input.t.to_double(), 1e-9);
+      ASSERT_NEAR(cs.vertices[i].intrinsic_t, cs.vertices[i].on_intrinsic.t.to_double(), 1e-9);
       ASSERT_GT(exact::sign(cs.vertices[i].on_input.t), 0);
       ASSERT_GT(exact::sign(cs.vertices[i].on_intrinsic.t), 0);
       ASSERT_LT(exact::compare(cs.vertices[i].on_intrinsic.t, exact::Expr(1)), 0);

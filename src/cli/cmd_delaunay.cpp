@@ -76,9 +76,9 @@ Runner add_delaunay(CLI::App& app) {
     }
     std::size_t sub_triangles = 0, sub_vertices = 0;
     if (!o->subdivision.empty()) {
-      auto cs = intrinsic::common_subdivision(t);
+      auto cs = intrinsic::common_subdivision(t, false);  // positions are written as doubles anyway
       io::MeshOutput m;
-      for (auto& v : cs.vertices) m.positions.push_back(v.on_input.position(s));
+      for (size_t i = 0; i < cs.vertices.size(); ++i) m.positions.push_back(cs.position(s, i));
       m.triangles = cs.triangles;
       io::write_mesh(o->subdivision, m);
       sub_triangles = cs.triangles.size();

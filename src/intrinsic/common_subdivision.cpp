@@ -1,19 +1,17 @@
 #include "systole/intrinsic/common_subdivision.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
+#include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
-#include "systole/geometry/layout.hpp"
 
 namespace systole::intrinsic {
 
 namespace {
-using geometry::Point2;
 using HM = mesh::HalfedgeMesh;
 
-Expr cross(const Point2& a, const Point2& b) { return a.x * b.y - a.y * b.x; }
-Point2 sub(const Point2& a, const Point2& b) { return {a.x - b.x, a.y - b.y}; }
 
 // A place on the boundary of one input face: corner k (0..2, in the order
 // of face_halfedge) or a crossing vertex on a side.
@@ -32,13 +30,59 @@ int corner_of(const HalfedgeMesh& m, Index h) {
   if (h == m.next(fh)) return 1;
   return 2;
 }
+
+// A crossing seen from the intrinsic edge: its vertex and the input halfedge
+// it crosses, as the halfedge of the face 2e is in before the crossing.
+struct Crossing {
+  Index vertex = -1;
+  Index crossed = -1;
+};
+
+// Double-precision layout along a strip (for positions and parameters).
+struct P2 {
+  double x, y;
+};
+P2 apex_d(P2 p, P2 q, double pq2, double to_p, double to_q) {
+  double t = (to_p - to_q + pq2) / (2 * pq2);
+  double h16 = 2 * (pq2 * to_p + to_p * to_q + to_q * pq2) - (pq2 * pq2 + to_p * to_p + to_q * to_q);
+  double u = std::sqrt(std::max(0.0, h16)) / (2 * pq2);
+  double dx = q.x - p.x, dy = q.y - p.y;
+  return {p.x + t * dx - u * dy, p.y + t * dy + u * dx};
+}
+double crs(P2 a, P2 b) { return a.x * b.y - a.y * b.x; }
 }  // namespace
 
-CommonSubdivision common_subdivision(const IntrinsicTriangulation& t) {
+std::array<double, 3> CommonSubdivision::position(const Surface& s, size_t i) const {
+  std::array<double, 3> r{0, 0, 0};
+  if (!s.embedded()) return r;
+  const Vertex& v = vertices[i];
+  auto P = [&](Index x, int k) { return exact::to_double(s.positions()[static_cast<size_t>(x)][static_cast<size_t>(k)]); };
+  if (v.on_input.kind == InputPoint::Kind::kVertex) {
+    for (int k = 0; k < 3; ++k) r[static_cast<size_t>(k)] = P(v.on_input.element, k);
+    return r;
+  }
+  Index a = s.mesh().origin(2 * v.on_input.element), b = s.mesh().tip(2 * v.on_input.element);
+  for (int k = 0; k < 3; ++k) r[static_cast<size_t>(k)] = (1 - v.input_t) * P(a, k) + v.input_t * P(b, k);
+  return r;
+}
+
+CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact_parameters, std::uint64_t limit) {
   const Surface& s = t.input();
   const auto& m = s.mesh();
   const auto& im = t.mesh();
   CommonSubdivision out;
+  out.exact_parameters = exact_parameters;
+  // Slots of the crossings along every intrinsic edge (CSR, in order along 2e).
+  std::vector<std::uint64_t> offset(static_cast<size_t>(im.num_edges()) + 1, 0);
+  for (Index e = 0; e < im.num_edges(); ++e) {
+    auto n = t.normal_coordinate(e).to_int64();
+    if (!n || offset[static_cast<size_t>(e)] + static_cast<std::uint64_t>(*n) > limit)
+      throw NumericLimit("common subdivision: more than " + std::to_string(limit) + " crossings (normal coordinate " +
+                         t.normal_coordinate(e).to_string() + " on edge " + std::to_string(e) + ")");
+    offset[static_cast<size_t>(e) + 1] = offset[static_cast<size_t>(e)] + static_cast<std::uint64_t>(*n);
+  }
+  std::vector<Crossing> slot(offset.back());
+  out.vertices.reserve(static_cast<size_t>(m.num_vertices()) + slot.size());
   for (Index v = 0; v < m.num_vertices(); ++v) {
     CommonSubdivision::Vertex x;
     x.on_input.kind = InputPoint::Kind::kVertex;
@@ -46,44 +90,90 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t) {
     x.on_intrinsic = {true, v, Expr(0)};
     out.vertices.push_back(std::move(x));
   }
-  // Crossing vertices on each input edge, with their parameter along 2a.
-  std::vector<std::vector<std::pair<Expr, Index>>> on_edge(static_cast<size_t>(m.num_edges()));
-  std::vector<std::vector<Chord>> chords(static_cast<size_t>(m.num_faces()));
-  for (Index e = 0; e < im.num_edges(); ++e) {
-    if (t.shared(e)) continue;
-    Index h = HM::halfedge(e);
-    auto cs = t.crossing_sequence(h);
-    Point2 Q;
-    {
-      geometry::StripBuilder probe(s, cs.start);
-      for (Index g : cs.crossed) probe.cross(g);
-      Q = probe.unfolding().points.back();
-    }
-    geometry::StripBuilder b(s, cs.start);
-    Slot prev{true, corner_of(m, cs.start)};
-    for (Index g : cs.crossed) {
-      int k = b.side(g);
-      const Point2& pa = b.corner(k);
-      const Point2& pb = b.corner((k + 1) % 3);
-      Point2 d = sub(pb, pa);
-      Expr along_h = cross(pa, d) / cross(Q, d);     // where on h (from its origin)
-      Expr along_g = cross(Q, pa) / cross(Q, sub(pa, pb));  // where on g (from its origin)
+  // Walk every input edge: crossings in order along it (its side lists).
+  std::vector<std::vector<Index>> on_edge(static_cast<size_t>(m.num_edges()));
+  for (Index a = 0; a < m.num_edges(); ++a) {
+    Index ha = HM::halfedge(a);
+    t.walk_input_edge(ha, [&](Index sh, std::int64_t p) {
+      Index e = HM::edge(sh);
+      std::int64_t n = static_cast<std::int64_t>(offset[static_cast<size_t>(e) + 1] - offset[static_cast<size_t>(e)]);
+      std::int64_t along = (sh & 1) ? n - p + 1 : p;  // 1-based along 2e
+      Index id = static_cast<Index>(out.vertices.size());
       CommonSubdivision::Vertex x;
       x.on_input.kind = InputPoint::Kind::kEdge;
-      x.on_input.element = HM::edge(g);
-      x.on_input.t = (g & 1) ? Expr(1) - along_g : along_g;
-      x.on_intrinsic = {false, e, along_h};
-      Index id = static_cast<Index>(out.vertices.size());
-      on_edge[static_cast<size_t>(HM::edge(g))].push_back({x.on_input.t, id});
+      x.on_input.element = a;
+      x.on_intrinsic = {false, e, Expr(0)};
       out.vertices.push_back(std::move(x));
-      chords[static_cast<size_t>(m.face(g))].push_back({prev, {false, id}});
-      prev = {false, id};
-      b.cross(g);
-    }
-    chords[static_cast<size_t>(m.face(b.cur(2)))].push_back({prev, {true, corner_of(m, b.cur(2))}});
+      on_edge[static_cast<size_t>(a)].push_back(id);
+      // The walk leaves face(sh) through sh, so ha crosses sh from its left:
+      // for sh = 2e, 2e then crosses ha from ha's right (face(twin ha)).
+      Crossing& c = slot[offset[static_cast<size_t>(e)] + static_cast<std::uint64_t>(along - 1)];
+      c.vertex = id;
+      c.crossed = (sh & 1) ? ha : HM::twin(ha);
+    });
   }
-  for (auto& list : on_edge)
-    std::sort(list.begin(), list.end(), [](const auto& x, const auto& y) { return exact::compare(x.first, y.first) < 0; });
+  // Chords: the pieces of every intrinsic edge inside input faces; and the
+  // parameters of its crossings (doubles always, exact on request).
+  std::vector<std::vector<Chord>> chords(static_cast<size_t>(m.num_faces()));
+  std::vector<double> sq(static_cast<size_t>(m.num_edges()));
+  for (Index e = 0; e < m.num_edges(); ++e) sq[static_cast<size_t>(e)] = s.squared_length(e).to_double();
+  for (Index e = 0; e < im.num_edges(); ++e) {
+    const size_t b0 = offset[static_cast<size_t>(e)], b1 = offset[static_cast<size_t>(e) + 1];
+    if (b0 == b1) continue;
+    // Pieces.
+    Index first = slot[b0].crossed;
+    chords[static_cast<size_t>(m.face(first))].push_back({{true, corner_of(m, m.prev(first))}, {false, slot[b0].vertex}});
+    for (size_t k = b0; k + 1 < b1; ++k) {
+      Index f = m.face(HM::twin(slot[k].crossed));
+      chords[static_cast<size_t>(f)].push_back({{false, slot[k].vertex}, {false, slot[k + 1].vertex}});
+    }
+    Index last = HM::twin(slot[b1 - 1].crossed);
+    chords[static_cast<size_t>(m.face(last))].push_back({{false, slot[b1 - 1].vertex}, {true, corner_of(m, m.prev(last))}});
+    // Parameters in doubles: lay the strip out and intersect.
+    {
+      // Frame: origin(2e) = corner opposite `first` at (0,0); lay out face(first) from prev(first).
+      Index h0 = m.prev(first);  // from the start corner to origin(first)
+      double L2 = sq[static_cast<size_t>(m.edge(h0))];
+      P2 p0{0, 0}, p1{L2, 0};
+      P2 p2 = apex_d(p0, p1, L2, sq[static_cast<size_t>(m.edge(m.prev(h0)))], sq[static_cast<size_t>(m.edge(m.next(h0)))]);
+      // Current face corners by halfedge origin: h0 → p0, next(h0) = first → p1, prev(h0) → p2.
+      Index cur[3] = {h0, m.next(h0), m.prev(h0)};
+      P2 at[3] = {p0, p1, p2};
+      std::vector<std::pair<P2, P2>> ends;
+      for (size_t k = b0; k < b1; ++k) {
+        int j = 0;
+        while (j < 3 && cur[j] != slot[k].crossed) ++j;
+        if (j == 3) throw std::logic_error("common subdivision: strip out of step");
+        P2 pa = at[j], pb = at[(j + 1) % 3];
+        ends.push_back({pa, pb});
+        Index tw = HM::twin(slot[k].crossed);
+        P2 r = apex_d(pb, pa, sq[static_cast<size_t>(m.edge(tw))], sq[static_cast<size_t>(m.edge(m.prev(tw)))],
+                      sq[static_cast<size_t>(m.edge(m.next(tw)))]);
+        cur[0] = tw, cur[1] = m.next(tw), cur[2] = m.prev(tw);
+        at[0] = pb, at[1] = pa, at[2] = r;
+      }
+      P2 Q = at[2];
+      for (size_t k = b0; k < b1; ++k) {
+        auto [pa, pb] = ends[k - b0];
+        P2 d{pb.x - pa.x, pb.y - pa.y};
+        double along_h = crs(pa, d) / crs(Q, d);
+        double along_g = crs(Q, pa) / crs(Q, {pa.x - pb.x, pa.y - pb.y});
+        auto& v = out.vertices[static_cast<size_t>(slot[k].vertex)];
+        v.intrinsic_t = along_h;
+        v.input_t = (slot[k].crossed & 1) ? 1 - along_g : along_g;
+      }
+    }
+    if (exact_parameters) {
+      std::vector<Index> seq;
+      for (size_t k = b0; k < b1; ++k) seq.push_back(slot[k].crossed);
+      auto ex = edge_crossings(s, m.prev(first), seq);
+      for (size_t k = b0; k < b1; ++k) {
+        auto& v = out.vertices[static_cast<size_t>(slot[k].vertex)];
+        v.on_intrinsic.t = ex[k - b0].along_intrinsic;
+        v.on_input.t = ex[k - b0].along_input;
+      }
+    }
+  }
 
   for (Index f = 0; f < m.num_faces(); ++f) {
     // The boundary cycle, counterclockwise, and the input sides each slot is on.
@@ -94,15 +184,15 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t) {
     for (int k = 0; k < 3; ++k) {
       cyc.push_back({true, k});
       sides.push_back({k, (k + 2) % 3});
-      const auto& list = on_edge[static_cast<size_t>(HM::edge(hs[k]))];
+      const auto& list = on_edge[static_cast<size_t>(HM::edge(hs[k]))];  // in order along 2a
       auto add = [&](Index id) {
         cyc.push_back({false, id});
         sides.push_back({k, -1});
       };
       if (hs[k] & 1)
-        for (auto it = list.rbegin(); it != list.rend(); ++it) add(it->second);
+        for (auto it = list.rbegin(); it != list.rend(); ++it) add(*it);
       else
-        for (const auto& p : list) add(p.second);
+        for (Index id : list) add(id);
     }
     const int n = static_cast<int>(cyc.size());
     auto pos = [&](const Slot& sl) {

@@ -116,10 +116,12 @@ IntrinsicTriangulation::IntrinsicTriangulation(const Surface& input, bool per_in
   round_.assign(static_cast<size_t>(m.num_halfedges()), 0);
   in_offset_.assign(static_cast<size_t>(m.num_vertices()) + 1, 0);
   in_out_.reserve(static_cast<size_t>(m.num_halfedges()));
+  in_index_.assign(static_cast<size_t>(m.num_halfedges()), 0);
   for (Index v = 0; v < m.num_vertices(); ++v) {
     auto out = m.outgoing(v);
     for (size_t k = 0; k < out.size(); ++k) {
       round_[static_cast<size_t>(out[k])] = static_cast<std::int32_t>(k);
+      in_index_[static_cast<size_t>(out[k])] = static_cast<std::int32_t>(k);
       in_out_.push_back(out[k]);
     }
     in_offset_[static_cast<size_t>(v) + 1] = static_cast<std::int32_t>(in_out_.size());
@@ -174,6 +176,49 @@ Index IntrinsicTriangulation::walk_to_origin(Index s, std::int64_t p) const {
     if (mesh_.is_boundary(s)) throw std::logic_error("intrinsic tracing: an input edge crosses the boundary");
   }
   throw std::logic_error("intrinsic tracing: walk did not end (inconsistent normal coordinates)");
+}
+
+Index IntrinsicTriangulation::walk_input_edge(Index a, const std::function<void(Index, std::int64_t)>& visit) const {
+  const auto& m = input_->mesh();
+  Index v = m.origin(a);
+  const std::int64_t d = input_degree(v), idx = in_index_[static_cast<size_t>(a)];
+  Index s = mesh::kNone;
+  std::int64_t p = 0;
+  for (Index g : mesh_.outgoing(v)) {
+    if (mesh_.is_boundary(g)) continue;
+    bool sh = shared(HalfedgeMesh::edge(g));
+    if (sh && input_outgoing(v, roundabout(g)) == a) return g;
+    std::int64_t t = ((idx - roundabout(g) - (sh ? 1 : 0)) % d + d) % d;
+    CornerCounts cc = corner_counts(g);
+    if (t < small(cc.emanating[0], "an emanating count")) {
+      s = mesh_.next(g);
+      p = small(cc.corner[1], "a corner count") + t + 1;
+      break;
+    }
+  }
+  if (s == mesh::kNone) throw std::logic_error("walk_input_edge: input halfedge " + std::to_string(a) + " leaves no intrinsic corner");
+  const std::uint64_t guard = 4ull * static_cast<std::uint64_t>(mesh_.num_edges()) + 1000000ull;
+  for (std::uint64_t step = 0; step < guard; ++step) {
+    visit(s, p);
+    // Enter the next face through twin(s).
+    std::int64_t q = small(side_n(s), "a normal coordinate") - p + 1;
+    s = HalfedgeMesh::twin(s);
+    if (mesh_.is_boundary(s)) throw std::logic_error("walk_input_edge: an input edge crosses the boundary");
+    CornerCounts cc = corner_counts(s);
+    std::int64_t c0 = small(cc.corner[0], "a corner count"), e2 = small(cc.emanating[2], "an emanating count");
+    if (q <= c0) {  // cuts off origin(s): leave through prev(s), counted from its origin
+      Index x = mesh_.prev(s);
+      p = small(side_n(x), "a normal coordinate") - q + 1;
+      s = x;
+    } else if (q <= c0 + e2) {  // ends at the corner opposite s
+      if (mesh_.origin(mesh_.prev(s)) != m.tip(a)) throw std::logic_error("walk_input_edge: ended at the wrong vertex");
+      return mesh::kNone;
+    } else {  // cuts off tip(s): leave through next(s), counted from its origin tip(s)
+      p = small(side_n(s), "a normal coordinate") - q + 1;
+      s = mesh_.next(s);
+    }
+  }
+  throw std::logic_error("walk_input_edge: walk did not end (inconsistent normal coordinates)");
 }
 
 IntrinsicTriangulation::CrossingSequence IntrinsicTriangulation::crossing_sequence(Index h, std::uint64_t limit) const {

@@ -194,26 +194,43 @@ std::array<double, 3> InputPoint::position(const Surface& s) const {
   return r;
 }
 
+std::vector<EdgeCrossing> edge_crossings(const Surface& s, Index start, const std::vector<Index>& crossed) {
+  std::vector<EdgeCrossing> out;
+  if (crossed.empty()) return out;
+  Point2 Q;
+  {
+    StripBuilder probe(s, start);
+    for (Index g : crossed) probe.cross(g);
+    Q = probe.unfolding().points.back();
+  }
+  // Origin at (0,0): the point on pa→pb is pa + u(pb - pa) with
+  // u = cross(Q, pa) / cross(Q, pa - pb), and s·Q with s = cross(pa, pb - pa) / cross(Q, pb - pa).
+  StripBuilder b(s, start);
+  out.reserve(crossed.size());
+  for (Index g : crossed) {
+    int k = b.side(g);
+    const Point2& pa = b.corner(k);
+    const Point2& pb = b.corner((k + 1) % 3);
+    Point2 d = sub(pb, pa);
+    Expr u = cross(Q, pa) / cross(Q, sub(pa, pb));
+    out.push_back({g, cross(pa, d) / cross(Q, d), (g & 1) ? Expr(1) - u : u});
+    b.cross(g);
+  }
+  return out;
+}
+
 InputCurve trace_edge(const IntrinsicTriangulation& t, Index h) {
-  const Surface& s = t.input();
   const auto& im = t.mesh();
   InputCurve out;
   out.points.push_back(vertex_point(im.origin(h)));
   auto cs = t.crossing_sequence(h);
-  if (!cs.crossed.empty()) {
-    Point2 Q;
-    {
-      StripBuilder probe(s, cs.start);
-      Q = run_strip(probe, cs);
-    }
-    Point2 P = {Expr(0), Expr(0)};
-    StripBuilder b(s, cs.start);
-    for (Index g : cs.crossed) {
-      InputPoint c = crossing_point(b, b.side(g), P, Q);
-      out.edges_crossed.push_back(c.element);
-      out.points.push_back(std::move(c));
-      b.cross(g);
-    }
+  for (const auto& c : edge_crossings(t.input(), cs.start, cs.crossed)) {
+    InputPoint p;
+    p.kind = InputPoint::Kind::kEdge;
+    p.element = HM::edge(c.crossed);
+    p.t = c.along_input;
+    out.edges_crossed.push_back(p.element);
+    out.points.push_back(std::move(p));
   }
   out.points.push_back(vertex_point(im.tip(h)));
   return out;
@@ -237,6 +254,8 @@ InputPoint locate(const IntrinsicTriangulation& t, const IntrinsicPoint& p) {
   Index h = HM::halfedge(p.element);
   if (exact::sign(p.t) == 0) return vertex_point(im.origin(h));
   if (exact::compare(p.t, Expr(1)) == 0) return vertex_point(im.tip(h));
+  // On an input edge: the same point of it (no geometric decision).
+  if (t.shared(p.element)) return edge_point(t.shared_input_halfedge(h), p.t);
   auto cs = t.crossing_sequence(h);
   const Surface& s = t.input();
   Point2 Q;
@@ -254,32 +273,17 @@ InputPoint locate(const IntrinsicTriangulation& t, const IntrinsicPoint& p) {
 namespace {
 // Part of intrinsic halfedge h between parameters ta < tb (along h).
 InputCurve edge_piece(const IntrinsicTriangulation& t, Index h, const Expr& ta, const Expr& tb) {
-  const Surface& s = t.input();
   auto cs = t.crossing_sequence(h);
   InputCurve out;
   out.points.push_back(locate(t, {false, HM::edge(h), along(h, ta)}));
-  if (!cs.crossed.empty()) {
-    Point2 Q;
-    {
-      StripBuilder probe(s, cs.start);
-      Q = run_strip(probe, cs);
-    }
-    Point2 P = {Expr(0), Expr(0)};
-    StripBuilder b(s, cs.start);
-    for (Index g : cs.crossed) {
-      int k = b.side(g);
-      // Parameter along h of this crossing: cross(Q, pa)/cross(Q, pa - pb)... via u on the input edge.
-      const Point2& pa = b.corner(k);
-      const Point2& pb = b.corner((k + 1) % 3);
-      Point2 e = sub(pb, pa);
-      Expr sh = cross(pa, e) / cross(Q, e);  // P + sh·Q lies on pa→pb
-      if (exact::compare(sh, ta) > 0 && exact::compare(sh, tb) < 0) {
-        InputPoint c = crossing_point(b, k, P, Q);
-        out.edges_crossed.push_back(c.element);
-        out.points.push_back(std::move(c));
-      }
-      b.cross(g);
-    }
+  for (const auto& c : edge_crossings(t.input(), cs.start, cs.crossed)) {
+    if (exact::compare(c.along_intrinsic, ta) <= 0 || exact::compare(c.along_intrinsic, tb) >= 0) continue;
+    InputPoint p;
+    p.kind = InputPoint::Kind::kEdge;
+    p.element = HM::edge(c.crossed);
+    p.t = c.along_input;
+    out.edges_crossed.push_back(p.element);
+    out.points.push_back(std::move(p));
   }
   out.points.push_back(locate(t, {false, HM::edge(h), along(h, tb)}));
   return out;

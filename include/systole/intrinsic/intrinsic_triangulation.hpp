@@ -24,6 +24,7 @@
 // flip formula folds to a rational (flat lattices such as Fibonacci tori).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -117,6 +118,13 @@ class IntrinsicTriangulation {
   CrossingSequence crossing_sequence(Index h, std::uint64_t limit = kDefaultCrossingLimit) const;
   static constexpr std::uint64_t kDefaultCrossingLimit = 1u << 22;
 
+  /// Walks input halfedge a across the intrinsic triangulation from its
+  /// origin to its tip, calling visit(s, p) for every intrinsic edge it
+  /// crosses, in order: s is the intrinsic halfedge of the face being left
+  /// and p the crossing's position along s from origin(s) (1-based). Returns
+  /// the intrinsic halfedge a coincides with (no crossings), or kNone.
+  Index walk_input_edge(Index a, const std::function<void(Index, std::int64_t)>& visit) const;
+
   /// Exact test that the quadrilateral around e is strictly convex (so e can
   /// be flipped without degenerating a triangle). False for boundary edges
   /// and edges with one face on both sides.
@@ -181,6 +189,7 @@ class IntrinsicTriangulation {
   mutable std::vector<std::optional<Expr>> exact_;  // a cache
   std::vector<std::int32_t> in_offset_;  // CSR: input outgoing halfedges per vertex
   std::vector<Index> in_out_;
+  std::vector<std::int32_t> in_index_;   // position of each input halfedge in its vertex's list
   std::uint64_t flips_ = 0;
   bool rational_metric_ = false;
   std::unique_ptr<std::vector<PerInput>> per_input_;

@@ -44,6 +44,19 @@ struct IntrinsicPoint {
   Expr t;
 };
 
+/// One crossing of an intrinsic edge with an input edge: the input halfedge
+/// crossed (the halfedge of the face the intrinsic edge is in before), and
+/// the exact parameters of the crossing along the intrinsic halfedge and
+/// along the input edge (its halfedge 2a).
+struct EdgeCrossing {
+  Index crossed;
+  Expr along_intrinsic, along_input;
+};
+/// The crossings of the straight segment that starts at origin(start) in
+/// face(start) and crosses `crossed` in order (an intrinsic halfedge's
+/// crossing sequence), by exact unfolding.
+std::vector<EdgeCrossing> edge_crossings(const Surface& input, Index start, const std::vector<Index>& crossed);
+
 /// Intrinsic halfedge h traced on the input, origin to tip.
 InputCurve trace_edge(const IntrinsicTriangulation& t, Index h);
 
