@@ -108,7 +108,7 @@ TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const
     // Unfold the next face across g (t runs c[best+1] → c[best]).
     const Point2 &a = c[best], &b = c[(best + 1) % 3];
     Point2 apex = geometry::apex(b, a, s.squared_length(m.edge(t)), s.squared_length(m.edge(m.prev(t))),
-                                 s.squared_length(m.edge(m.next(t))), s.heron16(m.face(t)));
+                                 s.squared_length(m.edge(m.next(t))), s.sqrt_heron16(m.face(t)));
     Point2 nc[3] = {b, a, apex};
     c[0] = nc[0], c[1] = nc[1], c[2] = nc[2];
     hs[0] = t, hs[1] = m.next(t), hs[2] = m.prev(t);

@@ -410,7 +410,7 @@ class Engine {
   const Expr& sqE(Index h) const { return s_.squared_length(m_.edge(h)); }
   const Expr& rootE(Index f) {
     auto& r = rootE_[static_cast<size_t>(f)];
-    if (!r) r = exact::sqrt(s_.heron16(f));
+    if (!r) r = s_.sqrt_heron16(f);
     return *r;
   }
   const T& len(Index e) {

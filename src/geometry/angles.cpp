@@ -18,7 +18,7 @@ std::pair<Expr, Expr> corner_vector(const Surface& s, Index h) {
   const Expr& b = s.squared_length(m.edge(h));
   const Expr& a = s.squared_length(m.edge(m.prev(h)));
   const Expr& c = s.squared_length(m.edge(m.next(h)));
-  return {exact::sqrt(s.heron16(m.face(h))), b + a - c};
+  return {s.sqrt_heron16(m.face(h)), b + a - c};
 }
 
 std::vector<std::pair<Expr, Expr>> corners_at(const Surface& s, Index v) {

@@ -4,10 +4,10 @@
 
 namespace systole::geometry {
 
-Point2 apex(const Point2& p, const Point2& q, const Expr& pq2, const Expr& to_p, const Expr& to_q, const Expr& h16) {
+Point2 apex(const Point2& p, const Point2& q, const Expr& pq2, const Expr& to_p, const Expr& to_q, const Expr& root_h16) {
   Expr two_pq2 = Expr(2) * pq2;
   Expr t = (to_p - to_q + pq2) / two_pq2;
-  Expr u = exact::sqrt(h16) / two_pq2;
+  Expr u = root_h16 / two_pq2;
   Expr dx = q.x - p.x, dy = q.y - p.y;
   // p + t·(q - p) + u·perp(q - p), perp(x, y) = (-y, x)
   return {p.x + t * dx - u * dy, p.y + t * dy + u * dx};
@@ -25,7 +25,7 @@ Unfolding layout_face(const Surface& s, Index h) {
   u.scale2 = s.squared_length(m.edge(h));
   Point2 p0{Expr(0), Expr(0)}, p1{u.scale2, Expr(0)};
   Point2 p2 = apex(p0, p1, u.scale2, s.squared_length(m.edge(m.prev(h))), s.squared_length(m.edge(m.next(h))),
-                   s.heron16(m.face(h)));
+                   s.sqrt_heron16(m.face(h)));
   u.points = {p0, p1, p2};
   u.vertices = {m.origin(h), m.tip(h), m.origin(m.prev(h))};
   u.faces = {m.face(h)};
@@ -53,7 +53,7 @@ void StripBuilder::cross(Index g) {
   if (m.is_boundary(t)) throw InvalidInput("unfold_strip: cannot cross boundary edge " + std::to_string(m.edge(g)));
   size_t pa = idx_[k], pb = idx_[(k + 1) % 3];  // g runs pa→pb; t runs pb→pa
   Point2 r = apex(u_.points[pb], u_.points[pa], s_->squared_length(m.edge(t)), s_->squared_length(m.edge(m.prev(t))),
-                  s_->squared_length(m.edge(m.next(t))), s_->heron16(m.face(t)));
+                  s_->squared_length(m.edge(m.next(t))), s_->sqrt_heron16(m.face(t)));
   u_.points.push_back(r);
   u_.vertices.push_back(m.origin(m.prev(t)));
   u_.faces.push_back(m.face(t));

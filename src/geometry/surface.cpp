@@ -1,5 +1,7 @@
 #include "systole/geometry/surface.hpp"
 
+#include <stdexcept>
+
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 
@@ -59,7 +61,25 @@ Expr Surface::heron16(Index f) const {
   return Expr(2) * (a * b + b * c + c * a) - a * a - b * b - c * c;
 }
 
-Expr Surface::area(Index f) const { return exact::sqrt(heron16(f)) / Expr(4); }
+Expr Surface::sqrt_heron16(Index f) const {
+  if (!sqrt_h16_.empty()) return sqrt_h16_[static_cast<size_t>(f)];
+  return exact::sqrt(heron16(f));
+}
+
+void Surface::set_sqrt_heron16(std::vector<Expr> roots) {
+  if (roots.size() != static_cast<size_t>(mesh_.num_faces())) throw std::logic_error("set_sqrt_heron16: one root per face");
+  for (Index f = 0; f < mesh_.num_faces(); ++f) {
+    const Expr& r = roots[static_cast<size_t>(f)];
+    Expr h = heron16(f);
+    // r² must enclose h: compare double enclosures (cheap, certified).
+    double lo = r.lo() * r.lo(), hi = r.hi() * r.hi();
+    if (r.hi() < 0 || hi * (1 + 1e-9) < h.lo() || lo > h.hi() * (1 + 1e-9) + 1e-300)
+      throw std::logic_error("set_sqrt_heron16: root of face " + std::to_string(f) + " does not match its lengths");
+  }
+  sqrt_h16_ = std::move(roots);
+}
+
+Expr Surface::area(Index f) const { return sqrt_heron16(f) / Expr(4); }
 
 Expr Surface::total_area() const {
   // Pairwise summation keeps the graph shallow (depth log F, not F).

@@ -24,6 +24,7 @@
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
 #include "systole/geometry/layout.hpp"
+#include "systole/intrinsic/tracing.hpp"
 
 namespace systole::intrinsic {
 
@@ -405,6 +406,24 @@ Surface IntrinsicTriangulation::surface() {
   std::vector<Expr> sq(static_cast<size_t>(mesh_.num_edges()));
   for (Index e = 0; e < mesh_.num_edges(); ++e) sq[static_cast<size_t>(e)] = exact_squared_length(e);
   Surface s(mesh_, std::move(sq));
+  // √h of every face in the input's field: rational when 16·area² is a
+  // rational square (flat lattices), else laid out through the input strips.
+  // Faces whose sides cross too many input edges to unfold keep the nested
+  // √(heron) (exact, but ties among such values may be out of reach).
+  std::vector<Expr> roots(static_cast<size_t>(mesh_.num_faces()));
+  for (Index f = 0; f < mesh_.num_faces(); ++f) {
+    Expr h = s.heron16(f);
+    exact::Rational q;
+    Index a = mesh_.face_halfedge(f);
+    auto n_ok = [&](Index g) {
+      auto n = side_n(g).to_int64();
+      return n && static_cast<std::uint64_t>(*n) <= kDefaultCrossingLimit;
+    };
+    if (h.is_rational() && exact::rational_sqrt(h.rational(), &q)) roots[static_cast<size_t>(f)] = Expr(q);
+    else if (n_ok(a) && n_ok(mesh_.rotate_ccw(a))) roots[static_cast<size_t>(f)] = intrinsic_sqrt_heron16(*this, f);
+    else roots[static_cast<size_t>(f)] = exact::sqrt(h);
+  }
+  s.set_sqrt_heron16(std::move(roots));
   s.name = input_->name;
   s.vertex_names = input_->vertex_names;
   return s;

@@ -121,33 +121,43 @@ Point2 run_strip(StripBuilder& b, const IntrinsicTriangulation::CrossingSequence
   return b.unfolding().points.back();
 }
 
+// The two sides of face(a) at corner c = origin(a) — a and b =
+// rotate_ccw(a) — in one frame: a's strip frame (c at the origin); b's tip
+// is reached through the fan of input faces at c, then b's strip.
+struct CornerFrame {
+  IntrinsicTriangulation::CrossingSequence csa, csb;
+  Point2 Qa, Qb;
+};
+CornerFrame corner_frame(const IntrinsicTriangulation& t, Index a) {
+  const Surface& s = t.input();
+  const auto& im = t.mesh();
+  Index bh = im.rotate_ccw(a);
+  CornerFrame cf{t.crossing_sequence(a), t.crossing_sequence(bh), {}, {}};
+  Index c = im.origin(a);
+  const std::int64_t d = static_cast<std::int64_t>(s.mesh().outgoing(c).size());
+  StripBuilder fan(s, cf.csa.start);
+  std::int64_t turns = ((start_index(t, bh) - start_index(t, a)) % d + d) % d;
+  for (std::int64_t k = 0; k < turns; ++k) fan.cross(fan.cur(2));
+  if (fan.cur(0) != cf.csb.start) throw std::logic_error("intrinsic tracing: fan at a corner is inconsistent");
+  cf.Qb = run_strip(fan, cf.csb);
+  StripBuilder probe(s, cf.csa.start);
+  cf.Qa = run_strip(probe, cf.csa);
+  return cf;
+}
+
 // Segment between the point at ta along a and the point at tb along
 // b = rotate_ccw(a) (the sides of face(a) at corner origin(a)); ta must be
 // strictly inside (0, 1).
 InputCurve corner_segment(const IntrinsicTriangulation& t, Index a, const Expr& ta, const Expr& tb) {
   const Surface& s = t.input();
-  const auto& im = t.mesh();
-  Index bh = im.rotate_ccw(a);
-  auto csa = t.crossing_sequence(a), csb = t.crossing_sequence(bh);
-  Index c = im.origin(a);
-  const std::int64_t d = static_cast<std::int64_t>(s.mesh().outgoing(c).size());
-  // Y in the frame of a's strip: the fan of input faces at c, then b's strip.
-  StripBuilder fan(s, csa.start);
-  std::int64_t turns = ((start_index(t, bh) - start_index(t, a)) % d + d) % d;
-  for (std::int64_t k = 0; k < turns; ++k) fan.cross(fan.cur(2));
-  if (fan.cur(0) != csb.start) throw std::logic_error("intrinsic tracing: fan at a corner is inconsistent");
-  Point2 Y = scale(tb, run_strip(fan, csb));
-  StripBuilder sa(s, csa.start);
-  Point2 Qa;
-  {
-    StripBuilder probe(s, csa.start);
-    Qa = run_strip(probe, csa);
-  }
-  Point2 X = scale(ta, Qa);
+  CornerFrame cf = corner_frame(t, a);
+  Point2 Y = scale(tb, cf.Qb);
+  Point2 X = scale(ta, cf.Qa);
+  StripBuilder sa(s, cf.csa.start);
   size_t next = 0;
   while (!in_closed_face(sa, X)) {
-    if (next >= csa.crossed.size()) throw std::logic_error("intrinsic tracing: point not found on its edge's strip");
-    sa.cross(csa.crossed[next++]);
+    if (next >= cf.csa.crossed.size()) throw std::logic_error("intrinsic tracing: point not found on its edge's strip");
+    sa.cross(cf.csa.crossed[next++]);
   }
   InputCurve out;
   out.points.push_back(point_in_face(s, sa, X));
@@ -219,12 +229,14 @@ std::vector<EdgeCrossing> edge_crossings(const Surface& s, Index start, const st
   return out;
 }
 
-InputCurve trace_edge(const IntrinsicTriangulation& t, Index h) {
-  const auto& im = t.mesh();
-  InputCurve out;
-  out.points.push_back(vertex_point(im.origin(h)));
+namespace {
+// Appends the crossings of h whose parameter along h lies strictly between
+// ta and tb (no bound when null).
+void append_crossings(const IntrinsicTriangulation& t, Index h, const Expr* ta, const Expr* tb, InputCurve& out) {
   auto cs = t.crossing_sequence(h);
   for (const auto& c : edge_crossings(t.input(), cs.start, cs.crossed)) {
+    if (ta && exact::compare(c.along_intrinsic, *ta) <= 0) continue;
+    if (tb && exact::compare(c.along_intrinsic, *tb) >= 0) continue;
     InputPoint p;
     p.kind = InputPoint::Kind::kEdge;
     p.element = HM::edge(c.crossed);
@@ -232,8 +244,23 @@ InputCurve trace_edge(const IntrinsicTriangulation& t, Index h) {
     out.edges_crossed.push_back(p.element);
     out.points.push_back(std::move(p));
   }
-  out.points.push_back(vertex_point(im.tip(h)));
+}
+}  // namespace
+
+InputCurve trace_edge(const IntrinsicTriangulation& t, Index h) {
+  InputCurve out;
+  out.points.push_back(vertex_point(t.mesh().origin(h)));
+  append_crossings(t, h, nullptr, nullptr, out);
+  out.points.push_back(vertex_point(t.mesh().tip(h)));
   return out;
+}
+
+Expr intrinsic_sqrt_heron16(const IntrinsicTriangulation& t, Index f) {
+  Index a = t.mesh().face_halfedge(f);
+  CornerFrame cf = corner_frame(t, a);
+  // The frame is scaled by the length L of its first input edge: areas by L².
+  const Expr& L2 = t.input().squared_length(HM::edge(cf.csa.start));
+  return Expr(2) * cross(cf.Qa, cf.Qb) / L2;
 }
 
 InputCurve trace_edge_path(const IntrinsicTriangulation& t, const std::vector<Index>& halfedges) {
@@ -273,18 +300,9 @@ InputPoint locate(const IntrinsicTriangulation& t, const IntrinsicPoint& p) {
 namespace {
 // Part of intrinsic halfedge h between parameters ta < tb (along h).
 InputCurve edge_piece(const IntrinsicTriangulation& t, Index h, const Expr& ta, const Expr& tb) {
-  auto cs = t.crossing_sequence(h);
   InputCurve out;
   out.points.push_back(locate(t, {false, HM::edge(h), along(h, ta)}));
-  for (const auto& c : edge_crossings(t.input(), cs.start, cs.crossed)) {
-    if (exact::compare(c.along_intrinsic, ta) <= 0 || exact::compare(c.along_intrinsic, tb) >= 0) continue;
-    InputPoint p;
-    p.kind = InputPoint::Kind::kEdge;
-    p.element = HM::edge(c.crossed);
-    p.t = c.along_input;
-    out.edges_crossed.push_back(p.element);
-    out.points.push_back(std::move(p));
-  }
+  append_crossings(t, h, &ta, &tb, out);
   out.points.push_back(locate(t, {false, HM::edge(h), along(h, tb)}));
   return out;
 }

@@ -67,7 +67,7 @@ Unfolding unfold_strip(const Surface& s, Index h, const std::vector<Index>& cros
 
 /// Position of the apex of the triangle on the left of segment p→q whose
 /// other sides have real squared lengths `to_p`, `to_q`; `pq2` is the real
-/// squared length of p→q and h16 the face's 16·area².
-Point2 apex(const Point2& p, const Point2& q, const Expr& pq2, const Expr& to_p, const Expr& to_q, const Expr& h16);
+/// squared length of p→q and root_h16 the face's √(16·area²) = 4·area.
+Point2 apex(const Point2& p, const Point2& q, const Expr& pq2, const Expr& to_p, const Expr& to_q, const Expr& root_h16);
 
 }  // namespace systole::geometry

@@ -40,7 +40,14 @@ class Surface {
 
   /// h_f = 16·area(f)², from the squared lengths (Heron). Non-negative.
   Expr heron16(Index f) const;
-  /// Twice the area of face f: √h_f / 2.
+  /// √h_f, the positive root: exact::sqrt(heron16(f)) unless roots were
+  /// supplied with set_sqrt_heron16 (an intrinsic triangulation gives them as
+  /// values of the input's field, so nothing built on them nests radicals).
+  Expr sqrt_heron16(Index f) const;
+  /// Supplies √h_f for every face. Throws std::logic_error if one is not
+  /// compatible with heron16(f) (certified enclosures of both disagree).
+  void set_sqrt_heron16(std::vector<Expr> roots);
+  /// Area of face f: √h_f / 4.
   Expr area(Index f) const;
   /// Total area (exact expression).
   Expr total_area() const;
@@ -54,6 +61,7 @@ class Surface {
   mesh::HalfedgeMesh mesh_;
   std::vector<Point3> positions_;
   std::vector<Expr> sq_len_;
+  std::vector<Expr> sqrt_h16_;  // optional
 };
 
 /// Squared distance between two exact points.

@@ -57,6 +57,12 @@ struct EdgeCrossing {
 /// crossing sequence), by exact unfolding.
 std::vector<EdgeCrossing> edge_crossings(const Surface& input, Index start, const std::vector<Index>& crossed);
 
+/// √(16·area²) = 4·area of intrinsic face f as a value of the input's field
+/// Q(√h_f) (the face laid out through the input strips of two of its
+/// sides), so the geodesic engine on the intrinsic surface never nests
+/// radicals below its final square roots.
+Expr intrinsic_sqrt_heron16(const IntrinsicTriangulation& t, Index f);
+
 /// Intrinsic halfedge h traced on the input, origin to tip.
 InputCurve trace_edge(const IntrinsicTriangulation& t, Index h);
 
