@@ -282,8 +282,22 @@ bool scaled_sqrt(const Node* n, Rational& q, const Node*& x) {
 HashConsingScope::HashConsingScope(bool enabled) : saved_(detail::g_hash_consing) { detail::g_hash_consing = enabled; }
 HashConsingScope::~HashConsingScope() { detail::g_hash_consing = saved_; }
 
-Expr::Expr() : Expr(Rational(0)) {}
-Expr::Expr(long v) : Expr(Rational(v)) {}
+namespace {
+// 0 and 1 are made everywhere (default values, bookkeeping): one node each,
+// held for the life of the process, skips a GMP init and a table lookup.
+const detail::Node* constant_node(int which) {
+  static const detail::Node* nodes[2] = {nullptr, nullptr};
+  if (!nodes[which]) {
+    nodes[which] = detail::make_rational(Rational(which));  // owns one reference, never released
+  }
+  return nodes[which];
+}
+}  // namespace
+
+Expr::Expr() : node_(constant_node(0)) { detail::retain(node_); }
+Expr::Expr(long v) : node_(v == 0 || v == 1 ? constant_node(static_cast<int>(v)) : detail::make_rational(Rational(v))) {
+  if (v == 0 || v == 1) detail::retain(node_);
+}
 Expr::Expr(const Rational& q) : node_(detail::make_rational(q)) {}
 Expr::Expr(const Node* n) : node_(n) { detail::retain(n); }
 Expr::Expr(const Expr& o) : node_(o.node_) { detail::retain(node_); }

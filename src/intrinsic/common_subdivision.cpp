@@ -72,6 +72,7 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
   const auto& im = t.mesh();
   CommonSubdivision out;
   out.exact_parameters = exact_parameters;
+  out.polygon_offsets.push_back(0);
   // Slots of the crossings along every intrinsic edge (CSR, in order along 2e).
   std::vector<std::uint64_t> offset(static_cast<size_t>(im.num_edges()) + 1, 0);
   for (Index e = 0; e < im.num_edges(); ++e) {
@@ -175,12 +176,27 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
     }
   }
 
+  // Buffers reused from face to face (most faces are small).
+  std::vector<Slot> cyc;
+  std::vector<std::array<int, 2>> sides;  // up to two sides of f (0..2), -1 for none
+  std::vector<std::vector<int>> outgoing;
+  std::vector<std::vector<char>> used;
   for (Index f = 0; f < m.num_faces(); ++f) {
-    // The boundary cycle, counterclockwise, and the input sides each slot is on.
-    std::vector<Slot> cyc;
-    std::vector<std::array<int, 2>> sides;  // up to two sides of f (0..2), -1 for none
     Index fh = m.face_halfedge(f);
     Index hs[3] = {fh, m.next(fh), m.prev(fh)};
+    // An input face no intrinsic edge enters is a face of the subdivision.
+    if (chords[static_cast<size_t>(f)].empty() && on_edge[static_cast<size_t>(HM::edge(hs[0]))].empty() &&
+        on_edge[static_cast<size_t>(HM::edge(hs[1]))].empty() && on_edge[static_cast<size_t>(HM::edge(hs[2]))].empty()) {
+      out.triangle_polygon.push_back(static_cast<Index>(out.polygon_input_face.size()));
+      for (int k = 0; k < 3; ++k) out.polygon_vertices.push_back(m.origin(hs[k]));
+      out.polygon_offsets.push_back(out.polygon_vertices.size());
+      out.polygon_input_face.push_back(f);
+      out.triangles.push_back({m.origin(hs[0]), m.origin(hs[1]), m.origin(hs[2])});
+      continue;
+    }
+    // The boundary cycle, counterclockwise, and the input sides each slot is on.
+    cyc.clear();
+    sides.clear();
     for (int k = 0; k < 3; ++k) {
       cyc.push_back({true, k});
       sides.push_back({k, (k + 2) % 3});
@@ -202,8 +218,9 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
     };
     // Outgoing edges per boundary position, sorted counterclockwise (for a
     // convex cycle: by cyclic offset of the other end).
-    std::vector<std::vector<int>> outgoing(static_cast<size_t>(n));
+    if (outgoing.size() < static_cast<size_t>(n)) outgoing.resize(static_cast<size_t>(n)), used.resize(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
+      outgoing[static_cast<size_t>(i)].clear();
       outgoing[static_cast<size_t>(i)].push_back((i + 1) % n);
       outgoing[static_cast<size_t>(i)].push_back((i + n - 1) % n);  // reversed boundary: outer face only
     }
@@ -218,7 +235,6 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
       o.erase(std::unique(o.begin(), o.end()), o.end());
     }
     // Faces left of each directed edge (boundary edges ccw, chords both ways).
-    std::vector<std::vector<char>> used(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
       used[static_cast<size_t>(i)].assign(outgoing[static_cast<size_t>(i)].size(), 0);
       used[static_cast<size_t>(i)].back() = 1;  // the reversed boundary edge sorts last
@@ -246,10 +262,9 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
           ju = nj;
           if (u == i && ju == j) break;
         }
-        Index pid = static_cast<Index>(out.polygons.size());
-        std::vector<Index> verts;
-        for (int p : poly) verts.push_back(slot_vertex(p));
-        out.polygons.push_back(verts);
+        Index pid = static_cast<Index>(out.polygon_input_face.size());
+        for (int p : poly) out.polygon_vertices.push_back(slot_vertex(p));
+        out.polygon_offsets.push_back(out.polygon_vertices.size());
         out.polygon_input_face.push_back(f);
         // Triangulate by clipping strictly convex corners; three slots are
         // collinear exactly when they share a side of f.

@@ -183,20 +183,37 @@ Index IntrinsicTriangulation::walk_input_edge(Index a, const std::function<void(
   const auto& m = input_->mesh();
   Index v = m.origin(a);
   const std::int64_t d = input_degree(v), idx = in_index_[static_cast<size_t>(a)];
+  // The corner holding a: among the intrinsic halfedges g out of v, those
+  // with the fewest input halfedges between g and a counterclockwise
+  // (several when no input halfedge separates them); a emanates into the
+  // face of one of them.
   Index s = mesh::kNone;
-  std::int64_t p = 0;
-  for (Index g : mesh_.outgoing(v)) {
-    if (mesh_.is_boundary(g)) continue;
+  std::int64_t p = 0, best_t = d;
+  const Index g0 = mesh_.vertex_halfedge(v);
+  auto t_of = [&](Index g) {
     bool sh = shared(HalfedgeMesh::edge(g));
-    if (sh && input_outgoing(v, roundabout(g)) == a) return g;
-    std::int64_t t = ((idx - roundabout(g) - (sh ? 1 : 0)) % d + d) % d;
-    CornerCounts cc = corner_counts(g);
-    if (t < small(cc.emanating[0], "an emanating count")) {
-      s = mesh_.next(g);
-      p = small(cc.corner[1], "a corner count") + t + 1;
-      break;
+    return ((idx - roundabout(g) - (sh ? 1 : 0)) % d + d) % d;
+  };
+  Index g = g0;
+  do {
+    if (!mesh_.is_boundary(g)) {
+      if (shared(HalfedgeMesh::edge(g)) && input_outgoing(v, roundabout(g)) == a) return g;
+      best_t = std::min(best_t, t_of(g));
     }
-  }
+    g = mesh_.rotate_ccw(g);
+  } while (g != g0);
+  g = g0;
+  do {
+    if (!mesh_.is_boundary(g) && t_of(g) == best_t) {
+      CornerCounts cc = corner_counts(g);
+      if (best_t < small(cc.emanating[0], "an emanating count")) {
+        s = mesh_.next(g);
+        p = small(cc.corner[1], "a corner count") + best_t + 1;
+        break;
+      }
+    }
+    g = mesh_.rotate_ccw(g);
+  } while (g != g0);
   if (s == mesh::kNone) throw std::logic_error("walk_input_edge: input halfedge " + std::to_string(a) + " leaves no intrinsic corner");
   const std::uint64_t guard = 4ull * static_cast<std::uint64_t>(mesh_.num_edges()) + 1000000ull;
   for (std::uint64_t step = 0; step < guard; ++step) {

@@ -32,8 +32,12 @@ struct CommonSubdivision {
   };
   std::vector<Vertex> vertices;
   bool exact_parameters = false;
-  std::vector<std::vector<Index>> polygons;
+  /// Polygon p has vertices polygon_vertices[polygon_offsets[p] ..
+  /// polygon_offsets[p+1]) counterclockwise, and lies in polygon_input_face[p].
+  std::vector<Index> polygon_vertices;
+  std::vector<std::size_t> polygon_offsets;
   std::vector<Index> polygon_input_face;
+  std::size_t num_polygons() const { return polygon_input_face.size(); }
   std::vector<std::array<Index, 3>> triangles;
   std::vector<Index> triangle_polygon;
   /// Approximate 3D position of vertex i (embedded inputs; zeros otherwise).
