@@ -302,6 +302,7 @@ TEST(IntrinsicDelaunay, UnfoldedLengthsMatchChainedLawOfCosines) {
 }  // namespace systole
 
 #include "systole/geodesic/distance.hpp"
+#include "systole/geodesic/intrinsic_delaunay.hpp"
 #include "systole/intrinsic/tracing.hpp"
 
 namespace systole {
@@ -599,6 +600,39 @@ TEST(IntrinsicDelaunay, CrossingsPerInputEdgeMatchTheEnumeration) {
     IntrinsicTriangulation::PerInput want;
     for (auto& [a, k] : count) want.push_back({a, exact::Integer(k)});
     ASSERT_EQ(t.crossings_per_input_edge(e), want) << "edge " << e;
+  }
+}
+
+}  // namespace
+}  // namespace systole
+
+namespace systole {
+namespace {
+
+// Exact mode: the path found on the iDT, traced back, is the input's path:
+// same input edges crossed, equal exact lengths, and crossing parameters in
+// overlapping certified enclosures (proving each of those ties exactly
+// would cost a field computation per point).
+TEST(IntrinsicTracing, ExactPathsOnTheDelaunayTriangulation) {
+  SYSTOLE_REQUIRE_SHARED("elephant.off");
+  auto s = io::load_surface(test::shared_mesh("elephant.off"));
+  geodesic::DelaunayGeodesics dg(s);
+  ASSERT_GT(dg.delaunay_stats().flips, 0u);
+  geodesic::Options opt;
+  opt.targets = {s.mesh().num_vertices() / 2, s.mesh().num_vertices() - 7};
+  auto a = dg.solve({geometry::SurfacePoint::vertex(3)}, opt);
+  auto b = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(3)}, opt);
+  for (size_t k = 0; k < opt.targets.size(); ++k) {
+    const auto &pa = a.target_paths[k], &pb = b.target_paths[k];
+    ASSERT_TRUE(pa.reachable() && pb.reachable());
+    EXPECT_EQ(exact::compare(pa.length, pb.length), 0);
+    ASSERT_EQ(pa.edges_crossed, pb.edges_crossed);
+    ASSERT_EQ(pa.points.size(), pb.points.size());
+    for (size_t i = 0; i < pa.points.size(); ++i)
+      if (pa.points[i].kind == geometry::SurfacePoint::Kind::kEdge) {
+        auto x = exact::enclose(pa.points[i].t), y = exact::enclose(pb.points[i].t);
+        EXPECT_TRUE(x.lo <= y.hi && y.lo <= x.hi) << "point " << i;
+      }
   }
 }
 

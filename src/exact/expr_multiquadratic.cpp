@@ -23,11 +23,17 @@ struct Field {
   std::size_t max_terms;
   bool overflow = false;
 
-  Elem normalize(std::unordered_map<Mask, Rational>& acc) const {
+  // Coefficients beyond this size make exact arithmetic slower than the
+  // modular test (deep unfoldings): give up, the next stage takes over.
+  static constexpr std::size_t kMaxBits = 8192;
+  Elem normalize(std::unordered_map<Mask, Rational>& acc) {
     Elem r;
     r.reserve(acc.size());
-    for (auto& [m, q] : acc)
-      if (sgn(q) != 0) r.push_back({m, std::move(q)});
+    for (auto& [m, q] : acc) {
+      if (sgn(q) == 0) continue;
+      if (mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2) > kMaxBits) overflow = true;
+      r.push_back({m, std::move(q)});
+    }
     std::sort(r.begin(), r.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     return r;
   }
