@@ -34,6 +34,7 @@ add_library(systole
   io/input.cpp
   io/writers.cpp
   io/info.cpp
+  io/render.cpp
   builtin/surfaces.cpp
 )
 add_library(systole::systole ALIAS systole)
@@ -41,6 +42,7 @@ target_include_directories(systole PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(systole PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
+target_include_directories(systole SYSTEM PRIVATE ${SYSTOLE_STB_INCLUDE_DIR})
 target_compile_options(systole PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${SYSTOLE_WARNINGS}>)
 # Calcium 0.4's headers are not valid C++; the one file that includes them is
 # C (exact/calcium_bridge.c), so no -fpermissive is needed anywhere.

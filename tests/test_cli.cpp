@@ -238,3 +238,25 @@ TEST(Cli, DelaunayBadInputs) {
   EXPECT_NE(r.out.find("triangle inequality"), std::string::npos) << r.out;
   EXPECT_EQ(run("delaunay " + (dir / "missing.off").string()).code, 3);
 }
+
+TEST(Cli, Pictures) {
+  SYSTOLE_REQUIRE_SHARED("fandisk.off");
+  auto dir = systole::test::temp_dir("cli-png");
+  std::string f = systole::test::shared_mesh("fandisk.off");
+  auto is_png = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    char sig[8] = {};
+    in.read(sig, 8);
+    return in && std::string(sig + 1, 3) == "PNG" && fs::file_size(p) > 1000;
+  };
+  CliRun r = run("delaunay " + f + " --png " + (dir / "idt.png").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(is_png(dir / "idt.png"));
+  r = run("distance " + f + " --fast --source v:0 --png " + (dir / "d.png").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(is_png(dir / "d.png"));
+  EXPECT_EQ(run("distance " + f + " --fast --source v:0 --png " + (dir / "d.jpg").string()).code, 3);
+  EXPECT_EQ(run("delaunay builtin:fibonacci-torus:n=5 --png " + (dir / "t.png").string()).code, 3);
+  EXPECT_FALSE(fs::exists(dir / "d.jpg"));
+  EXPECT_FALSE(fs::exists(dir / "t.png"));
+}

@@ -9,6 +9,7 @@
 #include "systole/exact/predicates.hpp"
 #include "systole/intrinsic/common_subdivision.hpp"
 #include "systole/intrinsic/delaunay.hpp"
+#include "systole/io/render.hpp"
 #include "systole/io/writers.hpp"
 
 namespace systole::cli {
@@ -23,7 +24,7 @@ std::array<double, 3> to3(const geometry::Point3& p) {
 Runner add_delaunay(CLI::App& app) {
   auto* sub = app.add_subcommand("delaunay", "Flip to the intrinsic Delaunay triangulation (exact predicates, normal coordinates)");
   struct Opts {
-    std::string file, overlay, subdivision;
+    std::string file, overlay, subdivision, png;
     bool json = false, edges = false;
     std::uint64_t limit = 100000;
     int digits = 17;
@@ -32,6 +33,7 @@ Runner add_delaunay(CLI::App& app) {
   sub->add_option("FILE", o->file, "surface: mesh, intrinsic .json or builtin:KIND[:k=v,...] (default: builtin:fibonacci-torus:n=30)");
   sub->add_option("-o,--output", o->overlay, "OBJ: the input mesh with the intrinsic edges traced on it as polylines");
   sub->add_option("--subdivision", o->subdivision, "mesh file (.obj .off .ply): the common subdivision, triangulated");
+  sub->add_option("--png", o->png, "PNG picture of the input with the intrinsic edges drawn on it (dark red)");
   sub->add_flag("--json", o->json, "print JSON on stdout");
   sub->add_flag("--edges", o->edges,
                 "list every intrinsic edge: ends, normal coordinate, length, crossings per input edge, input edges crossed");
@@ -44,7 +46,7 @@ Runner add_delaunay(CLI::App& app) {
     std::string spec = o->file.empty() ? std::string("builtin:fibonacci-torus:n=30") : o->file;
     if (o->file.empty()) std::cerr << "systole delaunay: no FILE given, using the built-in surface " << spec << "\n";
     geometry::Surface s = io::to_surface(read_any(spec));
-    if ((!o->overlay.empty() || !o->subdivision.empty()) && !s.embedded())
+    if ((!o->overlay.empty() || !o->subdivision.empty() || !o->png.empty()) && !s.embedded())
       throw InvalidInput("an intrinsic surface has no vertex positions to draw: use --json (and --edges)");
     if (!o->overlay.empty() && io::extension(o->overlay) != "obj")
       throw InvalidInput(o->overlay + ": the overlay is written as .obj (triangles and polylines)");
@@ -61,7 +63,8 @@ Runner add_delaunay(CLI::App& app) {
     for (Index e = 0; e < t.mesh().num_edges(); ++e) flipped += !t.shared(e);
     exact::Integer biggest = t.max_normal_coordinate();
 
-    if (!o->overlay.empty()) {
+    if (!o->png.empty() && io::extension(o->png) != "png") throw InvalidInput(o->png + ": --png writes a .png file");
+    if (!o->overlay.empty() || !o->png.empty()) {
       io::MeshOutput m;
       for (auto& p : s.positions()) m.positions.push_back(to3(p));
       for (Index f = 0; f < s.mesh().num_faces(); ++f) m.triangles.push_back(s.mesh().face_vertices(f));
@@ -72,7 +75,8 @@ Runner add_delaunay(CLI::App& app) {
         for (auto& q : c.points) line.push_back(q.position(s));
         m.polylines.push_back(std::move(line));
       }
-      io::write_mesh(o->overlay, m);
+      if (!o->overlay.empty()) io::write_mesh(o->overlay, m);
+      if (!o->png.empty()) io::write_png(o->png, {m.positions, m.triangles, {}, m.polylines});
     }
     std::size_t sub_triangles = 0, sub_vertices = 0;
     if (!o->subdivision.empty()) {
@@ -135,6 +139,7 @@ Runner add_delaunay(CLI::App& app) {
         j["intrinsic_edges"] = arr;
       }
       if (!o->overlay.empty()) j["overlay"] = o->overlay;
+      if (!o->png.empty()) j["picture"] = o->png;
       if (!o->subdivision.empty()) j["subdivision"] = {{"file", o->subdivision}, {"vertices", sub_vertices}, {"triangles", sub_triangles}};
       std::cout << j.dump(1) << "\n";
     } else {
@@ -146,6 +151,7 @@ Runner add_delaunay(CLI::App& app) {
                 << "  predicates: " << c.interval_decisions << " settled by double intervals, " << c.exact_decisions
                 << " exactly; " << exact::decision_counters().probabilistic() << " probabilistic ties\n";
       if (!o->overlay.empty()) std::cout << "  wrote " << o->overlay << "\n";
+      if (!o->png.empty()) std::cout << "  wrote " << o->png << "\n";
       if (!o->subdivision.empty())
         std::cout << "  wrote " << o->subdivision << " (" << sub_vertices << " vertices, " << sub_triangles << " triangles)\n";
     }

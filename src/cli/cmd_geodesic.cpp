@@ -11,6 +11,7 @@
 #include "systole/geodesic/distance.hpp"
 #include "systole/geodesic/intrinsic_delaunay.hpp"
 #include "systole/geodesic/trace.hpp"
+#include "systole/io/render.hpp"
 #include "systole/io/writers.hpp"
 
 namespace systole::cli {
@@ -114,8 +115,12 @@ Runner add_distance(CLI::App& app) {
   sub->add_option("--source", *sources, "source point: v:ID, e:ID:T or f:ID:B0,B1,B2 (repeatable)")->required();
   sub->add_option("--radius", *radius, "only vertices within this distance are computed (others: inf)");
   sub->add_option("-o,--output", c->out, "PLY with per-vertex properties distance and source");
+  auto png = std::make_shared<std::string>();
+  sub->add_option("--png", *png, "PNG picture of the distance field (blue near, red far)");
   return [=]() {
     geometry::Surface s = io::to_surface(read_any(c->file));
+    if (!png->empty() && (!s.embedded() || io::extension(*png) != "png"))
+      throw InvalidInput(*png + ": --png needs a mesh with positions and a .png file name");
     std::vector<geometry::SurfacePoint> src;
     for (auto& spec : *sources) src.push_back(geometry::parse_surface_point(spec));
     geodesic::Options o = options_of(*c);
@@ -134,6 +139,13 @@ Runner add_distance(CLI::App& app) {
       std::vector<double> label(d.nearest_source.begin(), d.nearest_source.end());
       m.vertex_scalars = {{"distance", d.value}, {"source", label}};
       io::write_mesh(c->out, m);
+    }
+    if (!png->empty()) {
+      io::RenderScene sc;
+      for (auto& p : s.positions()) sc.positions.push_back({exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])});
+      for (Index f = 0; f < s.mesh().num_faces(); ++f) sc.triangles.push_back(s.mesh().face_vertices(f));
+      sc.vertex_scalar = d.value;
+      io::write_png(*png, sc);
     }
     size_t reached = 0;
     double far = 0;
