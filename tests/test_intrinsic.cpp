@@ -638,3 +638,23 @@ TEST(IntrinsicTracing, ExactPathsOnTheDelaunayTriangulation) {
 
 }  // namespace
 }  // namespace systole
+
+namespace systole {
+namespace {
+
+// Found by fuzz_intrinsic_delaunay: input edges on the boundary coincide with
+// boundary halfedges, which the walk across the triangulation must accept.
+TEST(IntrinsicCommonSubdivision, BoundaryEdgesOfASingleTriangle) {
+  auto s = io::to_surface(io::input_from_intrinsic(
+      io::parse_intrinsic(R"J({"triangles": [[0, 1, "~2"]], "lengths": ["2"," 1","sqrt(3)"]})J", "t.json")));
+  IntrinsicTriangulation t(s, true);
+  intrinsic::flip_to_delaunay(t);
+  for (Index h = 0; h < s.mesh().num_halfedges(); ++h)
+    EXPECT_NE(t.walk_input_edge(h, [](Index, std::int64_t) { FAIL() << "a crossing in an unflipped triangle"; }), mesh::kNone);
+  auto cs = intrinsic::common_subdivision(t, true);
+  EXPECT_EQ(cs.triangles.size(), 1u);
+  EXPECT_EQ(cs.vertices.size(), 3u);
+}
+
+}  // namespace
+}  // namespace systole

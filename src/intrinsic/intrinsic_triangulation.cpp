@@ -196,10 +196,9 @@ Index IntrinsicTriangulation::walk_input_edge(Index a, const std::function<void(
   };
   Index g = g0;
   do {
-    if (!mesh_.is_boundary(g)) {
-      if (shared(HalfedgeMesh::edge(g)) && input_outgoing(v, roundabout(g)) == a) return g;
-      best_t = std::min(best_t, t_of(g));
-    }
+    // A boundary input edge coincides with a boundary intrinsic halfedge.
+    if (shared(HalfedgeMesh::edge(g)) && input_outgoing(v, roundabout(g)) == a) return g;
+    if (!mesh_.is_boundary(g)) best_t = std::min(best_t, t_of(g));
     g = mesh_.rotate_ccw(g);
   } while (g != g0);
   g = g0;
