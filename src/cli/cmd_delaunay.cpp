@@ -38,8 +38,8 @@ Runner add_delaunay(CLI::App& app) {
   sub->add_flag("--edges", o->edges,
                 "list every intrinsic edge: ends, normal coordinate, length, crossings per input edge, input edges crossed");
   sub->add_option("--crossing-limit", o->limit,
-                  "with --edges: enumerate the crossings of an edge only up to this many (default 100000); larger "
-                  "edges are reported by their normal coordinate alone");
+                  "with --edges: list the crossings of an edge in order only up to this many (default 100000); "
+                  "longer edges are reported by their counts alone");
   sub->add_option("--digits", o->digits, "correct digits of edge lengths with --edges (default 17)")->check(CLI::Range(1, 10000));
   return [o]() {
     // The default surface has skinny triangles, so flipping has work to do.
