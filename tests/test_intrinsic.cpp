@@ -658,3 +658,26 @@ TEST(IntrinsicCommonSubdivision, BoundaryEdgesOfASingleTriangle) {
 
 }  // namespace
 }  // namespace systole
+
+namespace systole {
+namespace {
+
+// Long crossing sequences (thousands of crossings) come from one walk of
+// every input edge; their order is checked geometrically, exactly.
+TEST(IntrinsicTracing, LongCrossingSequencesAreStraight) {
+  for (int n : {13, 16}) {
+    auto s = io::to_surface(io::input_from_intrinsic(builtin::fibonacci_torus(n)));
+    IntrinsicTriangulation t(s);
+    intrinsic::flip_to_delaunay(t);
+    std::size_t longest = 0;
+    for (Index e = 0; e < 3; ++e) {
+      longest = std::max(longest, traced_crossings(t, e));
+      expect_straight_through_strip(t, 2 * e);
+      expect_straight_through_strip(t, 2 * e + 1);
+    }
+    EXPECT_GT(longest, 256u) << "n = " << n << ": the long-edge path was not exercised";
+  }
+}
+
+}  // namespace
+}  // namespace systole

@@ -255,6 +255,35 @@ IntrinsicTriangulation::CrossingSequence IntrinsicTriangulation::crossing_sequen
   // h's positions count from its origin; each crossing input edge starts on
   // h's left (the walk goes through face(h)), so h enters the face of that
   // input halfedge a: the halfedge of the face before crossing is twin(a).
+  // Two ways, the cheaper one: walk each crossing back to its input edge's
+  // origin (cost ~ n × the pieces' lengths: quadratic for long edges such as
+  // the Fibonacci tori's), or walk every input edge across the whole
+  // triangulation once and keep the crossings of h (cost ~ Σ n over edges).
+  const std::uint64_t n64 = static_cast<std::uint64_t>(*nn);
+  std::uint64_t total = 0;
+  if (n64 > 256)
+    for (const auto& x : n_) {
+      auto v = x.to_int64();
+      total += v ? static_cast<std::uint64_t>(*v) : limit;
+      if (total > n64 * n64) break;
+    }
+  if (n64 > 256 && total <= n64 * n64) {
+    cs.crossed.assign(static_cast<size_t>(n64), mesh::kNone);
+    const Index e = HalfedgeMesh::edge(h);
+    const auto& m = input_->mesh();
+    for (Index a = 0; a < m.num_edges(); ++a) {
+      Index ha = HalfedgeMesh::halfedge(a);
+      walk_input_edge(ha, [&](Index sh, std::int64_t p) {
+        if (HalfedgeMesh::edge(sh) != e) return;
+        // ha leaves face(sh) through sh: it crosses sh from its left.
+        std::int64_t along = sh == h ? p : *nn - p + 1;
+        cs.crossed[static_cast<size_t>(along - 1)] = sh == h ? HalfedgeMesh::twin(ha) : ha;
+      });
+    }
+    for (Index g : cs.crossed)
+      if (g == mesh::kNone) throw std::logic_error("crossing_sequence: a crossing was not reached by any input edge");
+    return cs;
+  }
   for (std::int64_t p = 1; p <= *nn; ++p) cs.crossed.push_back(HalfedgeMesh::twin(walk_to_origin(h, p)));
   return cs;
 }
