@@ -255,6 +255,9 @@ TEST(Cli, Pictures) {
   r = run("distance " + f + " --fast --source v:0 --png " + (dir / "d.png").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(is_png(dir / "d.png"));
+  r = run("path " + f + " --fast --from v:0 --to v:2158 --png " + (dir / "p.png").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(is_png(dir / "p.png"));
   EXPECT_EQ(run("distance " + f + " --fast --source v:0 --png " + (dir / "d.jpg").string()).code, 3);
   EXPECT_EQ(run("delaunay builtin:fibonacci-torus:n=5 --png " + (dir / "t.png").string()).code, 3);
   EXPECT_FALSE(fs::exists(dir / "d.jpg"));

@@ -188,8 +188,12 @@ Runner add_path(CLI::App& app) {
   sub->add_option("--from", *from, "start: v:ID, e:ID:T or f:ID:B0,B1,B2")->required();
   sub->add_option("--to", *to, "end: v:ID, e:ID:T or f:ID:B0,B1,B2")->required();
   sub->add_option("-o,--output", c->out, "OBJ with the path as a polyline");
+  auto png = std::make_shared<std::string>();
+  sub->add_option("--png", *png, "PNG picture of the surface with the path drawn on it");
   return [=]() {
     geometry::Surface s = io::to_surface(read_any(c->file));
+    if (!png->empty() && (!s.embedded() || io::extension(*png) != "png"))
+      throw InvalidInput(*png + ": --png needs a mesh with positions and a .png file name");
     geometry::SurfacePoint a = geometry::parse_surface_point(*from), b = geometry::parse_surface_point(*to);
     geometry::validate(a, s);
     geometry::validate(b, s);
@@ -208,6 +212,15 @@ Runner add_path(CLI::App& app) {
       for (auto& q : p.points) line.push_back(position_of(s, q));
       if (p.reachable()) m.polylines.push_back(line);
       io::write_mesh(c->out, m);
+    }
+    if (!png->empty()) {
+      io::RenderScene sc;
+      for (auto& q : s.positions()) sc.positions.push_back({exact::to_double(q[0]), exact::to_double(q[1]), exact::to_double(q[2])});
+      for (Index f = 0; f < s.mesh().num_faces(); ++f) sc.triangles.push_back(s.mesh().face_vertices(f));
+      std::vector<std::array<double, 3>> line;
+      for (auto& q : p.points) line.push_back(position_of(s, q));
+      if (p.reachable()) sc.polylines.push_back(line);
+      io::write_png(*png, sc);
     }
     if (c->json) {
       nlohmann::ordered_json j;

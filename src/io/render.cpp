@@ -114,11 +114,15 @@ void write_png(const std::string& path, const RenderScene& sc, const RenderOptio
       for (int j = 0; j <= steps; ++j) {
         double t = double(j) / steps;
         double X = a[0] + t * (b[0] - a[0]), Y = a[1] + t * (b[1] - a[1]), Z = a[2] + t * (b[2] - a[2]);
-        int x = static_cast<int>(X), y = static_cast<int>(Y);
-        if (x < 0 || y < 0 || x >= W || y >= H) continue;
-        size_t k = static_cast<size_t>(y) * W + x;
-        if (Z + bias < depth[k]) continue;
-        img[3 * k] = 170, img[3 * k + 1] = 20, img[3 * k + 2] = 30;
+        // A 2-pixel-wide stroke, so curves stay visible on large pictures.
+        for (int oy = 0; oy <= 1; ++oy)
+          for (int ox = 0; ox <= 1; ++ox) {
+            int x = static_cast<int>(X) + ox, y = static_cast<int>(Y) + oy;
+            if (x < 0 || y < 0 || x >= W || y >= H) continue;
+            size_t k = static_cast<size_t>(y) * W + x;
+            if (Z + bias < depth[k]) continue;
+            img[3 * k] = 170, img[3 * k + 1] = 20, img[3 * k + 2] = 30;
+          }
       }
     }
   std::string bytes;
