@@ -16,12 +16,6 @@ using exact::Rational;
 namespace fs = std::filesystem;
 
 namespace {
-std::string write(const fs::path& dir, const std::string& name, const std::string& content) {
-  fs::path p = dir / name;
-  std::ofstream(p, std::ios::binary) << content;
-  return p.string();
-}
-
 // Expects InvalidInput whose message contains every fragment.
 void expect_error(const std::function<void()>& f, std::initializer_list<const char*> fragments) {
   try {
@@ -32,7 +26,6 @@ void expect_error(const std::function<void()>& f, std::initializer_list<const ch
   }
 }
 
-const char* kTetraOff = "OFF\n# a tetrahedron\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
 }  // namespace
 
 TEST(Off, ReadsExactCoordinatesCommentsAndColours) {
@@ -248,7 +241,9 @@ TEST(Writers, AtomicAndRoundTrip) {
     auto m = io::read_mesh(p);
     EXPECT_EQ(m.positions.size(), std::string(ext) == "obj" ? 5u : 3u);
     EXPECT_EQ(m.polygons.size(), 1u);
-    if (std::string(ext) == "obj") EXPECT_EQ(m.polylines.size(), 1u);
+    if (std::string(ext) == "obj") {
+      EXPECT_EQ(m.polylines.size(), 1u);
+    }
   }
   // Writing into a missing folder fails cleanly and leaves nothing behind.
   EXPECT_THROW(io::write_mesh((dir / "no/such/dir/t.off").string(), out), IoError);

@@ -15,12 +15,6 @@
 namespace systole::cli {
 using mesh::Index;
 
-namespace {
-std::array<double, 3> to3(const geometry::Point3& p) {
-  return {exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])};
-}
-}  // namespace
-
 Runner add_delaunay(CLI::App& app) {
   auto* sub = app.add_subcommand("delaunay", "Flip to the intrinsic Delaunay triangulation (exact predicates, normal coordinates)");
   struct Opts {
@@ -65,9 +59,7 @@ Runner add_delaunay(CLI::App& app) {
 
     if (!o->png.empty() && io::extension(o->png) != "png") throw InvalidInput(o->png + ": --png writes a .png file");
     if (!o->overlay.empty() || !o->png.empty()) {
-      io::MeshOutput m;
-      for (auto& p : s.positions()) m.positions.push_back(to3(p));
-      for (Index f = 0; f < s.mesh().num_faces(); ++f) m.triangles.push_back(s.mesh().face_vertices(f));
+      io::MeshOutput m = io::mesh_output(s);
       for (Index e = 0; e < t.mesh().num_edges(); ++e) {
         if (t.shared(e)) continue;
         auto c = intrinsic::trace_edge(t, 2 * e);

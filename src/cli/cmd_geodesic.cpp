@@ -37,6 +37,12 @@ void add_common(CLI::App* sub, Common& c) {
   sub->add_flag("--no-intrinsic-delaunay", c.no_idt, "compute on the input triangulation (the default: measured faster, README)");
 }
 
+// --png FILE: a picture needs vertex positions and a .png name.
+void check_png_target(const std::string& png, const geometry::Surface& s) {
+  if (!png.empty() && (!s.embedded() || io::extension(png) != "png"))
+    throw InvalidInput(png + ": --png needs a mesh with positions and a .png file name");
+}
+
 // Runs the engine on the input or on its intrinsic Delaunay triangulation.
 struct Engine {
   std::unique_ptr<geodesic::DelaunayGeodesics> idt;
@@ -119,8 +125,7 @@ Runner add_distance(CLI::App& app) {
   sub->add_option("--png", *png, "PNG picture of the distance field (blue near, red far)");
   return [=]() {
     geometry::Surface s = io::to_surface(read_any(c->file));
-    if (!png->empty() && (!s.embedded() || io::extension(*png) != "png"))
-      throw InvalidInput(*png + ": --png needs a mesh with positions and a .png file name");
+    check_png_target(*png, s);
     std::vector<geometry::SurfacePoint> src;
     for (auto& spec : *sources) src.push_back(geometry::parse_surface_point(spec));
     geodesic::Options o = options_of(*c);
@@ -133,19 +138,14 @@ Runner add_distance(CLI::App& app) {
     if (!c->out.empty()) {
       if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no vertex positions to write; use --json");
       if (io::extension(c->out) != "ply") throw InvalidInput(c->out + ": distances are written as .ply (per-vertex properties)");
-      io::MeshOutput m;
-      for (auto& p : s.positions()) m.positions.push_back({exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])});
-      for (Index f = 0; f < s.mesh().num_faces(); ++f) m.triangles.push_back(s.mesh().face_vertices(f));
+      io::MeshOutput m = io::mesh_output(s);
       std::vector<double> label(d.nearest_source.begin(), d.nearest_source.end());
       m.vertex_scalars = {{"distance", d.value}, {"source", label}};
       io::write_mesh(c->out, m);
     }
     if (!png->empty()) {
-      io::RenderScene sc;
-      for (auto& p : s.positions()) sc.positions.push_back({exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])});
-      for (Index f = 0; f < s.mesh().num_faces(); ++f) sc.triangles.push_back(s.mesh().face_vertices(f));
-      sc.vertex_scalar = d.value;
-      io::write_png(*png, sc);
+      io::MeshOutput m = io::mesh_output(s);
+      io::write_png(*png, {m.positions, m.triangles, d.value, {}});
     }
     size_t reached = 0;
     double far = 0;
@@ -192,8 +192,7 @@ Runner add_path(CLI::App& app) {
   sub->add_option("--png", *png, "PNG picture of the surface with the path drawn on it");
   return [=]() {
     geometry::Surface s = io::to_surface(read_any(c->file));
-    if (!png->empty() && (!s.embedded() || io::extension(*png) != "png"))
-      throw InvalidInput(*png + ": --png needs a mesh with positions and a .png file name");
+    check_png_target(*png, s);
     geometry::SurfacePoint a = geometry::parse_surface_point(*from), b = geometry::parse_surface_point(*to);
     geometry::validate(a, s);
     geometry::validate(b, s);
@@ -214,13 +213,11 @@ Runner add_path(CLI::App& app) {
       io::write_mesh(c->out, m);
     }
     if (!png->empty()) {
-      io::RenderScene sc;
-      for (auto& q : s.positions()) sc.positions.push_back({exact::to_double(q[0]), exact::to_double(q[1]), exact::to_double(q[2])});
-      for (Index f = 0; f < s.mesh().num_faces(); ++f) sc.triangles.push_back(s.mesh().face_vertices(f));
+      io::MeshOutput m = io::mesh_output(s);
       std::vector<std::array<double, 3>> line;
       for (auto& q : p.points) line.push_back(position_of(s, q));
-      if (p.reachable()) sc.polylines.push_back(line);
-      io::write_png(*png, sc);
+      if (p.reachable()) m.polylines.push_back(line);
+      io::write_png(*png, {m.positions, m.triangles, {}, m.polylines});
     }
     if (c->json) {
       nlohmann::ordered_json j;

@@ -109,6 +109,13 @@ MeshOutput mesh_output(const MeshData& m, const mesh::TriangleSoup& soup) {
   return out;
 }
 
+MeshOutput mesh_output(const geometry::Surface& s) {
+  MeshOutput out;
+  for (auto& p : s.positions()) out.positions.push_back({exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])});
+  for (Index f = 0; f < s.mesh().num_faces(); ++f) out.triangles.push_back(s.mesh().face_vertices(f));
+  return out;
+}
+
 std::string intrinsic_json(const IntrinsicData& d) {
   nlohmann::ordered_json j;
   j["format"] = "systole-intrinsic";

@@ -29,6 +29,8 @@ void write_mesh(const std::string& path, const MeshOutput& m);
 
 /// Exact positions rounded to nearest doubles.
 MeshOutput mesh_output(const MeshData& m, const mesh::TriangleSoup& soup);
+/// An embedded surface's positions (rounded) and triangles (face order).
+MeshOutput mesh_output(const geometry::Surface& s);
 
 /// The intrinsic JSON format (exact squared lengths as expressions).
 std::string intrinsic_json(const IntrinsicData& d);
