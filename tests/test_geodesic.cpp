@@ -452,3 +452,33 @@ TEST(Geodesic, ZeroAreaFacesAreRefused) {
     EXPECT_NE(std::string(e.what()).find("face 1 has zero area"), std::string::npos) << e.what();
   }
 }
+
+// Exact mode reports each vertex distance with a certified enclosure
+// [lower, upper]: it must contain the exact distance (compared exactly) and
+// be tight (relative width ≤ 2^-40) on a real mesh whose shortest paths
+// cross hundreds of edges — the source images are carried as discs so that
+// the double intervals do not blow up along such chains.
+TEST(Geodesic, CertifiedEnclosuresContainTheExactDistance) {
+  SYSTOLE_REQUIRE_SHARED("elephant.off");
+  geometry::Surface s = io::load_surface(test::shared_mesh("elephant.off"));
+  geodesic::GeodesicSolver solver(s);
+  geodesic::Options bounds_only, with_exact;
+  bounds_only.exact_values = false;
+  auto b = solver.solve({SurfacePoint::vertex(0)}, bounds_only);
+  auto e = solver.solve({SurfacePoint::vertex(0)}, with_exact);
+  size_t checked = 0;
+  for (Index v = 1; v < s.mesh().num_vertices(); ++v) {
+    const size_t i = static_cast<size_t>(v);
+    ASSERT_TRUE(e.exact[i]) << v;
+    ASSERT_LE(b.lower[i], b.value[i]) << v;
+    ASSERT_LE(b.value[i], b.upper[i]) << v;
+    EXPECT_LE(b.upper[i] - b.lower[i], 0x1p-40 * b.lower[i]) << v;
+    EXPECT_GE(exact::sign(*e.exact[i] - Expr(exact::rational_from_double(b.lower[i]))), 0) << v;
+    EXPECT_LE(exact::sign(*e.exact[i] - Expr(exact::rational_from_double(b.upper[i]))), 0) << v;
+    // and the enclosure that comes with the exact value
+    EXPECT_GE(exact::sign(*e.exact[i] - Expr(exact::rational_from_double(e.lower[i]))), 0) << v;
+    EXPECT_LE(exact::sign(*e.exact[i] - Expr(exact::rational_from_double(e.upper[i]))), 0) << v;
+    ++checked;
+  }
+  EXPECT_EQ(checked + 1, static_cast<size_t>(s.mesh().num_vertices()));
+}

@@ -187,10 +187,53 @@ struct Geo {
   }
 };
 
+// Exact mode keeps the source image S also as a disc: rotating a box (two
+// coordinate intervals) from frame to frame over-covers it by up to √2 per
+// step (the wrapping effect), which compounded to relative widths of 1e-7
+// on S over a few hundred windows; a rotated disc is a disc, so its radius
+// grows only by rounding. The boxes sx, sy always contain the disc.
+struct NoDisc {};
+struct Disc {
+  double cx = 0, cy = 0, r = -1;  // S ∈ disc((cx, cy), r) when r ≥ 0; r < 0: use the box
+};
 template <class U>
 struct WindowValues {
   U sx, sy, p0, p1, sigma;
+  [[no_unique_address]] std::conditional_t<std::is_same_v<U, Interval>, Disc, NoDisc> disc{};
 };
+
+// The image of disc d under z ↦ (z − z0)·M (M given by |M| ≤ mabs and a map
+// of points in intervals): the image of the centre (a small box) plus
+// r·|M|, re-centred.
+template <class MapPoint>
+Disc map_disc(const Disc& d, const Interval& mabs, MapPoint&& map_point, Interval& X, Interval& Y) {
+  Interval bx, by;
+  map_point(Interval(d.cx), Interval(d.cy), bx, by);
+  Disc out;
+  out.cx = 0.5 * (bx.inf() + bx.sup());
+  out.cy = 0.5 * (by.inf() + by.sup());
+  auto half = [](const Interval& b, double c) {
+    return (CGAL::max)(Interval(b.sup()) - Interval(c), Interval(c) - Interval(b.inf()));
+  };
+  const Interval hx = half(bx, out.cx), hy = half(by, out.cy);
+  out.r = (Interval(d.r) * mabs + CGAL::sqrt(hx * hx + hy * hy)).sup();
+  if (!std::isfinite(out.r)) out.r = -1;
+  const Interval rr(-out.r, out.r);
+  X = out.r >= 0 ? Interval(out.cx) + rr : bx;
+  Y = out.r >= 0 ? Interval(out.cy) + rr : by;
+  return out;
+}
+// The disc around a box's centre through its corners.
+inline Disc disc_of_box(const Interval& x, const Interval& y) {
+  Disc d;
+  if (!std::isfinite(x.inf()) || !std::isfinite(x.sup()) || !std::isfinite(y.inf()) || !std::isfinite(y.sup())) return d;
+  d.cx = 0.5 * (x.inf() + x.sup());
+  d.cy = 0.5 * (y.inf() + y.sup());
+  const Interval hx = (CGAL::max)(Interval(x.sup()) - Interval(d.cx), Interval(d.cx) - Interval(x.inf()));
+  const Interval hy = (CGAL::max)(Interval(y.sup()) - Interval(d.cy), Interval(d.cy) - Interval(y.inf()));
+  d.r = CGAL::sqrt(hx * hx + hy * hy).sup();
+  return d;
+}
 
 // How a child window's interval ends are obtained from its parent's.
 enum End : std::uint8_t { kZero, kOne, kRayP0, kRayP1 };
@@ -209,12 +252,45 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
     if (side == kLeft) geo.map_left(cx, cy, L2, x, y, X, Y);
     else geo.map_right(cx, cy, L2, x, y, X, Y);
   };
-  map(w.sx, w.sy, c.sx, c.sy);
+  if constexpr (std::is_same_v<U, Interval>) {
+    const Disc d = w.disc.r >= 0 ? w.disc : disc_of_box(w.sx, w.sy);
+    if (d.r < 0) {
+      map(w.sx, w.sy, c.sx, c.sy);
+    } else {
+      // |M| = |C|/L2 (left) or |B − C|/L2 (right), B = (L2, 0)
+      const U mx = side == kLeft ? cx : L2 - cx;
+      const U mabs = CGAL::sqrt(mx * mx + cy * cy) / L2;
+      c.disc = map_disc(d, mabs, map, c.sx, c.sy);
+    }
+  } else {
+    map(w.sx, w.sy, c.sx, c.sy);
+  }
   Index g = HalfedgeMesh::twin(side == kLeft ? geo.m.prev(h) : geo.m.next(h));
   const U& L2c = geo.sq(g);
   auto end = [&](End e) -> U {
     if (e == kZero) return zero();
     if (e == kOne) return one();
+    if constexpr (std::is_same_v<U, Interval>) {
+      // The child's end is the central projection from S of the parent's end
+      // onto this edge. Evaluated on the parent's interval at once, the
+      // rotated box of its image over-covers the ray pencil by a factor that
+      // compounds along a chain of windows (widths grew 1e-16 → 1e-4 over
+      // a few hundred steps). The projection is a Möbius map of the end's
+      // parameter, monotone where its denominator keeps one sign — linear
+      // in that parameter, so checked at both ends — and then the hull of
+      // its values at the two ends encloses it with no compounding.
+      const U& p = e == kRayP0 ? w.p0 : w.p1;
+      if (p.inf() != p.sup()) {
+        U rx0, ry0, rx1, ry1;
+        map(U(p.inf()) * L2, zero(), rx0, ry0);
+        map(U(p.sup()) * L2, zero(), rx1, ry1);
+        const U d0 = ry0 - c.sy, d1 = ry1 - c.sy;
+        if ((d0.inf() > 0 && d1.inf() > 0) || (d0.sup() < 0 && d1.sup() < 0)) {
+          const U q0 = (c.sx - c.sy * (rx0 - c.sx) / d0) / L2c, q1 = (c.sx - c.sy * (rx1 - c.sx) / d1) / L2c;
+          return U((std::min)(q0.inf(), q1.inf()), (std::max)(q0.sup(), q1.sup()));
+        }
+      }
+    }
     U rx, ry;
     map((e == kRayP0 ? w.p0 : w.p1) * L2, zero(), rx, ry);
     return geo.hit(c.sx, c.sy, rx, ry, L2c);
@@ -453,18 +529,27 @@ class Engine {
     if constexpr (std::is_same_v<T, Expr>) return *dist_[static_cast<size_t>(v)];
     else return exact_dr(dr_[static_cast<size_t>(v)]);
   }
-  double value(Index v) {
+  // A certified enclosure [lo, hi] of vertex v's distance and the double
+  // reported for it (exact modes). The interval the engine carried is used
+  // when it is tight to 2^-40 relative (the usual case: sources are tracked
+  // as discs, so widths grow only by rounding, ~1e-13 after hundreds of
+  // windows); otherwise the distance record is replayed in balls, and as an
+  // exact expression when the balls lost too much.
+  double value(Index v, double& lo, double& hi) {
     if constexpr (std::is_same_v<T, Interval>) {
       const T& d = *dist_[static_cast<size_t>(v)];
-      if (d.sup() - d.inf() <= 1e-15 * d.sup()) return N::approx(d);
-      const exact::Ball b = ball_dr(dr_[static_cast<size_t>(v)]);  // tight without building expressions
-      if (b.finite() && b.accuracy_bits() >= 60) {
-        exact::Enclosure e = b.bounds();
-        return 0.5 * (e.lo + e.hi);
+      if (d.sup() - d.inf() <= 0x1p-40 * d.inf()) {
+        lo = d.inf(), hi = d.sup();
+        return N::approx(d);
       }
-      return exact_vertex(v).to_double();
+      const exact::Ball b = ball_dr(dr_[static_cast<size_t>(v)]);  // tight without building expressions
+      exact::Enclosure e = b.bounds();
+      if (!(b.finite() && b.accuracy_bits() >= 60)) e = exact::enclose(exact_vertex(v), 64);
+      lo = e.lo, hi = e.hi;
+      return 0.5 * (e.lo + e.hi);
     } else {
-      return N::approx(*dist_[static_cast<size_t>(v)]);
+      lo = hi = N::approx(*dist_[static_cast<size_t>(v)]);
+      return lo;
     }
   }
 
@@ -1445,12 +1530,20 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   const size_t V = static_cast<size_t>(s.mesh().num_vertices());
   out.value = e.dist_approx();
   out.nearest_source = e.labels();
+  out.lower = out.value;
+  out.upper = out.value;
   if (opt.mode != Mode::kFast) {
     out.exact.assign(V, std::nullopt);
     for (size_t v = 0; v < V; ++v) {
       if (!e.reached(static_cast<Index>(v))) continue;
-      if (opt.exact_values) out.exact[v] = e.exact_vertex(static_cast<Index>(v));
-      out.value[v] = out.exact[v] ? out.exact[v]->to_double() : e.value(static_cast<Index>(v));
+      if (opt.exact_values) {
+        out.exact[v] = e.exact_vertex(static_cast<Index>(v));
+        const exact::Enclosure en = exact::enclose(*out.exact[v], 64);
+        out.value[v] = out.exact[v]->to_double();
+        out.lower[v] = en.lo, out.upper[v] = en.hi;
+      } else {
+        out.value[v] = e.value(static_cast<Index>(v), out.lower[v], out.upper[v]);
+      }
     }
   }
   for (size_t i = 0; i < opt.query_points.size(); ++i) out.query_paths.push_back(e.query_path(i));

@@ -113,8 +113,14 @@ struct DistanceField {
   Mode mode = Mode::kExact;
   /// Per vertex: exact distance (exact mode; nullopt when unreachable).
   std::vector<std::optional<Expr>> exact;
-  /// Per vertex: distance as a double (+inf when unreachable).
+  /// Per vertex: distance as a double (+inf when unreachable). Exact modes:
+  /// the midpoint of the certified enclosure [lower, upper], whose relative
+  /// width is at most 2^-40 (typically ~1e-13; the exact value's double with
+  /// Options::exact_values).
   std::vector<double> value;
+  /// Per vertex: certified lower and upper bounds of the distance (exact
+  /// modes); equal to value in fast mode.
+  std::vector<double> lower, upper;
   /// Per vertex: index of the nearest source (-1 when unreachable).
   std::vector<int> nearest_source;
   Stats stats;
