@@ -28,7 +28,16 @@ namespace systole::geodesic {
 
 namespace {
 using mesh::HalfedgeMesh;
-using Interval = CGAL::Interval_nt<true>;
+// Exact mode's double intervals do not switch the rounding mode per
+// operation (CGAL's unprotected intervals: 1.9 s → 1.1 s on armadillo's
+// run): the engine works with the FPU rounding upward (RoundUp), and every
+// step that leaves the intervals — balls, expressions, conversions from
+// expressions, user callbacks — goes back to rounding to nearest
+// (ToNearest). Both are RAII guards, so exceptions restore the mode.
+using Interval = CGAL::Interval_nt<false>;
+struct ToNearest {
+  CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_TONEAREST};
+};
 
 // Exact sign with undecidable ties counted (treated as ties).
 int exact_sign(const Expr& x, Stats& st) {
@@ -77,7 +86,10 @@ struct ExactNum {
 
 struct FilteredNum {
   using T = Interval;
-  static T from(const Expr& e) { return T(e.lo(), e.hi()); }
+  static T from(const Expr& e) {
+    ToNearest n;
+    return T(e.lo(), e.hi());
+  }
   static T sqrt(const T& x) { return CGAL::sqrt(T((std::max)(0.0, x.inf()), (std::max)(0.0, x.sup()))); }
   static T zero() { return T(0); }
   static T one() { return T(1); }
@@ -91,6 +103,7 @@ struct FilteredNum {
     if (x.sup() < 0) return -1;
     if (x.inf() == 0 && x.sup() == 0) return 0;  // an interval [0,0] encloses only 0
     ++st.replays;
+    ToNearest n;
     return exact_sign(exact(), st);
   }
   // Signs for optional pruning (skipping a pruning is always safe): what the
@@ -113,6 +126,14 @@ struct FilteredNum {
     if (std::isfinite(x.inf()) && std::isfinite(x.sup())) return 0.5 * (x.inf() + x.sup());
     return std::isfinite(x.inf()) ? x.inf() : x.sup();
   }
+};
+
+// The rounding mode a number policy computes in: upward for FilteredNum.
+template <class N>
+struct RoundingFor {};
+template <>
+struct RoundingFor<FilteredNum> {
+  CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_UPWARD};
 };
 
 struct FastNum {
@@ -427,6 +448,7 @@ class Engine {
     const size_t H = 2 * E;
     apex_x_.resize(H);
     apex_y_.resize(H);
+    RoundingFor<N> mode;
     for (Index h = 0; h < static_cast<Index>(H); ++h)
       if (!m_.is_boundary(h)) geo_.apex_of(h, apex_x_[static_cast<size_t>(h)], apex_y_[static_cast<size_t>(h)]);
     head_.assign(H, -1);
@@ -517,7 +539,10 @@ class Engine {
       if (ev.version != list_version_[static_cast<size_t>(ev.id)]) continue;  // stale
       const std::size_t before = st_.windows_processed;
       propagate_list(ev.id);
-      if (opt.progress && (before >> 16) != (st_.windows_processed >> 16)) opt.progress(st_.windows_processed, settled_count);
+      if (opt.progress && (before >> 16) != (st_.windows_processed >> 16)) {
+        ToNearest n;
+        opt.progress(st_.windows_processed, settled_count);
+      }
     }
   }
 
@@ -542,6 +567,7 @@ class Engine {
         lo = d.inf(), hi = d.sup();
         return N::approx(d);
       }
+      ToNearest n;
       const exact::Ball b = ball_dr(dr_[static_cast<size_t>(v)]);  // tight without building expressions
       exact::Enclosure e = b.bounds();
       if (!(b.finite() && b.accuracy_bits() >= 60)) e = exact::enclose(exact_vertex(v), 64);
@@ -554,11 +580,13 @@ class Engine {
   }
 
   Path vertex_path(Index v) {
+    ToNearest n;  // paths are traced in exact values
     std::optional<Expr> d;
     if (dist_[static_cast<size_t>(v)]) d = exact_or_value(*dist_[static_cast<size_t>(v)], dr_[static_cast<size_t>(v)]);
     return trace(prov_[static_cast<size_t>(v)], SurfacePoint::vertex(v), d, label_[static_cast<size_t>(v)]);
   }
   Path query_path(size_t i) {
+    ToNearest n;  // paths are traced in exact values
     const SurfacePoint& q = queries_[i];
     if (q.kind == SurfacePoint::Kind::kVertex) return vertex_path(q.element);
     std::optional<Expr> d;
@@ -648,12 +676,14 @@ class Engine {
 
   // ---- exact replay ------------------------------------------------------------
   const WE& exact_window(std::int32_t r) {
+    ToNearest n;
     return replay(r, exact_windows_, geoE_, [](const Expr& x) -> const Expr& { return x; },
                   [this](std::int32_t d) { return exact_dr(d); });
   }
   // The window of record r in certified balls (no expression graph): what
   // re-tightening needs.
   const WindowValues<exact::Ball>& ball_window(std::int32_t r) {
+    ToNearest n;
     ensure_balls();
     return replay(r, ball_windows_, geoB_, [](const Expr& x) { return exact::Ball(x); },
                   [this](std::int32_t d) { return ball_dr(d); });
@@ -661,6 +691,7 @@ class Engine {
   // A distance record in balls (exact_dr without the expression graph, for
   // the kinds that matter in bulk; the others through their expression).
   exact::Ball ball_dr(std::int32_t id) {
+    ToNearest n;
     auto it = ball_drs_.find(id);
     if (it != ball_drs_.end()) return it->second;
     ensure_balls();
@@ -733,6 +764,7 @@ class Engine {
 
 
   Expr exact_dr(std::int32_t id) {
+    ToNearest n;
     auto it = exact_drs_.find(id);
     if (it != exact_drs_.end()) return it->second;
     const DR& r = drs_[static_cast<size_t>(id)];
@@ -908,6 +940,7 @@ class Engine {
     if constexpr (std::is_same_v<T, Interval>) {
       int s = N::sure(x);
       if (s != 2) return s;
+      ToNearest n;
       int b = ball().sign();
       if (b != 2) {
         ++st_.ball_decisions;
@@ -964,6 +997,7 @@ class Engine {
       // the exact values (certified Arb enclosures) when they get loose.
       if (N::wide(v.sx) || N::wide(v.sy) || N::wide(v.p0) || N::wide(v.p1) || N::wide(v.sigma)) {
         ++st_.refreshes;
+        ToNearest n;
         const WindowValues<exact::Ball>& b = ball_window(hist);
         auto good = [](const exact::Ball& x) { return x.finite() && x.accuracy_bits() >= 60; };
         if (good(b.sx) && good(b.sy) && good(b.p0) && good(b.p1) && good(b.sigma)) {
@@ -1457,7 +1491,54 @@ class Engine {
     path.points.assign(rev.rbegin(), rev.rend());
     path.edges_crossed.assign(rev_edges.rbegin(), rev_edges.rend());
     std::reverse(path.vertices_passed.begin(), path.vertices_passed.end());
+    snap_crossings_at_vertices(path);
     return path;
+  }
+  // A window's boundary ray may run exactly through a vertex (a tie between
+  // bending there and going straight: which one a vertex records depends on
+  // the processing order). Such a "crossing" at an edge's end (t exactly 0
+  // or 1) is the vertex itself: the path passes it.
+  void snap_crossings_at_vertices(Path& path) {
+    auto is = [](const Expr& t, int k) {
+      try {
+        return exact::sign(t - Expr(k)) == 0;
+      } catch (const NumericLimit&) {
+        return false;  // not provably at the end: keep the crossing
+      }
+    };
+    std::vector<PathPoint> pts;
+    std::vector<Index> edges;
+    size_t next_edge = 0;
+    bool changed = false;
+    for (const PathPoint& p : path.points) {
+      if (p.kind == SurfacePoint::Kind::kEdge) {
+        const Index e = edges_or_none(path, next_edge++);
+        const Index h = HalfedgeMesh::halfedge(p.element);
+        const Index v = is(p.t, 0) ? m_.origin(h) : is(p.t, 1) ? m_.tip(h) : mesh::kNone;
+        if (v == mesh::kNone) {
+          pts.push_back(p);
+          if (e != mesh::kNone) edges.push_back(e);
+          continue;
+        }
+        changed = true;
+        if (!pts.empty() && pts.back().kind == SurfacePoint::Kind::kVertex && pts.back().element == v) continue;
+        pts.push_back(vertex_point(v));
+        continue;
+      }
+      if (p.kind == SurfacePoint::Kind::kVertex && !pts.empty() && pts.back().kind == SurfacePoint::Kind::kVertex &&
+          pts.back().element == p.element)
+        continue;
+      pts.push_back(p);
+    }
+    if (!changed) return;
+    path.points = std::move(pts);
+    path.edges_crossed = std::move(edges);
+    path.vertices_passed.clear();
+    for (size_t i = 1; i + 1 < path.points.size(); ++i)
+      if (path.points[i].kind == SurfacePoint::Kind::kVertex) path.vertices_passed.push_back(path.points[i].element);
+  }
+  static Index edges_or_none(const Path& path, size_t i) {
+    return i < path.edges_crossed.size() ? path.edges_crossed[i] : mesh::kNone;
   }
 
   const bool keep_history_;
@@ -1524,6 +1605,7 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
                 const Options& opt, DistanceField& out) {
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.prune);
+  RoundingFor<N> mode;  // until the end: every use of the intervals (steps that leave them go to nearest)
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);
   e.run(opt);
@@ -1537,6 +1619,7 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
     for (size_t v = 0; v < V; ++v) {
       if (!e.reached(static_cast<Index>(v))) continue;
       if (opt.exact_values) {
+        ToNearest n;
         out.exact[v] = e.exact_vertex(static_cast<Index>(v));
         const exact::Enclosure en = exact::enclose(*out.exact[v], 64);
         out.value[v] = out.exact[v]->to_double();
