@@ -28,8 +28,9 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
 
 /// Splits positive integers into a coprime base: pairwise coprime factors
 /// (> 1, none a perfect square) such that every input is a product of powers
-/// of them.
-std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs);
+/// of them. Stops early, returning more than `limit` elements, once it has
+/// more (the base never shrinks as it is built).
+std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs, std::size_t limit = static_cast<std::size_t>(-1));
 /// √q = c · Π_{j ∈ odd} √base[j] for a rational q ≥ 0 whose numerator and
 /// denominator factor over the base.
 struct RadicalForm {

@@ -18,6 +18,7 @@
 // "non-zero" verdict is not a proof there: the caller only uses it to keep
 // refining with Arb, and a value that never separates from zero ends as a
 // NumericLimit, never as a wrong sign.
+#include <algorithm>
 #include <unordered_map>
 
 #include "expr_arb.hpp"
@@ -162,13 +163,30 @@ const std::vector<u64>& primes_3_mod_4() {
 
 }  // namespace
 
-std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs) {
+std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs, std::size_t limit) {
+  // Equal radicands are common (faces of one subdivided triangle): once each.
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   std::vector<mpz_class> base;
+  // The product of the base: one gcd with it shows x coprime to every
+  // element (the usual case) in time linear in the product's size, where
+  // pairwise gcds took time quadratic in the number of radicands (long
+  // unfoldings: hundreds of faces).
+  mpz_class product = 1;
+  auto rebuild = [&] {
+    product = 1;
+    for (const mpz_class& b : base) product *= b;
+  };
   while (!xs.empty()) {
     mpz_class x = xs.back();
     xs.pop_back();
     if (x == 1) continue;
-    bool split = false;
+    if (gcd(x, product) == 1) {
+      base.push_back(x);
+      product *= x;
+      if (base.size() > limit) return base;  // the base never shrinks: already too large
+      continue;
+    }
     for (size_t i = 0; i < base.size(); ++i) {
       mpz_class g = gcd(x, base[i]);
       if (g == 1) continue;
@@ -177,10 +195,9 @@ std::vector<mpz_class> coprime_base(std::vector<mpz_class> xs) {
       xs.push_back(g);
       xs.push_back(b / g);
       xs.push_back(x / g);
-      split = true;
       break;
     }
-    if (!split) base.push_back(x);
+    rebuild();
   }
   // A perfect square base element is replaced by its root (exponents double).
   for (auto& b : base) {

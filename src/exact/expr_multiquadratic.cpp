@@ -103,7 +103,7 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
     if (n->op == Op::kSqrt && n->a->op == Op::kRational) radicands.push_back((*n->a->q).get_num() * (*n->a->q).get_den());
   std::unordered_map<const Node*, Rational> rational_radicand;  // nested square roots found to be of rationals
   for (int round = 0; round < 16; ++round) {
-    Field F{coprime_base(radicands), max_terms};
+    Field F{coprime_base(radicands, static_cast<std::size_t>((std::min)(max_base, 31))), max_terms};
     if (F.base.size() > static_cast<std::size_t>(max_base) || F.base.size() > 31) return ZeroTest::kUnknown;
     std::unordered_map<const Node*, Elem> val;
     std::unordered_set<const Node*> waiting;  // depends on a root found this round

@@ -117,10 +117,17 @@ struct FilteredNum {
   // Never drop a window on account of a wide interval: decisions replay exactly.
   static bool usable(T&) { return true; }
   static bool grazes(const T&, const T&) { return false; }
+  // A window's intervals are loose when a width exceeds kWide times the
+  // quantity's scale: the parameters' range [0, 1] for p0, p1 (a relative
+  // test would call every end near 0 loose), |S| for the image, σ itself.
   static inline double kWide = 1e-4;
-  static bool wide(const T& x) {
-    if (!std::isfinite(x.inf()) || !std::isfinite(x.sup())) return true;
-    return x.sup() - x.inf() > kWide * (std::fabs(x.inf()) + std::fabs(x.sup()) + 1e-300);
+  static double magnitude(const T& x) { return (std::max)(std::fabs(x.inf()), std::fabs(x.sup())); }
+  template <class V, class Width>
+  static bool loose(const V& v, Width&& width) {
+    const double s = (std::max)(magnitude(v.sx), magnitude(v.sy));
+    const double ws = width(v.sx), wy = width(v.sy), w0 = width(v.p0), w1 = width(v.p1), wg = width(v.sigma);
+    if (!(std::isfinite(ws) && std::isfinite(wy) && std::isfinite(w0) && std::isfinite(w1) && std::isfinite(wg))) return true;
+    return ws > kWide * s || wy > kWide * s || w0 > kWide || w1 > kWide || wg > kWide * magnitude(v.sigma);
   }
   static double approx(const T& x) {
     if (std::isfinite(x.inf()) && std::isfinite(x.sup())) return 0.5 * (x.inf() + x.sup());
@@ -448,7 +455,7 @@ class Engine {
     const size_t H = 2 * E;
     apex_x_.resize(H);
     apex_y_.resize(H);
-    RoundingFor<N> mode;
+    [[maybe_unused]] RoundingFor<N> mode;
     for (Index h = 0; h < static_cast<Index>(H); ++h)
       if (!m_.is_boundary(h)) geo_.apex_of(h, apex_x_[static_cast<size_t>(h)], apex_y_[static_cast<size_t>(h)]);
     head_.assign(H, -1);
@@ -995,26 +1002,27 @@ class Engine {
     if constexpr (std::is_same_v<T, Interval>) {
       // Intervals widen along long chains of windows; re-tighten them from
       // the exact values (certified Arb enclosures) when they get loose.
-      if (N::wide(v.sx) || N::wide(v.sy) || N::wide(v.p0) || N::wide(v.p1) || N::wide(v.sigma)) {
+      auto width = [](const Interval& x) { return x.sup() - x.inf(); };
+      if (N::loose(v, width)) {
         ++st_.refreshes;
         ToNearest n;
         const WindowValues<exact::Ball>& b = ball_window(hist);
-        auto good = [](const exact::Ball& x) { return x.finite() && x.accuracy_bits() >= 60; };
-        if (good(b.sx) && good(b.sy) && good(b.p0) && good(b.p1) && good(b.sigma)) {
-          auto tight = [](const exact::Ball& x) {
-            exact::Enclosure en = x.bounds();
-            return Interval(en.lo, en.hi);
-          };
-          v = {tight(b.sx), tight(b.sy), tight(b.p0), tight(b.p1), tight(b.sigma)};
-        } else {  // the balls lost too much (or a value is near 0): exact values
+        auto tight = [](const exact::Ball& x) {
+          exact::Enclosure en = x.bounds();
+          return Interval(en.lo, en.hi);
+        };
+        W t{tight(b.sx), tight(b.sy), tight(b.p0), tight(b.p1), tight(b.sigma)};
+        // balls that still are not 2^-40 of the scale: exact values
+        if (N::loose(t, [](const Interval& x) { return 0x1p40 * FilteredNum::kWide * (x.sup() - x.inf()); })) {
           ++st_.exact_refreshes;
           const WE& e = exact_window(hist);
-          auto tight = [](const Expr& x) {
+          auto exact_tight = [](const Expr& x) {
             exact::Enclosure en = exact::enclose(x, 80);
             return Interval(en.lo, en.hi);
           };
-          v = {tight(e.sx), tight(e.sy), tight(e.p0), tight(e.p1), tight(e.sigma)};
+          t = {exact_tight(e.sx), exact_tight(e.sy), exact_tight(e.p0), exact_tight(e.p1), exact_tight(e.sigma)};
         }
+        v = t;
       }
     }
     if (N::decide(v.p1 - v.p0, [&] { const WE& e = exact_window(hist); return e.p1 - e.p0; }, st_) <= 0) return;  // empty
@@ -1605,7 +1613,7 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
                 const Options& opt, DistanceField& out) {
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.prune);
-  RoundingFor<N> mode;  // until the end: every use of the intervals (steps that leave them go to nearest)
+  [[maybe_unused]] RoundingFor<N> mode;  // until the end: every use of the intervals (steps that leave them go to nearest)
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);
   e.run(opt);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <unordered_map>
+#include <vector>
 
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
@@ -47,6 +48,8 @@ struct StarGeometry {
   std::unordered_map<Index, V3> local;      // just one vertex's closed star
   std::vector<std::optional<V3>> normals;   // per face, computed once (all-vertex mode)
   std::unordered_map<Index, V3> local_normals;
+  std::vector<Index> out_;  // scratch, reused from vertex to vertex (no allocation per vertex)
+  std::vector<V3> r_;
 
   const V3& at(Index v) const { return local.empty() ? z[static_cast<size_t>(v)] : local.at(v); }
   V3 rel(Index from, Index to) const {
@@ -91,13 +94,20 @@ struct StarGeometry {
     return true;
   }
   // Every face at interior vertex v in one plane, one orientation.
-  bool coplanar(Index v) {
-    std::vector<Index> out;
-    for (Index h : s.mesh().outgoing(v)) {
-      if (s.mesh().is_boundary(h)) return false;
-      out.push_back(h);
-    }
-    return !out.empty() && planar_fan(v, out, 0, out.size());
+  bool coplanar(Index v) { return interior_star(v) && planar_fan(v, out_, 0, out_.size()); }
+  // out_ = the outgoing halfedges of v, counterclockwise; false at the boundary.
+  bool interior_star(Index v) {
+    const auto& m = s.mesh();
+    out_.clear();
+    const Index start = m.vertex_halfedge(v);
+    if (start == mesh::kNone) return false;
+    Index h = start;
+    do {
+      if (m.is_boundary(h)) return false;
+      out_.push_back(h);
+      h = m.rotate_ccw(h);
+    } while (h != start && out_.size() <= static_cast<size_t>(m.num_halfedges()));
+    return true;
   }
   // An interior vertex strictly inside the straight segment between two of its
   // neighbours u, w, with the faces on each side of the segment in one plane
@@ -105,16 +115,14 @@ struct StarGeometry {
   // turns by π modulo 2π, so the angle sum is 2π modulo 2π.
   bool crease(Index v) {
     const auto& m = s.mesh();
-    std::vector<Index> out;
-    for (Index h : m.outgoing(v)) {
-      if (m.is_boundary(h)) return false;
-      out.push_back(h);
-    }
+    if (!interior_star(v)) return false;
+    const std::vector<Index>& out = out_;
     const size_t k = out.size();
     if (k < 4) return false;
     for (size_t i = 0; i < k; ++i)  // rotational order: face i spans tip(out[i]) and tip(out[i+1])
       if (m.origin(m.prev(out[i])) != m.tip(out[(i + 1) % k])) return false;
-    std::vector<V3> r(k);
+    std::vector<V3>& r = r_;
+    r.resize(k);
     for (size_t i = 0; i < k; ++i) r[i] = rel(v, m.tip(out[i]));
     for (size_t i = 0; i < k; ++i)
       for (size_t j = i + 2; j < k; ++j) {
@@ -138,15 +146,39 @@ class ScaledStar {
       vs.push_back(only);
       for (Index h : s.mesh().outgoing(only)) vs.push_back(s.mesh().tip(h));
     }
-    mpz_class d = 1;
+    // Coordinates read from decimal or binary files mostly have power-of-two
+    // denominators (every double does): then the common denominator is the
+    // largest of them and scaling is a shift, with no gcd (at 104K vertices
+    // the lcm chain took most of the classification's time).
+    bool dyadic = true;
+    mp_bitcnt_t max_shift = 0;
     for (Index v : vs)
-      for (const Rational& c : s.positions()[static_cast<size_t>(v)]) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), c.get_den_mpz_t());
+      for (const Rational& c : s.positions()[static_cast<size_t>(v)]) {
+        const mpz_srcptr den = c.get_den_mpz_t();
+        const mp_bitcnt_t k = mpz_scan1(den, 0);
+        if (mpz_sizeinbase(den, 2) != k + 1) dyadic = false;  // not a power of two
+        max_shift = (std::max)(max_shift, k);
+      }
+    mpz_class d = 1;
+    if (dyadic) {
+      mpz_mul_2exp(d.get_mpz_t(), d.get_mpz_t(), max_shift);
+    } else {
+      // few distinct denominators (decimal files: 10^k, halved by midpoints)
+      for (Index v : vs)
+        for (const Rational& c : s.positions()[static_cast<size_t>(v)])
+          if (!mpz_divisible_p(d.get_mpz_t(), c.get_den_mpz_t())) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), c.get_den_mpz_t());
+    }
+    mpz_class last_den = 0, last_factor = 0;  // d / den of the previous coordinate
     std::vector<std::array<mpz_class, 3>> z(vs.size());
     bool small = true;
     for (size_t i = 0; i < vs.size(); ++i) {
       const Point3& p = s.positions()[static_cast<size_t>(vs[i])];
       for (size_t c = 0; c < 3; ++c) {
-        z[i][c] = p[c].get_num() * (d / p[c].get_den());
+        if (dyadic) mpz_mul_2exp(z[i][c].get_mpz_t(), p[c].get_num_mpz_t(), max_shift - mpz_scan1(p[c].get_den_mpz_t(), 0));
+        else {
+          if (p[c].get_den() != last_den) last_den = p[c].get_den(), last_factor = d / last_den;
+          z[i][c] = p[c].get_num() * last_factor;
+        }
         small = small && mpz_sizeinbase(z[i][c].get_mpz_t(), 2) < 39;
       }
     }
@@ -226,32 +258,66 @@ namespace {
 // arguments (increasing in y > 0, decreasing in x), so the corners of the
 // box bound it; libm's atan2 is accurate to a few ulps, far inside the 1e-12
 // slack added per corner. Empty when some face is too flat to bound.
-std::optional<exact::Enclosure> quick_cone_angle(const Surface& s, Index v) {
-  using I = CGAL::Interval_nt<true>;
+// `sq` gives certified double bounds of an edge's squared length.
+// The interval arithmetic runs unprotected with the rounding upward for the
+// whole star (a mode switch per operation cost as much as the rest), libm's
+// atan2 afterwards, at the default rounding.
+struct SquaredLengthBounds {
+  std::vector<double> lo, hi;  // by edge; empty: read the expressions
+};
+std::optional<exact::Enclosure> quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bounds,
+                                                 std::vector<std::array<double, 4>>& box) {
+  using I = CGAL::Interval_nt<false>;
   const auto& m = s.mesh();
   auto sq = [&](Index h) {
-    const Expr& e = s.squared_length(m.edge(h));
-    return I(e.lo(), e.hi());
+    const size_t e = static_cast<size_t>(m.edge(h));
+    if (!bounds.lo.empty()) return I(bounds.lo[e], bounds.hi[e]);
+    const Expr& x = s.squared_length(m.edge(h));
+    return I(x.lo(), x.hi());
   };
+  box.clear();
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    const Index start = m.vertex_halfedge(v);
+    Index h = start;
+    do {
+      if (!m.is_boundary(h)) {
+        I b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
+        I x = b + a - c;
+        I h16 = 4 * a * b - x * x;
+        if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup()))
+          return std::nullopt;
+        I y = CGAL::sqrt(h16);
+        box.push_back({y.inf(), y.sup(), x.inf(), x.sup()});
+      }
+      h = m.rotate_ccw(h);
+    } while (h != start && box.size() <= static_cast<size_t>(m.num_halfedges()));
+  }
   double lo = 0, hi = 0;
-  for (Index h : m.outgoing(v)) {
-    if (m.is_boundary(h)) continue;
-    I b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
-    I x = b + a - c;
-    I h16 = 4 * a * b - x * x;
-    if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup()))
-      return std::nullopt;
-    I y = CGAL::sqrt(h16);
-    lo += std::atan2(y.inf(), x.sup()) - 1e-12;
-    hi += std::atan2(y.sup(), x.inf()) + 1e-12;
+  for (const auto& [ylo, yhi, xlo, xhi] : box) {
+    lo += std::atan2(ylo, xhi) - 1e-12;
+    hi += std::atan2(yhi, xlo) + 1e-12;
   }
   return exact::Enclosure{lo, hi};
+}
+SquaredLengthBounds all_squared_length_bounds(const Surface& s) {
+  SquaredLengthBounds b;
+  const size_t E = static_cast<size_t>(s.mesh().num_edges());
+  b.lo.resize(E);
+  b.hi.resize(E);
+  for (size_t e = 0; e < E; ++e) {
+    const Expr& x = s.squared_length(static_cast<Index>(e));
+    b.lo[e] = x.lo();
+    b.hi[e] = x.hi();
+  }
+  return b;
 }
 }  // namespace
 
 namespace {
 // `whole`: classifying every vertex (the scaled coordinates are shared).
-Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, bool whole) {
+Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, bool whole, const SquaredLengthBounds& bounds,
+                   std::vector<std::array<double, 4>>& scratch) {
   if (s.mesh().vertex_halfedge(v) == mesh::kNone) return Curvature::kPositive;  // isolated: an empty star
   const bool boundary = s.mesh().is_boundary_vertex(v);
   auto star_flat = [&] {
@@ -261,7 +327,7 @@ Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, b
   const double target = boundary ? M_PI : 2 * M_PI;
   // Clear cases from double intervals (margins far above rounding), without
   // building an expression.
-  if (auto q = quick_cone_angle(s, v)) {
+  if (auto q = quick_cone_angle(s, v, bounds, scratch)) {
     if (q->hi < target - 1e-9) return Curvature::kPositive;
     if (q->lo > target + 1e-9) return Curvature::kNegative;
     // Within 1e-6 of 2π, the exact rational star tests below pin 2πk to 2π.
@@ -294,14 +360,17 @@ Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, b
 
 Curvature classify_vertex(const Surface& s, Index v) {
   std::optional<ScaledStar> star;
-  return classify(s, v, star, false);
+  std::vector<std::array<double, 4>> scratch;
+  return classify(s, v, star, false, SquaredLengthBounds{}, scratch);
 }
 
 std::vector<Curvature> classify_vertices(const Surface& s) {
   std::optional<ScaledStar> star;
   std::vector<Curvature> out;
   out.reserve(static_cast<size_t>(s.mesh().num_vertices()));
-  for (Index v = 0; v < s.mesh().num_vertices(); ++v) out.push_back(classify(s, v, star, true));
+  const SquaredLengthBounds bounds = all_squared_length_bounds(s);
+  std::vector<std::array<double, 4>> scratch;
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v) out.push_back(classify(s, v, star, true, bounds, scratch));
   return out;
 }
 
