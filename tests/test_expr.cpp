@@ -130,6 +130,13 @@ TEST(Predicates, ModularTestWhenRankIsLarge) {
   EXPECT_TRUE(z.probabilistic());
   // √12·√3 - 6 is rational after all but built from radicals.
   EXPECT_EQ(decide_sign(sqrt(Expr(12)) * sqrt(Expr(3)) - Expr(6)).sign, 0);
+  // Large primes: a square cofactor (√(18p²) = 3p·√2, the fast path of the
+  // base), and radicands sharing large primes (the general base):
+  // √(pq)·√(qr) = q·√(pr).
+  const Expr P(1000003), Q(1000033), R(999983);
+  EXPECT_EQ(decide_sign(sqrt(Expr(18) * P * P) - Expr(3) * P * sqrt(Expr(2))).sign, 0);
+  EXPECT_EQ(decide_sign(sqrt(P * Q) * sqrt(Q * R) - Q * sqrt(P * R)).sign, 0);
+  EXPECT_EQ(decide_sign(sqrt(P * Q) * sqrt(Q * R) - Q * sqrt(P * R) + parse_expr("1e-1300")).sign, 1);
   // A non-zero value close to zero: proven non-zero modularly, sign by Arb.
   Expr near = sqrt(Expr(2)) * sqrt(Expr(3)) - sqrt(Expr(6)) + parse_expr("1e-1300");
   Decision nz = decide_sign(near);

@@ -19,6 +19,7 @@
 // refining with Arb, and a value that never separates from zero ends as a
 // NumericLimit, never as a wrong sign.
 #include <algorithm>
+#include <map>
 #include <unordered_map>
 
 #include "expr_arb.hpp"
@@ -226,17 +227,144 @@ RadicalForm factor_radical(const Rational& q, const std::vector<mpz_class>& base
   return f;
 }
 
+namespace {
+// Forms of many radicals over one coprime base, without the quadratic cost of
+// the general construction (a 208K-face exact run spent 53 ms per modular
+// test there): small prime factors by trial division; the cofactors join the
+// base through their running product, so only a cofactor sharing a factor
+// with the base (tens per test, large primes shared by two faces' 16A²)
+// scans it and splits what it meets; and a radicand is factored over the
+// elements that splits produced only when its cofactor did not survive whole.
+std::vector<RadicalForm> radical_forms(const std::vector<Rational>& qs, std::vector<mpz_class>& base) {
+  static const std::vector<unsigned long> small = [] {
+    std::vector<unsigned long> ps;
+    for (unsigned long n = 2; n < 256; ++n) {
+      bool prime = true;
+      for (unsigned long d = 2; d * d <= n; ++d) prime = prime && n % d != 0;
+      if (prime) ps.push_back(n);
+    }
+    return ps;
+  }();
+  std::vector<RadicalForm> forms(qs.size());
+  auto general = [&] {
+    std::vector<mpz_class> radicands;
+    for (const Rational& q : qs) radicands.push_back(q.get_num() * q.get_den());
+    base = coprime_base(radicands);
+    for (size_t i = 0; i < qs.size(); ++i) forms[i] = factor_radical(qs[i], base);
+    return forms;
+  };
+  std::vector<mpz_class> cofactor(qs.size());
+  std::vector<std::vector<std::pair<size_t, int>>> small_exp(qs.size());
+  for (size_t i = 0; i < qs.size(); ++i) {
+    mpz_class n = qs[i].get_num() * qs[i].get_den();
+    if (n < 0) return general();  // not a real root: not ours to shortcut
+    if (n != 0)
+      for (size_t k = 0; k < small.size(); ++k) {
+        int e = 0;
+        while (mpz_divisible_ui_p(n.get_mpz_t(), small[k])) {
+          mpz_divexact_ui(n.get_mpz_t(), n.get_mpz_t(), small[k]);
+          ++e;
+        }
+        if (e) small_exp[i].push_back({k, e});
+      }
+    cofactor[i] = n;
+  }
+  // The cofactors' coprime base.
+  std::vector<mpz_class> big;
+  std::vector<char> derived;  // produced by a split (else an input cofactor, whole)
+  mpz_class product = 1;
+  std::vector<std::pair<mpz_class, bool>> pending;
+  {
+    std::vector<mpz_class> distinct(cofactor);
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    for (mpz_class& c : distinct) pending.push_back({std::move(c), false});
+  }
+  while (!pending.empty()) {
+    auto [y, from_split] = std::move(pending.back());
+    pending.pop_back();
+    if (y <= 1) continue;
+    while (mpz_perfect_square_p(y.get_mpz_t())) mpz_sqrt(y.get_mpz_t(), y.get_mpz_t()), from_split = true;
+    if (gcd(y, product) == 1) {
+      product *= y;
+      big.push_back(std::move(y));
+      derived.push_back(from_split);
+      continue;
+    }
+    for (size_t k = 0; k < big.size(); ++k) {
+      mpz_class g = gcd(y, big[k]);
+      if (g == 1) continue;
+      mpz_class b = std::move(big[k]);
+      big.erase(big.begin() + static_cast<long>(k));
+      derived.erase(derived.begin() + static_cast<long>(k));
+      pending.push_back({g, true});
+      pending.push_back({b / g, true});
+      pending.push_back({y / g, true});
+      break;
+    }
+    product = 1;
+    for (const mpz_class& b : big) product *= b;
+  }
+  std::map<mpz_class, long> whole;  // input cofactors that are base elements as they are
+  std::vector<long> pieces;        // elements from splits
+  for (size_t k = 0; k < big.size(); ++k) {
+    if (derived[k]) pieces.push_back(static_cast<long>(k));
+    else whole.emplace(big[k], static_cast<long>(k));
+  }
+  // The base: the small primes used, then the cofactors' base.
+  base.clear();
+  std::vector<long> small_pos(small.size(), -1);
+  for (size_t i = 0; i < qs.size(); ++i)
+    for (auto [k, e] : small_exp[i])
+      if (small_pos[k] < 0) small_pos[k] = static_cast<long>(base.size()), base.emplace_back(small[k]);
+  const long offset = static_cast<long>(base.size());
+  for (const mpz_class& b : big) base.push_back(b);
+  for (size_t i = 0; i < qs.size(); ++i) {
+    RadicalForm& f = forms[i];
+    if (cofactor[i] == 0) {
+      f.c = 0;
+      continue;
+    }
+    mpz_class square_part = 1;
+    auto take = [&](long pos, int e) {
+      mpz_class h;
+      mpz_pow_ui(h.get_mpz_t(), base[static_cast<size_t>(pos)].get_mpz_t(), static_cast<unsigned long>(e / 2));
+      square_part *= h;
+      if (e % 2) f.odd.push_back(static_cast<int>(pos));
+    };
+    for (auto [k, e] : small_exp[i]) take(small_pos[k], e);
+    mpz_class c = cofactor[i];
+    if (auto it = whole.find(c); it != whole.end()) {
+      take(offset + it->second, 1);
+    } else {
+      for (long k : pieces) {
+        int e = 0;
+        while (c != 1 && mpz_divisible_p(c.get_mpz_t(), big[static_cast<size_t>(k)].get_mpz_t())) c /= big[static_cast<size_t>(k)], ++e;
+        if (e) take(offset + k, e);
+      }
+      if (c != 1) return general();  // cannot happen (every factor is in the base); stay safe
+    }
+    std::sort(f.odd.begin(), f.odd.end());
+    f.c = Rational(square_part, qs[i].get_den());
+    f.c.canonicalize();
+  }
+  return forms;
+}
+}  // namespace
+
 ZeroTest modular_zero_test(const Node* root, int primes) {
   std::vector<const Node*> order = topological_order(root);
-  std::vector<mpz_class> radicands;
+  std::vector<const Node*> roots_of_rationals;
+  std::vector<Rational> radicands;
   for (const Node* n : order) {
     if (n->op != Op::kSqrt || n->a->op != Op::kRational) continue;
-    radicands.push_back((*n->a->q).get_num() * (*n->a->q).get_den());
+    roots_of_rationals.push_back(n);
+    radicands.push_back(*n->a->q);
   }
-  std::vector<mpz_class> base = coprime_base(radicands);
+  std::vector<mpz_class> base;
+  std::vector<RadicalForm> form_list = radical_forms(radicands, base);
   std::unordered_map<const Node*, RadicalForm> forms;
-  for (const Node* n : order)
-    if (n->op == Op::kSqrt && n->a->op == Op::kRational) forms[n] = factor_radical((*n->a->q), base);
+  for (size_t i = 0; i < roots_of_rationals.size(); ++i) forms[roots_of_rationals[i]] = std::move(form_list[i]);
 
   const auto& ps = primes_3_mod_4();
   u64 rng = 0x243f6a8885a308d3ULL ^ root->serial;
