@@ -30,6 +30,8 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalMesh = CGAL::Surface_mesh<K::Point_3>;
 using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<K, CgalMesh>>;
 
+constexpr Index kExactMaxFaces = 250000;
+
 int main(int argc, char** argv) {
   int exact_limit = 120;
   std::vector<std::string> names;
@@ -71,7 +73,8 @@ int main(int argc, char** argv) {
     Result fast = measure([&](double* v) { v[0] = ours(geodesic::Mode::kFast); }, 0);
     Result ex;
     ex.timed_out = true;
-    if (F <= 80000) ex = measure([&](double* v) { v[0] = ours(geodesic::Mode::kExact); }, exact_limit);
+    // exact mode up to the 208K mesh (832K: minutes of exact tie proofs)
+    if (F <= kExactMaxFaces) ex = measure([&](double* v) { v[0] = ours(geodesic::Mode::kExact); }, exact_limit);
     Result cg = measure(
         [&](double* out) {
           CgalMesh cm;
@@ -86,7 +89,7 @@ int main(int argc, char** argv) {
     std::remove(off.c_str());
     auto kb = [&](const Result& r) { return r.rss_kb / F; };
     char exs[32], exr[32];
-    if (ex.timed_out) std::snprintf(exs, sizeof exs, "%s", F <= 80000 ? ">limit" : "skipped"), std::snprintf(exr, sizeof exr, "-");
+    if (ex.timed_out) std::snprintf(exs, sizeof exs, "%s", F <= kExactMaxFaces ? ">limit" : "skipped"), std::snprintf(exr, sizeof exr, "-");
     else std::snprintf(exs, sizeof exs, "%.3f", ex.cpu), std::snprintf(exr, sizeof exr, "%.2f", cg.cpu / ex.cpu);
     std::printf("%-20s %8.0f | %10.3f %8.2f | %10s %8.2f %6s | %10.3f %8.2f | %6.2f     %s   (sum diff %.2e)\n", name.c_str(), F,
                 fast.cpu, kb(fast), exs, kb(ex), "", cg.cpu, kb(cg), cg.cpu / fast.cpu, exr,

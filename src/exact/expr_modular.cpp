@@ -42,11 +42,22 @@ struct Fp4 {
 };
 
 struct Field {
-  u64 p;
+  u64 p;  // a prime just below 2^61
   Fp2 nu{0, 0};
+  u64 c = (u64{1} << 61) - p;  // 2^61 ≡ c (mod p), c small
   u64 add(u64 x, u64 y) const { u64 s = x + y; return s >= p ? s - p : s; }
   u64 sub(u64 x, u64 y) const { return x >= y ? x - y : x + p - y; }
-  u64 mul(u64 x, u64 y) const { return static_cast<u64>(static_cast<u128>(x) * y % p); }
+  // x·y mod p by folding at 2^61 (a 128-bit division is a library call,
+  // a tenth of a 208K-face exact run's tie tests)
+  u64 mul(u64 x, u64 y) const {
+    constexpr u64 kLow = (u64{1} << 61) - 1;
+    u128 t = static_cast<u128>(x) * y;
+    t = (t >> 61) * c + (t & kLow);
+    t = (t >> 61) * c + (t & kLow);
+    u64 r = static_cast<u64>(t);
+    while (r >= p) r -= p;
+    return r;
+  }
   u64 pow(u64 x, u64 e) const {
     u64 r = 1;
     while (e) {

@@ -145,7 +145,12 @@ struct RoundingFor<FilteredNum> {
 
 struct FastNum {
   using T = double;
-  static T from(const Expr& e) { return e.to_double(); }
+  // Fast mode: the cached enclosure's midpoint (within an ulp; no rational
+  // rounding, which cost ~1 µs per edge).
+  static T from(const Expr& e) {
+    const double m = e.lo() == e.hi() ? e.lo() : 0.5 * (e.lo() + e.hi());
+    return std::isfinite(m) ? m : e.to_double();
+  }
   static T sqrt(T x) { return std::sqrt(x > 0 ? x : 0); }
   static T zero() { return 0; }
   static T one() { return 1; }

@@ -52,7 +52,11 @@ void Surface::check_triangles() const {
 }
 
 Index Surface::first_zero_area_face() const {
-  using I = CGAL::Interval_nt<true>;
+  // Unprotected intervals with the rounding upward for the whole scan (a
+  // mode switch per operation is most of its cost); the rare face the
+  // intervals cannot clear is decided exactly at the default rounding.
+  using I = CGAL::Interval_nt<false>;
+  CGAL::Protect_FPU_rounding<true> upward;
   for (Index f = 0; f < mesh_.num_faces(); ++f) {
     Index h = mesh_.face_halfedge(f);
     auto sq = [&](Index g) {
@@ -62,6 +66,7 @@ Index Surface::first_zero_area_face() const {
     I a = sq(h), b = sq(mesh_.next(h)), c = sq(mesh_.prev(h));
     I x = a + b - c;
     if ((4 * a * b - x * x).inf() > 0) continue;
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
     if (exact::sign(heron16(f)) == 0) return f;
   }
   return mesh::kNone;
