@@ -22,6 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (mode == geodesic::Mode::kExact && faces > 12) continue;
       geodesic::Options on, off;
       on.mode = off.mode = mode;
+      // needles make shortest paths cross edges ~aspect-ratio times: a
+      // limit (NumericLimit, a systole::Error) instead of a timeout
+      on.max_windows = off.max_windows = 200000;
       off.prune = false;
       auto a = solver.solve({geometry::SurfacePoint::vertex(0)}, on);
       auto b = solver.solve({geometry::SurfacePoint::vertex(0)}, off);

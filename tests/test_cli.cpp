@@ -243,6 +243,19 @@ TEST(Cli, DelaunayBadInputs) {
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("triangle inequality"), std::string::npos) << r.out;
   EXPECT_EQ(run("delaunay " + (dir / "missing.off").string()).code, 3);
+  // A needle of aspect ratio 4e121 (found by fuzz_geodesic: exact mode ran
+  // for ever on infinite intervals): refused with the edge named, exit 3.
+  std::string needle = write("needle.json", R"J({"triangles": [[0, 2, "~2"], [1, "~0", "~1"]], "lengths": ["1", "4e121", "sqrt(2)"]})J");
+  r = run("distance " + needle + " --source v:0 -o " + (dir / "n.ply").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("edge 1 has squared length"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "n.ply"));
+  // The window limit: exit 4, no output.
+  r = run("distance builtin:icosphere:subdivisions=2 --source v:0 --max-windows 50 -o " + (dir / "w.ply").string());
+  EXPECT_EQ(r.code, 4) << r.out;
+  EXPECT_NE(r.out.find("window limit"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "w.ply"));
+  EXPECT_EQ(run("distance builtin:icosphere:subdivisions=2 --source v:0 --max-windows 1000000").code, 0);
 }
 
 TEST(Cli, Pictures) {

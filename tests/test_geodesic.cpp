@@ -482,3 +482,25 @@ TEST(Geodesic, CertifiedEnclosuresContainTheExactDistance) {
   }
   EXPECT_EQ(checked + 1, static_cast<size_t>(s.mesh().num_vertices()));
 }
+
+// Squared lengths outside 2^±500 overflow the engine's double intervals:
+// refused by name. The window limit stops a run with NumericLimit.
+TEST(Geodesic, OutOfRangeLengthsAndTheWindowLimit) {
+  auto needle = [](const std::string& long_side) {
+    io::IntrinsicData d;
+    d.num_edges = 3;
+    d.squared_lengths = {Expr(1), exact::parse_expr(long_side), Expr(2)};
+    d.triangles = {{0, 2, -3}, {1, -1, -2}};
+    return io::to_surface(io::input_from_intrinsic(d));
+  };
+  EXPECT_THROW(geodesic::GeodesicSolver(needle("1e243")), UnsupportedSurface);
+  geometry::Surface ok = needle("1e20");  // aspect ratio 1e10: fine to build
+  EXPECT_NO_THROW(geodesic::GeodesicSolver{ok});
+  geometry::Surface ico = surf("icosphere", {{"subdivisions", "2"}});
+  geodesic::Options o;
+  o.max_windows = 50;
+  EXPECT_THROW(geodesic::vertex_distances(ico, {SurfacePoint::vertex(0)}, o), NumericLimit);
+  o.max_windows = 0;
+  auto d = geodesic::vertex_distances(ico, {SurfacePoint::vertex(0)}, o);
+  EXPECT_GT(d.stats.windows_created, 50u);  // so the limit above was really reached
+}

@@ -23,6 +23,7 @@ struct Common {
   bool exact = false, fast = false, json = false;
   bool idt = false, no_idt = false;
   int digits = 17;
+  std::size_t max_windows = 0;
   std::string out;
 };
 
@@ -32,6 +33,8 @@ void add_common(CLI::App* sub, Common& c) {
   sub->add_flag("--fast", c.fast, "double precision, same algorithm, no guarantee");
   sub->add_option("--digits", c.digits, "correct digits printed for exact values (default 17)")->check(CLI::Range(1, 10000));
   sub->add_flag("--json", c.json, "print JSON on stdout");
+  sub->add_option("--max-windows", c.max_windows,
+                  "stop with exit 4 after this many windows (default 0: no limit; needle triangles can need ~aspect-ratio many)");
   sub->add_flag("--intrinsic-delaunay", c.idt,
                 "compute on the intrinsic Delaunay triangulation (vertex points only; paths are traced back on the input)");
   sub->add_flag("--no-intrinsic-delaunay", c.no_idt, "compute on the input triangulation (the default: measured faster, README)");
@@ -73,6 +76,7 @@ geodesic::Options options_of(const Common& c) {
   if (c.exact && c.fast) throw InvalidInput("--exact and --fast exclude each other");
   geodesic::Options o;
   o.mode = c.fast ? geodesic::Mode::kFast : geodesic::Mode::kExact;
+  o.max_windows = c.max_windows;
   if (isatty(2))
     o.progress = [](std::size_t w, std::size_t v) { std::cerr << "\r  " << w << " windows, " << v << " vertices settled" << std::flush; };
   return o;

@@ -29,8 +29,8 @@ namespace systole::geodesic {
 namespace {
 using mesh::HalfedgeMesh;
 // Exact mode's double intervals do not switch the rounding mode per
-// operation (CGAL's unprotected intervals: 1.9 s → 1.1 s on armadillo's
-// run): the engine works with the FPU rounding upward (RoundUp), and every
+// operation (CGAL's unprotected intervals: 1.9 s → 0.8 s on armadillo's
+// run): the engine works with the FPU rounding upward (RoundingFor), and every
 // step that leaves the intervals — balls, expressions, conversions from
 // expressions, user callbacks — goes back to rounding to nearest
 // (ToNearest). Both are RAII guards, so exceptions restore the mode.
@@ -1052,6 +1052,9 @@ class Engine {
       pool_.push_back(Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root});
     }
     head_[static_cast<size_t>(g)] = id;
+    if (max_windows_ && st_.windows_created >= max_windows_)
+      throw NumericLimit("more than " + std::to_string(max_windows_) +
+                         " windows (the window limit): shortest paths cross the surface's edges that many times");
     if (key < list_key_[static_cast<size_t>(g)]) {
       list_key_[static_cast<size_t>(g)] = key;
       queue_.push({key, g, false, ++list_version_[static_cast<size_t>(g)]});
@@ -1556,6 +1559,11 @@ class Engine {
 
   const bool keep_history_;
   const bool prune_;
+
+ public:
+  std::size_t max_windows_ = 0;
+
+ private:
   const Surface& s_;
   const HalfedgeMesh& m_;
   const std::vector<char>& pseudo_;
@@ -1618,6 +1626,7 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
                 const Options& opt, DistanceField& out) {
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.prune);
+  e.max_windows_ = opt.max_windows;
   [[maybe_unused]] RoundingFor<N> mode;  // until the end: every use of the intervals (steps that leave them go to nearest)
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);
@@ -1669,6 +1678,15 @@ GeodesicSolver::GeodesicSolver(const Surface& s) : s_(s) {
   // Unfolding across a zero-area face is undefined (its apex lies on the edge).
   if (Index f = s.first_zero_area_face(); f != mesh::kNone)
     throw UnsupportedSurface("face " + std::to_string(f) + " has zero area: geodesics need non-degenerate triangles");
+  // The engine decides on double intervals: squared lengths whose squares
+  // leave the double range make every interval infinite (and every decision
+  // an exact replay of ever longer chains), so such surfaces are refused.
+  for (Index e = 0; e < m.num_edges(); ++e) {
+    const Expr& q = s.squared_length(e);
+    if (!(q.lo() >= 0x1p-500 && q.hi() <= 0x1p500))
+      throw UnsupportedSurface("edge " + std::to_string(e) + " has squared length " + q.decimal(6) +
+                               ": geodesics need squared edge lengths between 2^-500 and 2^500 (about 3e-151 to 3e150)");
+  }
   pseudo_.assign(static_cast<size_t>(m.num_vertices()), 0);
   const std::vector<geometry::Curvature> curvature = geometry::classify_vertices(s);
   for (Index v = 0; v < m.num_vertices(); ++v) {

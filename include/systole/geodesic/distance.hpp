@@ -67,6 +67,10 @@ struct Options {
   /// The list rules (pairwise domination, trimming, one angle one split).
   /// They never change a distance; off only to cross-check that they don't.
   bool prune = true;
+  /// Stop with NumericLimit once more windows than this have been made
+  /// (0: no limit). Skinny triangles make shortest paths cross an edge many
+  /// times — about as often as the aspect ratio — and each crossing is a window.
+  std::size_t max_windows = 0;
 };
 
 /// A point of a traced path: a vertex, or a point on an edge at parameter t
