@@ -6,6 +6,8 @@
 
 namespace systole::exact::detail {
 
+constexpr std::size_t kCalciumMaxBits = 512;
+
 ZeroTest calcium_zero_test(const Node* root, int max_radicals, int max_nested) {
   std::vector<const Node*> order = topological_order(root);
   // Square roots of rationals: the modular test handles many of them, so
@@ -16,6 +18,15 @@ ZeroTest calcium_zero_test(const Node* root, int max_radicals, int max_nested) {
   for (const Node* n : order)
     if (n->op == Op::kSqrt) ++radicals, nested = nested || n->a->op != Op::kRational;
   if (radicals > (nested ? max_nested : max_radicals)) return ZeroTest::kUnknown;
+  // Calcium turns square roots into algebraic numbers whose minimal
+  // polynomials carry the rationals' sizes; with rationals of thousands of
+  // bits (a fuzzed tower of nested radicals over 4e531) its root isolation
+  // took minutes. Such values are not geometry's (coordinates have a few
+  // hundred bits), so they skip Calcium.
+  for (const Node* n : order)
+    if (n->op == Op::kRational &&
+        (mpz_sizeinbase(n->q->get_num_mpz_t(), 2) > kCalciumMaxBits || mpz_sizeinbase(n->q->get_den_mpz_t(), 2) > kCalciumMaxBits))
+      return ZeroTest::kUnknown;
   // Calcium's time grows quickly with the size of towers of nested radicals;
   // large nested graphs (deep unfoldings) go to the modular test instead.
   if (nested && order.size() > 400) return ZeroTest::kUnknown;
