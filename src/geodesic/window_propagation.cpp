@@ -235,27 +235,6 @@ struct WindowValues {
   [[no_unique_address]] std::conditional_t<std::is_same_v<U, Interval>, Disc, NoDisc> disc{};
 };
 
-// The image of disc d under z ↦ (z − z0)·M (M given by |M| ≤ mabs and a map
-// of points in intervals): the image of the centre (a small box) plus
-// r·|M|, re-centred.
-template <class MapPoint>
-Disc map_disc(const Disc& d, const Interval& mabs, MapPoint&& map_point, Interval& X, Interval& Y) {
-  Interval bx, by;
-  map_point(Interval(d.cx), Interval(d.cy), bx, by);
-  Disc out;
-  out.cx = 0.5 * (bx.inf() + bx.sup());
-  out.cy = 0.5 * (by.inf() + by.sup());
-  auto half = [](const Interval& b, double c) {
-    return (CGAL::max)(Interval(b.sup()) - Interval(c), Interval(c) - Interval(b.inf()));
-  };
-  const Interval hx = half(bx, out.cx), hy = half(by, out.cy);
-  out.r = (Interval(d.r) * mabs + CGAL::sqrt(hx * hx + hy * hy)).sup();
-  if (!std::isfinite(out.r)) out.r = -1;
-  const Interval rr(-out.r, out.r);
-  X = out.r >= 0 ? Interval(out.cx) + rr : bx;
-  Y = out.r >= 0 ? Interval(out.cy) + rr : by;
-  return out;
-}
 // The disc around a box's centre through its corners.
 inline Disc disc_of_box(const Interval& x, const Interval& y) {
   Disc d;
@@ -266,6 +245,21 @@ inline Disc disc_of_box(const Interval& x, const Interval& y) {
   const Interval hy = (CGAL::max)(Interval(y.sup()) - Interval(d.cy), Interval(d.cy) - Interval(y.inf()));
   d.r = CGAL::sqrt(hx * hx + hy * hy).sup();
   return d;
+}
+// The image of disc d under z ↦ (z − z0)·M (M given by |M| ≤ mabs and a map
+// of points in intervals): the disc around the image of the centre (a small
+// box), widened by r·|M|.
+template <class MapPoint>
+Disc map_disc(const Disc& d, const Interval& mabs, MapPoint&& map_point, Interval& X, Interval& Y) {
+  Interval bx, by;
+  map_point(Interval(d.cx), Interval(d.cy), bx, by);
+  Disc out = disc_of_box(bx, by);
+  if (out.r >= 0) out.r = (Interval(out.r) + Interval(d.r) * mabs).sup();
+  if (!std::isfinite(out.r)) out.r = -1;
+  const Interval rr(-out.r, out.r);
+  X = out.r >= 0 ? Interval(out.cx) + rr : bx;
+  Y = out.r >= 0 ? Interval(out.cy) + rr : by;
+  return out;
 }
 
 // How a child window's interval ends are obtained from its parent's.
