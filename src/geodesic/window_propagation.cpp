@@ -266,6 +266,19 @@ Disc map_disc(const Disc& d, const Interval& mabs, MapPoint&& map_point, Interva
 enum End : std::uint8_t { kZero, kOne, kRayP0, kRayP1 };
 enum Side : std::uint8_t { kRoot, kLeft, kRight, kTrim };  // kTrim: same window, one end moved
 
+template <class U>
+struct Image {
+  U x, y;
+};
+// A point in frame(h) mapped to the frame of h's left (C–A) or right (C–B) edge.
+template <class U>
+void map_image(const Geo<U>& geo, Index h, Side side, const U& x, const U& y, U& X, U& Y) {
+  U cx, cy;
+  geo.apex_of(h, cx, cy);
+  if (side == kLeft) geo.map_left(cx, cy, geo.sq(h), x, y, X, Y);
+  else geo.map_right(cx, cy, geo.sq(h), x, y, X, Y);
+}
+
 // The child of window w (on h) on its left (C–A) or right (C–B) edge.
 template <class U, class Z, class O>
 WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, Side side, End e0, End e1, Z zero,
@@ -681,112 +694,74 @@ class Engine {
   }
 
   // ---- exact replay ------------------------------------------------------------
+  // Replays give a window's geometry (image, interval) only; its σ is the
+  // distance record of its root (every descendant and trim keeps it),
+  // obtained apart: a σ is the whole geodesic back to the source — a sum
+  // over every pseudo-source on the way, each a replayed window of its own —
+  // which a test of the window's geometry (orientations, emptiness) never
+  // needs. Measured on the 208K subdivided armadillo: its 8257 orientation
+  // ties spent 22 s building σs they did not use.
   const WE& exact_window(std::int32_t r) {
     ToNearest n;
-    return replay(r, exact_windows_, geoE_, [](const Expr& x) -> const Expr& { return x; },
-                  [this](std::int32_t d) { return exact_dr(d); });
+    return replay(r, exact_windows_, geoE_, [](const Expr& x) -> const Expr& { return x; });
   }
   // The window of record r in certified balls (no expression graph): what
   // re-tightening needs.
   const WindowValues<exact::Ball>& ball_window(std::int32_t r) {
     ToNearest n;
     ensure_balls();
-    return replay(r, ball_windows_, geoB_, [](const Expr& x) { return exact::Ball(x); },
-                  [this](std::int32_t d) { return ball_dr(d); });
+    return replay(r, ball_windows_, geoB_, [](const Expr& x) { return exact::Ball(x); });
   }
-  // A distance record in balls (exact_dr without the expression graph, for
-  // the kinds that matter in bulk; the others through their expression).
-  exact::Ball ball_dr(std::int32_t id) {
-    ToNearest n;
-    auto it = ball_drs_.find(id);
-    if (it != ball_drs_.end()) return it->second;
-    ensure_balls();
-    const DR& r = drs_[static_cast<size_t>(id)];
-    exact::Ball v;
-    switch (r.kind) {
-      case DR::kZero: v = exact::Ball(0); break;
-      case DR::kEdge: v = ball_dr(r.a) + sqrt(geoB_.sq(r.b)); break;
-      case DR::kApex: {
-        const WindowValues<exact::Ball>& w = ball_window(r.a);
-        Index h = hist_[static_cast<size_t>(r.a)].h;
-        exact::Ball cx, cy;
-        geoB_.apex_of(h, cx, cy);
-        exact::Ball dx = cx - w.sx, dy = cy - w.sy;
-        v = w.sigma + sqrt((dx * dx + dy * dy) / geoB_.sq(h));
-        break;
-      }
-      default: v = exact::Ball(exact_dr(id)); break;
-    }
-    ball_drs_.emplace(id, v);
-    return v;
+  // The distance record of window record r's σ.
+  std::int32_t sigma_dr(std::int32_t r) const {
+    while (hist_[static_cast<size_t>(r)].parent >= 0) r = hist_[static_cast<size_t>(r)].parent;
+    return hist_[static_cast<size_t>(r)].dr;
   }
-  void ensure_balls() {
-    if (!sqB_.empty()) return;
-    for (const Expr& x : sqE_) sqB_.emplace_back(x);
-    for (const Expr& x : rootE_) rootB_.emplace_back(x);
-  }
-  // Rebuilds window r from its records in number type U, walking up to the
-  // nearest memoised ancestor (iteratively: chains are long).
-  // conv: exact constants to U; sigma: a distance record in U.
-  template <class U, class Conv, class Sigma>
-  const WindowValues<U>& replay(std::int32_t r, std::unordered_map<std::int32_t, WindowValues<U>>& memo, const Geo<U>& geo,
-                                Conv conv, Sigma sigma) {
-    auto it = memo.find(r);
-    if (it != memo.end()) return it->second;
-    std::vector<std::int32_t> chain;
-    for (std::int32_t k = r; k >= 0 && !memo.count(k); k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
-    for (size_t i = chain.size(); i-- > 0;) {
-      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
-      WindowValues<U> v;
-      if (hr.parent < 0) {
-        if (hr.origin >= 0) {
-          geo.right_apex(hr.h, v.sx, v.sy);
-        } else {
-          const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - hr.origin)];
-          for (auto& [h0, w] : face_weights<ExactNum>(sp)) {
-            if (h0 != hr.h0) continue;
-            std::array<U, 3> wk = {conv(w[static_cast<size_t>(hr.k)]), conv(w[static_cast<size_t>((hr.k + 1) % 3)]),
-                                   conv(w[static_cast<size_t>((hr.k + 2) % 3)])};
-            point_image(geo, hr.h, wk, v.sx, v.sy);
-          }
-        }
-        v.p0 = U(0);
-        v.p1 = U(1);
-        v.sigma = sigma(hr.dr);
-      } else if (hr.side == kTrim) {
-        v = memo.at(hr.parent);
-        const WindowValues<U>& other = replay(hr.origin, memo, geo, conv, sigma);
-        if (hr.k == 0) v.p0 = other.p1;
-        else v.p1 = other.p0;
-      } else {
-        const WindowValues<U>& parent = memo.at(hr.parent);
-        v = child_values(geo, parent, hist_[static_cast<size_t>(hr.parent)].h, hr.side, hr.e0, hr.e1, [] { return U(0); },
-                         [] { return U(1); });
-      }
-      memo.emplace(chain[i], std::move(v));
-    }
-    return memo.at(r);
-  }
+  Expr exact_sigma(std::int32_t r) { return exact_dr(sigma_dr(r)); }
+  exact::Ball ball_sigma(std::int32_t r) { return ball_dr(sigma_dr(r)); }
 
-
-  Expr exact_dr(std::int32_t id) {
-    ToNearest n;
-    auto it = exact_drs_.find(id);
-    if (it != exact_drs_.end()) return it->second;
+  // Distance records form a tree (each is an earlier record plus a local
+  // term: an edge, or a window's straight way from its root). parent_dr is
+  // the earlier record (-1 at the source), local_* the term.
+  std::int32_t parent_dr(std::int32_t id) const {
     const DR& r = drs_[static_cast<size_t>(id)];
-    auto sq = [](const Expr& x) { return exact::sqrt(x); };
-    Expr v;
     switch (r.kind) {
-      case DR::kZero: v = Expr(0); break;
-      case DR::kEdge: v = exact_dr(r.a) + exact::sqrt(sqE(r.b)); break;
+      case DR::kEdge: return r.a;
+      case DR::kApex:
+      case DR::kQueryWindow: return sigma_dr(r.a);
+      case DR::kQueryVertex: return r.a;
+      default: return -1;
+    }
+  }
+  Expr local_exact(std::int32_t id) {
+    const DR& r = drs_[static_cast<size_t>(id)];
+    switch (r.kind) {
+      case DR::kZero: return Expr(0);
+      case DR::kEdge: return exact::sqrt(sqE(r.b));
       case DR::kApex: {
-        const WE& w = exact_window(r.a);
+        const Image<Expr>& w = exact_image(r.a);
         Index h = hist_[static_cast<size_t>(r.a)].h;
         Expr cx, cy;
         geoE_.apex_of(h, cx, cy);
-        Expr dx = cx - w.sx, dy = cy - w.sy;
-        v = w.sigma + exact::sqrt((dx * dx + dy * dy) / sqE(h));
-        break;
+        Expr dx = cx - w.x, dy = cy - w.y;
+        return exact::sqrt((dx * dx + dy * dy) / sqE(h));
+      }
+      case DR::kQueryWindow: {
+        // a = hist, b = query index
+        const Image<Expr>& w = exact_image(r.a);
+        Index h = hist_[static_cast<size_t>(r.a)].h;
+        auto q = query_weights_exact(static_cast<size_t>(r.b), h);
+        Expr cx, cy;
+        geoE_.apex_of(h, cx, cy);
+        Expr qx = q[1] * sqE(h) + q[2] * cx, qy = q[2] * cy;
+        Expr dx = qx - w.x, dy = qy - w.y;
+        return exact::sqrt((dx * dx + dy * dy) / sqE(h));
+      }
+      case DR::kQueryVertex: {
+        // a = vertex record, b = halfedge out of the vertex, c = query index
+        std::array<Expr, 3> at_v{Expr(1), Expr(0), Expr(0)};
+        return straight_in_face(geoE_, r.b, at_v, query_weights_exact(static_cast<size_t>(r.c), r.b),
+                                [](const Expr& x) { return exact::sqrt(x); });
       }
       case DR::kPointCorner: {
         // a = source, b = face halfedge h0, c = k, d = 0 (tip of hs[k]) or 1 (origin)
@@ -800,36 +775,198 @@ class Engine {
           Expr sx, sy;
           point_image(geoE_, g, wk, sx, sy);
           Expr dx = r.d == 0 ? sx : sx - sqE(g);
-          v = exact::sqrt((dx * dx + sy * sy) / sqE(g));
+          return exact::sqrt((dx * dx + sy * sy) / sqE(g));
         }
-        break;
-      }
-      case DR::kQueryWindow: {
-        // a = hist, b = query index
-        const WE& w = exact_window(r.a);
-        Index h = hist_[static_cast<size_t>(r.a)].h;
-        auto q = query_weights_exact(static_cast<size_t>(r.b), h);
-        Expr cx, cy;
-        geoE_.apex_of(h, cx, cy);
-        Expr qx = q[1] * sqE(h) + q[2] * cx, qy = q[2] * cy;
-        Expr dx = qx - w.sx, dy = qy - w.sy;
-        v = w.sigma + exact::sqrt((dx * dx + dy * dy) / sqE(h));
-        break;
-      }
-      case DR::kQueryVertex: {
-        // a = vertex record, b = halfedge out of the vertex, c = query index
-        std::array<Expr, 3> at_v{Expr(1), Expr(0), Expr(0)};
-        v = exact_dr(r.a) + straight_in_face(geoE_, r.b, at_v, query_weights_exact(static_cast<size_t>(r.c), r.b), sq);
         break;
       }
       case DR::kQueryPoint: {
         // a = source, b = the source's face halfedge g0, c = query index, d = the query's face halfedge h0
         const SurfacePoint& sp = sources_[static_cast<size_t>(r.a)];
         for (auto& [g0, sw] : face_weights<ExactNum>(sp))
-          if (g0 == r.b) v = straight_in_face(geoE_, r.d, rotate_to(r.d, g0, sw), query_weights_exact(static_cast<size_t>(r.c), r.d), sq);
+          if (g0 == r.b)
+            return straight_in_face(geoE_, r.d, rotate_to(r.d, g0, sw), query_weights_exact(static_cast<size_t>(r.c), r.d),
+                                    [](const Expr& x) { return exact::sqrt(x); });
         break;
       }
     }
+    throw std::logic_error("distance record without a value");
+  }
+  exact::Ball local_ball(std::int32_t id) {
+    const DR& r = drs_[static_cast<size_t>(id)];
+    switch (r.kind) {
+      case DR::kZero: return exact::Ball(0);
+      case DR::kEdge: return sqrt(geoB_.sq(r.b));
+      case DR::kApex: {
+        const Image<exact::Ball>& w = ball_image(r.a);
+        Index h = hist_[static_cast<size_t>(r.a)].h;
+        exact::Ball cx, cy;
+        geoB_.apex_of(h, cx, cy);
+        exact::Ball dx = cx - w.x, dy = cy - w.y;
+        return sqrt((dx * dx + dy * dy) / geoB_.sq(h));
+      }
+      default: return exact::Ball(local_exact(id));
+    }
+  }
+  // A distance record in balls (exact_dr without the expression graph).
+  exact::Ball ball_dr(std::int32_t id) {
+    ToNearest n;
+    auto it = ball_drs_.find(id);
+    if (it != ball_drs_.end()) return it->second;
+    ensure_balls();
+    const std::int32_t p = parent_dr(id);
+    exact::Ball v = p >= 0 ? ball_dr(p) + local_ball(id) : local_ball(id);
+    ball_drs_.emplace(id, v);
+    return v;
+  }
+  // (d(a) + x) − (d(b) + y) for distance records a, b, with their common
+  // history cancelled: two ways to one vertex usually share all but their
+  // last few terms (the same pseudo-source, or a vertex reached from it),
+  // and a tie between them is then a comparison of a few square roots over
+  // a few unfoldings instead of two sums over the whole geodesic (the 852
+  // vertex-offer ties of the 208K subdivided armadillo: 12 s before).
+  template <class U, class Local>
+  U difference(std::int32_t a, U x, std::int32_t b, U y, Local&& local) {
+    std::unordered_map<std::int32_t, size_t> above_a;  // ancestor of a → its place on a's chain
+    std::vector<std::int32_t> chain_a;
+    for (std::int32_t k = a; k >= 0; k = parent_dr(k)) {
+      above_a.emplace(k, chain_a.size());
+      chain_a.push_back(k);
+    }
+    std::int32_t k = b;
+    for (; k >= 0 && !above_a.count(k); k = parent_dr(k)) y = y + local(k);
+    const size_t stop = k >= 0 ? above_a.at(k) : chain_a.size();
+    for (size_t i = 0; i < stop; ++i) x = x + local(chain_a[i]);
+    return x - y;
+  }
+  Expr exact_difference(std::int32_t a, Expr x, std::int32_t b, Expr y) {
+    ToNearest n;
+    return difference(a, std::move(x), b, std::move(y), [this](std::int32_t k) { return local_exact(k); });
+  }
+  exact::Ball ball_difference(std::int32_t a, exact::Ball x, std::int32_t b, exact::Ball y) {
+    ToNearest n;
+    ensure_balls();
+    return difference(a, std::move(x), b, std::move(y), [this](std::int32_t k) { return local_ball(k); });
+  }
+  void ensure_balls() {
+    if (!sqB_.empty()) return;
+    for (const Expr& x : sqE_) sqB_.emplace_back(x);
+    for (const Expr& x : rootE_) rootB_.emplace_back(x);
+  }
+  // Rebuilds window r from its records in number type U, walking up to the
+  // nearest memoised ancestor (iteratively: chains are long).
+  // conv: exact constants to U. σ is left 0 (sigma_dr gives it).
+  template <class U, class Conv>
+  const WindowValues<U>& replay(std::int32_t r, std::unordered_map<std::int32_t, WindowValues<U>>& memo, const Geo<U>& geo,
+                                Conv conv) {
+    auto it = memo.find(r);
+    if (it != memo.end()) return it->second;
+    std::vector<std::int32_t> chain;
+    for (std::int32_t k = r; k >= 0 && !memo.count(k); k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
+    for (size_t i = chain.size(); i-- > 0;) {
+      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
+      WindowValues<U> v;
+      if (hr.parent < 0) {
+        root_image(hr, geo, conv, v.sx, v.sy);
+        v.p0 = U(0);
+        v.p1 = U(1);
+        v.sigma = U(0);  // not replayed: sigma_dr
+      } else if (hr.side == kTrim) {
+        v = memo.at(hr.parent);
+        const WindowValues<U>& other = replay(hr.origin, memo, geo, conv);
+        if (hr.k == 0) v.p0 = other.p1;
+        else v.p1 = other.p0;
+      } else {
+        const WindowValues<U>& parent = memo.at(hr.parent);
+        v = child_values(geo, parent, hist_[static_cast<size_t>(hr.parent)].h, hr.side, hr.e0, hr.e1, [] { return U(0); },
+                         [] { return U(1); });
+      }
+      memo.emplace(chain[i], std::move(v));
+    }
+    return memo.at(r);
+  }
+
+
+  // The source image of a root record.
+  template <class U, class Conv>
+  void root_image(const Hist& hr, const Geo<U>& geo, Conv conv, U& sx, U& sy) {
+    if (hr.origin >= 0) {
+      geo.right_apex(hr.h, sx, sy);
+      return;
+    }
+    const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - hr.origin)];
+    for (auto& [h0, w] : face_weights<ExactNum>(sp)) {
+      if (h0 != hr.h0) continue;
+      std::array<U, 3> wk = {conv(w[static_cast<size_t>(hr.k)]), conv(w[static_cast<size_t>((hr.k + 1) % 3)]),
+                             conv(w[static_cast<size_t>((hr.k + 2) % 3)])};
+      point_image(geo, hr.h, wk, sx, sy);
+    }
+  }
+  // The source image of window record r alone: the frame maps composed
+  // along its chain (a trim keeps the image). A full replay also replays,
+  // for every trim on the way, the window that beat it, with its own trims:
+  // on the 208K subdivided armadillo that was 150 windows per orientation
+  // tie (18 s for 8257), where the image needs 3 or 4 steps.
+  template <class U, class Conv>
+  const Image<U>& replay_image(std::int32_t r, std::unordered_map<std::int32_t, Image<U>>& memo, const Geo<U>& geo,
+                               Conv conv) {
+    while (hist_[static_cast<size_t>(r)].side == kTrim) r = hist_[static_cast<size_t>(r)].parent;
+    auto it = memo.find(r);
+    if (it != memo.end()) return it->second;
+    std::vector<std::int32_t> chain;  // records that change the frame, leaf first
+    for (std::int32_t k = r; k >= 0 && !memo.count(k); k = hist_[static_cast<size_t>(k)].parent)
+      if (hist_[static_cast<size_t>(k)].side != kTrim) chain.push_back(k);
+    Image<U> at;
+    if (hist_[static_cast<size_t>(chain.back())].parent >= 0) {
+      std::int32_t k = hist_[static_cast<size_t>(chain.back())].parent;
+      while (hist_[static_cast<size_t>(k)].side == kTrim) k = hist_[static_cast<size_t>(k)].parent;
+      at = memo.at(k);
+    }
+    for (size_t i = chain.size(); i-- > 0;) {
+      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
+      if (hr.parent < 0) {
+        root_image(hr, geo, conv, at.x, at.y);
+      } else {
+        Image<U> next;
+        map_image(geo, parent_h(hr), hr.side, at.x, at.y, next.x, next.y);
+        at = std::move(next);
+      }
+      memo.emplace(chain[i], at);
+    }
+    return memo.at(r);
+  }
+  // The halfedge of a child record's parent (whose face it crossed).
+  Index parent_h(const Hist& hr) const { return hist_[static_cast<size_t>(hr.parent)].h; }
+  const Image<Expr>& exact_image(std::int32_t r) {
+    ToNearest n;
+    return replay_image(r, exact_images_, geoE_, [](const Expr& x) -> const Expr& { return x; });
+  }
+  const Image<exact::Ball>& ball_image(std::int32_t r) {
+    ToNearest n;
+    ensure_balls();
+    return replay_image(r, ball_images_, geoB_, [](const Expr& x) { return exact::Ball(x); });
+  }
+  // End p0 (or p1) of window record r, whose interval in the engine is p:
+  // an interval that is a single double encloses only that double, so the
+  // end is known exactly without a replay.
+  Expr exact_end(std::int32_t r, bool first, const T& p) {
+    if constexpr (std::is_same_v<T, Interval>)
+      if (p.inf() == p.sup()) return Expr(exact::rational_from_double(p.inf()));
+    const WE& e = exact_window(r);
+    return first ? e.p0 : e.p1;
+  }
+  exact::Ball ball_end(std::int32_t r, bool first, const T& p) {
+    if constexpr (std::is_same_v<T, Interval>)
+      if (p.inf() == p.sup()) return exact::Ball(Expr(exact::rational_from_double(p.inf())));
+    const WindowValues<exact::Ball>& b = ball_window(r);
+    return first ? b.p0 : b.p1;
+  }
+
+  Expr exact_dr(std::int32_t id) {
+    ToNearest n;
+    auto it = exact_drs_.find(id);
+    if (it != exact_drs_.end()) return it->second;
+    const std::int32_t p = parent_dr(id);
+    Expr v = p >= 0 ? exact_dr(p) + local_exact(id) : local_exact(id);
     exact_drs_.emplace(id, v);
     return v;
   }
@@ -845,9 +982,10 @@ class Engine {
     auto& cur = dist_[static_cast<size_t>(v)];
     if (cur) {
       T diff = d - *cur;
+      const std::int32_t cur_dr = dr_[static_cast<size_t>(v)];
       int s = decide(
-          diff, [&] { return ball_dr(dr) - ball_dr(dr_[static_cast<size_t>(v)]); },
-          [&] { return exact_dr(dr) - exact_dr(dr_[static_cast<size_t>(v)]); });
+          diff, [&] { return ball_difference(dr, exact::Ball(0), cur_dr, exact::Ball(0)); },
+          [&] { return exact_difference(dr, Expr(0), cur_dr, Expr(0)); });
       if (s >= 0) return false;
     }
     cur = d;
@@ -866,7 +1004,7 @@ class Engine {
     auto& cur = qdist_[i];
     if (cur) {
       T diff = d - *cur;
-      if (N::decide(diff, [&] { return exact_dr(dr) - exact_dr(qdr_[i]); }, st_) >= 0) return;
+      if (N::decide(diff, [&] { return exact_difference(dr, Expr(0), qdr_[i], Expr(0)); }, st_) >= 0) return;
     }
     cur = d;
     qdr_[i] = dr;
@@ -933,9 +1071,11 @@ class Engine {
     T dx = w.sx - p * L2;
     return w.sigma + N::sqrt((dx * dx + w.sy * w.sy) / L2);
   }
-  static Expr through_e(const WE& w, const Expr& p, const Expr& L2) {
-    Expr dx = w.sx - p * L2;
-    return w.sigma + exact::sqrt((dx * dx + w.sy * w.sy) / L2);
+  // through() without σ, for source images replayed exactly or in balls.
+  template <class U>
+  static U through_local(const Image<U>& s, const U& p, const U& L2) {
+    U dx = s.x - p * L2;
+    return sqrt((dx * dx + s.y * s.y) / L2);
   }
 
   // A decision in exact mode: the double interval, then the same value in
@@ -955,14 +1095,6 @@ class Engine {
     }
     return N::decide(x, exact, st_);
   }
-  exact::Ball through_b(std::int32_t hist, bool at_p1, Index g) {
-    const WindowValues<exact::Ball>& w = ball_window(hist);
-    const exact::Ball& p = at_p1 ? w.p1 : w.p0;
-    const exact::Ball& L2 = geoB_.sq(g);
-    exact::Ball dx = w.sx - p * L2;
-    return w.sigma + sqrt((dx * dx + w.sy * w.sy) / L2);
-  }
-
   // Xin–Wang filter: the window (on edge(g)) is useless when, at the end of
   // its interval farthest from an endpoint X of the edge, going through X is
   // already strictly shorter (d(X) is a length of a real path to X).
@@ -972,24 +1104,32 @@ class Engine {
     if (dist_[static_cast<size_t>(X)]) {
       T diff = through(v, v.p1, L2) - (*dist_[static_cast<size_t>(X)] + v.p1 * len(m_.edge(g)));
       auto exact = [&] {
-        const WE& e = exact_window(hist);
-        return through_e(e, e.p1, sqE(g)) - (exact_dr(dr_[static_cast<size_t>(X)]) + e.p1 * exact::sqrt(sqE(g)));
+        const Expr p1 = exact_end(hist, false, v.p1);
+        return exact_difference(sigma_dr(hist), through_local(exact_image(hist), p1, sqE(g)), dr_[static_cast<size_t>(X)],
+                                p1 * exact::sqrt(sqE(g)));
       };
       auto ball = [&] {
-        const WindowValues<exact::Ball>& w = ball_window(hist);
-        return through_b(hist, true, g) - (ball_dr(dr_[static_cast<size_t>(X)]) + w.p1 * sqrt(geoB_.sq(g)));
+        ToNearest n;
+        ensure_balls();  // before geoB_ is read below
+        const exact::Ball p1 = ball_end(hist, false, v.p1);
+        return ball_difference(sigma_dr(hist), through_local(ball_image(hist), p1, geoB_.sq(g)), dr_[static_cast<size_t>(X)],
+                               p1 * sqrt(geoB_.sq(g)));
       };
       if (decide(diff, ball, exact) > 0) return true;
     }
     if (dist_[static_cast<size_t>(Y)]) {
       T diff = through(v, v.p0, L2) - (*dist_[static_cast<size_t>(Y)] + (N::one() - v.p0) * len(m_.edge(g)));
       auto exact = [&] {
-        const WE& e = exact_window(hist);
-        return through_e(e, e.p0, sqE(g)) - (exact_dr(dr_[static_cast<size_t>(Y)]) + (Expr(1) - e.p0) * exact::sqrt(sqE(g)));
+        const Expr p0 = exact_end(hist, true, v.p0);
+        return exact_difference(sigma_dr(hist), through_local(exact_image(hist), p0, sqE(g)), dr_[static_cast<size_t>(Y)],
+                                (Expr(1) - p0) * exact::sqrt(sqE(g)));
       };
       auto ball = [&] {
-        const WindowValues<exact::Ball>& w = ball_window(hist);
-        return through_b(hist, false, g) - (ball_dr(dr_[static_cast<size_t>(Y)]) + (exact::Ball(1) - w.p0) * sqrt(geoB_.sq(g)));
+        ToNearest n;
+        ensure_balls();  // before geoB_ is read below
+        const exact::Ball p0 = ball_end(hist, true, v.p0);
+        return ball_difference(sigma_dr(hist), through_local(ball_image(hist), p0, geoB_.sq(g)), dr_[static_cast<size_t>(Y)],
+                               (exact::Ball(1) - p0) * sqrt(geoB_.sq(g)));
       };
       if (decide(diff, ball, exact) > 0) return true;
     }
@@ -1010,7 +1150,7 @@ class Engine {
           exact::Enclosure en = x.bounds();
           return Interval(en.lo, en.hi);
         };
-        W t{tight(b.sx), tight(b.sy), tight(b.p0), tight(b.p1), tight(b.sigma)};
+        W t{tight(b.sx), tight(b.sy), tight(b.p0), tight(b.p1), tight(ball_sigma(hist))};
         // balls that still are not 2^-40 of the scale: exact values
         if (N::loose(t, [](const Interval& x) { return 0x1p40 * FilteredNum::kWide * (x.sup() - x.inf()); })) {
           ++st_.exact_refreshes;
@@ -1019,12 +1159,13 @@ class Engine {
             exact::Enclosure en = exact::enclose(x, 80);
             return Interval(en.lo, en.hi);
           };
-          t = {exact_tight(e.sx), exact_tight(e.sy), exact_tight(e.p0), exact_tight(e.p1), exact_tight(e.sigma)};
+          t = {exact_tight(e.sx), exact_tight(e.sy), exact_tight(e.p0), exact_tight(e.p1), exact_tight(exact_sigma(hist))};
         }
         v = t;
       }
     }
-    if (N::decide(v.p1 - v.p0, [&] { const WE& e = exact_window(hist); return e.p1 - e.p0; }, st_) <= 0) return;  // empty
+    if (N::decide(v.p1 - v.p0, [&] { return exact_end(hist, false, v.p1) - exact_end(hist, true, v.p0); }, st_) <= 0)
+      return;  // empty
     if (dominated(g, v, hist)) {
       ++st_.windows_filtered;
       return;
@@ -1095,8 +1236,8 @@ class Engine {
       if (!face_queries_[static_cast<size_t>(m_.face(h))].empty()) offer_queries(h, it.w);
       T p0x = v.p0 * L2, p1x = v.p1 * L2;
       T or0 = geo_.orient(v.sx, v.sy, p0x, cx, cy), or1 = geo_.orient(v.sx, v.sy, p1x, cx, cy);
-      it.o0 = static_cast<std::int8_t>(N::decide(or0, [&] { return orient_exact(h, it.w.hist, true, nullptr); }, st_));
-      it.o1 = static_cast<std::int8_t>(N::decide(or1, [&] { return orient_exact(h, it.w.hist, false, nullptr); }, st_));
+      it.o0 = static_cast<std::int8_t>(N::decide(or0, [&] { return orient_exact(h, it.w.hist, true, v.p0, nullptr); }, st_));
+      it.o1 = static_cast<std::int8_t>(N::decide(or1, [&] { return orient_exact(h, it.w.hist, false, v.p1, nullptr); }, st_));
       const bool split = it.o0 <= 0 && it.o1 >= 0;
       if (!split) {
         // Fast mode only: a vertex within rounding of a boundary ray.
@@ -1330,13 +1471,16 @@ class Engine {
     return s == 0 || s == 1;
   }
 
-  Expr orient_exact(Index h, std::int32_t hist, bool first, const std::array<Expr, 3>* qw) {
-    const WE& e = exact_window(hist);
+  // orient(S, end, Q) exactly for window record hist on h, whose end in the
+  // engine is p; Q is the apex, or the query point of weights qw.
+  Expr orient_exact(Index h, std::int32_t hist, bool first, const T& p, const std::array<Expr, 3>* qw) {
+    const Expr end = exact_end(hist, first, p);
+    const Image<Expr>& e = exact_image(hist);
     Expr ecx, ecy;
     geoE_.apex_of(h, ecx, ecy);
     Expr qx = ecx, qy = ecy;
     if (qw) qx = (*qw)[1] * sqE(h) + (*qw)[2] * ecx, qy = (*qw)[2] * ecy;
-    return geoE_.orient(e.sx, e.sy, (first ? e.p0 : e.p1) * sqE(h), qx, qy);
+    return geoE_.orient(e.x, e.y, end * sqE(h), qx, qy);
   }
 
   // Query points in the face of h inside the window's cone.
@@ -1352,7 +1496,7 @@ class Engine {
       std::optional<std::array<Expr, 3>> qe;
       auto qexact = [&](bool first) {
         if (!qe) qe = query_weights_exact(q.index, h);
-        return orient_exact(h, w.hist, first, &*qe);
+        return orient_exact(h, w.hist, first, first ? v.p0 : v.p1, &*qe);
       };
       if (N::decide(geo_.orient(v.sx, v.sy, p0x, qx, qy), [&] { return qexact(true); }, st_) <= 0 &&
           N::decide(geo_.orient(v.sx, v.sy, p1x, qx, qy), [&] { return qexact(false); }, st_) >= 0) {
@@ -1436,8 +1580,8 @@ class Engine {
     }
     for (size_t i = 0; i < chain.size(); ++i) {
       Index h = hist_[static_cast<size_t>(chain[i])].h;
-      const WE& S = exact_window(chain[i]);
-      out.push_back(edge_point(h, geoE_.hit(S.sx, S.sy, Q[i].first, Q[i].second, sqE(h))));
+      const Image<Expr>& S = exact_image(chain[i]);
+      out.push_back(edge_point(h, geoE_.hit(S.x, S.y, Q[i].first, Q[i].second, sqE(h))));
       edges.push_back(m_.edge(h));
     }
     return hist_[static_cast<size_t>(chain[0])].origin;
@@ -1604,6 +1748,8 @@ class Engine {
   std::vector<DR> drs_;
   std::unordered_map<std::int32_t, WE> exact_windows_;
   std::unordered_map<std::int32_t, WindowValues<exact::Ball>> ball_windows_;
+  std::unordered_map<std::int32_t, Image<Expr>> exact_images_;  // by record that changed the frame
+  std::unordered_map<std::int32_t, Image<exact::Ball>> ball_images_;
   std::unordered_map<std::int32_t, exact::Ball> ball_drs_;
   std::vector<exact::Ball> sqB_, rootB_;  // filled at the first ball replay
   std::unordered_map<std::int32_t, Expr> exact_drs_;
