@@ -175,14 +175,43 @@ struct FastNum {
   }
 };
 
+// Values by edge or face, either all given or each made on first use: exact
+// and ball replays touch few faces, and making every face's exact root up
+// front cost 0.5 s on the 208K subdivided armadillo.
+template <class U>
+class PerElement {
+ public:
+  void assign(std::vector<U> v) {
+    v_ = std::move(v);
+    have_.clear();
+  }
+  void make_on_use(size_t n, std::function<U(size_t)> make) {
+    v_.assign(n, U());
+    have_.assign(n, 0);
+    make_ = std::move(make);
+  }
+  const U& operator[](size_t i) const {
+    if (!have_.empty() && !have_[i]) {
+      v_[i] = make_(i);
+      have_[i] = 1;
+    }
+    return v_[i];
+  }
+
+ private:
+  mutable std::vector<U> v_;
+  mutable std::vector<char> have_;  // empty: all given
+  std::function<U(size_t)> make_;
+};
+
 // ---- geometry of one step, for any number type U ---------------------------
 // Frames: frame(h) puts origin(h) at (0,0) and tip(h) at (|h|², 0), i.e. the
 // plane scaled by |h|; face(h) lies above the axis.
 template <class U>
 struct Geo {
   const HalfedgeMesh& m;
-  const std::vector<U>& sq_by_edge;    // squared edge lengths
-  const std::vector<U>& root_by_face;  // √h_f = 4·area
+  const PerElement<U>& sq_by_edge;    // squared edge lengths
+  const PerElement<U>& root_by_face;  // √h_f = 4·area
 
   const U& sq(Index h) const { return sq_by_edge[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   const U& root(Index f) const { return root_by_face[static_cast<size_t>(f)]; }
@@ -441,33 +470,43 @@ class Engine {
         geo_{m_, sq_, root_h_},
         geoE_{m_, sqE_, rootE_},
         geoB_{m_, sqB_, rootB_} {
-    const bool need_exact = keep_history_ || std::is_same_v<T, Expr>;
     const size_t E = static_cast<size_t>(m_.num_edges()), F = static_cast<size_t>(m_.num_faces());
-    sq_.reserve(E);
-    for (Index e = 0; e < m_.num_edges(); ++e) sq_.push_back(N::from(s.squared_length(e)));
-    if (need_exact)
-      for (Index e = 0; e < m_.num_edges(); ++e) sqE_.push_back(s.squared_length(e));
+    std::vector<T> sq, roots;
+    sq.reserve(E);
+    for (Index e = 0; e < m_.num_edges(); ++e) sq.push_back(N::from(s.squared_length(e)));
+    sq_.assign(std::move(sq));
+    {
+      std::vector<Expr> sqE;
+      sqE.reserve(E);
+      for (Index e = 0; e < m_.num_edges(); ++e) sqE.push_back(s.squared_length(e));
+      sqE_.assign(std::move(sqE));
+    }
+    rootE_.make_on_use(F, [&s](size_t f) {
+      ToNearest n;
+      return s.sqrt_heron16(static_cast<Index>(f));
+    });
+    sqB_.make_on_use(E, [this](size_t e) {
+      ToNearest n;
+      return exact::Ball(sqE_[e]);
+    });
+    rootB_.make_on_use(F, [this](size_t f) {
+      ToNearest n;
+      return exact::Ball(rootE_[f]);
+    });
     len_.resize(E);
     have_len_.assign(E, 0);
-    root_h_.reserve(F);
-    if (need_exact) rootE_.reserve(F);
+    roots.reserve(F);
+    [[maybe_unused]] RoundingFor<N> mode;
     for (Index f = 0; f < m_.num_faces(); ++f) {
-      if constexpr (std::is_same_v<T, double>) {
-        if (!need_exact) {  // fast mode: no expression needed (Kahan's stable Heron formula)
-          root_h_.push_back(fast_root(f));
-          continue;
-        }
-      }
-      Expr r = s.sqrt_heron16(f);
-      if constexpr (std::is_same_v<T, Expr>) root_h_.push_back(r);
-      else root_h_.push_back(N::from(r));
-      if (need_exact) rootE_.push_back(std::move(r));
+      if constexpr (std::is_same_v<T, double>) roots.push_back(fast_root(f));  // no expression needed
+      else if constexpr (std::is_same_v<T, Expr>) roots.push_back(rootE_[static_cast<size_t>(f)]);
+      else roots.push_back(interval_root(f));
     }
+    root_h_.assign(std::move(roots));
     // The apex of every face in the frame of each of its halfedges.
     const size_t H = 2 * E;
     apex_x_.resize(H);
     apex_y_.resize(H);
-    [[maybe_unused]] RoundingFor<N> mode;
     for (Index h = 0; h < static_cast<Index>(H); ++h)
       if (!m_.is_boundary(h)) geo_.apex_of(h, apex_x_[static_cast<size_t>(h)], apex_y_[static_cast<size_t>(h)]);
     head_.assign(H, -1);
@@ -616,6 +655,18 @@ class Engine {
  private:
   // ---- data access -----------------------------------------------------------
   const Expr& sqE(Index h) const { return sqE_[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
+  // Exact mode: an enclosure of √h_f from the squared lengths' intervals,
+  // h = 4ab − (a + b − c)² (the engine rounds upward); the exact root only
+  // when that is not tight to 2^-44 (cancellation: needles).
+  Interval interval_root(Index f) {
+    Index h = m_.face_halfedge(f);
+    const T &a = geo_.sq(h), &b = geo_.sq(m_.next(h)), &c = geo_.sq(m_.prev(h));
+    const T x = a + b - c;
+    const T q = T(4) * a * b - x * x;
+    if (q.inf() > 0 && q.sup() - q.inf() <= 0x1p-44 * q.inf()) return CGAL::sqrt(q);
+    ToNearest n;
+    return N::from(rootE_[static_cast<size_t>(f)]);
+  }
   // 4·area of face f in doubles from its side lengths, sorted a ≥ b ≥ c:
   // 16·area² = (a+(b+c))(c-(a-b))(c+(a-b))(a+(b-c)) (Kahan, "Miscalculating
   // area and angles of a needle-like triangle"), stable for needles.
@@ -709,7 +760,6 @@ class Engine {
   // re-tightening needs.
   const WindowValues<exact::Ball>& ball_window(std::int32_t r) {
     ToNearest n;
-    ensure_balls();
     return replay(r, ball_windows_, geoB_, [](const Expr& x) { return exact::Ball(x); });
   }
   // The distance record of window record r's σ.
@@ -812,7 +862,6 @@ class Engine {
     ToNearest n;
     auto it = ball_drs_.find(id);
     if (it != ball_drs_.end()) return it->second;
-    ensure_balls();
     const std::int32_t p = parent_dr(id);
     exact::Ball v = p >= 0 ? ball_dr(p) + local_ball(id) : local_ball(id);
     ball_drs_.emplace(id, v);
@@ -844,13 +893,7 @@ class Engine {
   }
   exact::Ball ball_difference(std::int32_t a, exact::Ball x, std::int32_t b, exact::Ball y) {
     ToNearest n;
-    ensure_balls();
     return difference(a, std::move(x), b, std::move(y), [this](std::int32_t k) { return local_ball(k); });
-  }
-  void ensure_balls() {
-    if (!sqB_.empty()) return;
-    for (const Expr& x : sqE_) sqB_.emplace_back(x);
-    for (const Expr& x : rootE_) rootB_.emplace_back(x);
   }
   // Rebuilds window r from its records in number type U, walking up to the
   // nearest memoised ancestor (iteratively: chains are long).
@@ -942,7 +985,6 @@ class Engine {
   }
   const Image<exact::Ball>& ball_image(std::int32_t r) {
     ToNearest n;
-    ensure_balls();
     return replay_image(r, ball_images_, geoB_, [](const Expr& x) { return exact::Ball(x); });
   }
   // End p0 (or p1) of window record r, whose interval in the engine is p:
@@ -1110,7 +1152,6 @@ class Engine {
       };
       auto ball = [&] {
         ToNearest n;
-        ensure_balls();  // before geoB_ is read below
         const exact::Ball p1 = ball_end(hist, false, v.p1);
         return ball_difference(sigma_dr(hist), through_local(ball_image(hist), p1, geoB_.sq(g)), dr_[static_cast<size_t>(X)],
                                p1 * sqrt(geoB_.sq(g)));
@@ -1126,7 +1167,6 @@ class Engine {
       };
       auto ball = [&] {
         ToNearest n;
-        ensure_balls();  // before geoB_ is read below
         const exact::Ball p0 = ball_end(hist, true, v.p0);
         return ball_difference(sigma_dr(hist), through_local(ball_image(hist), p0, geoB_.sq(g)), dr_[static_cast<size_t>(Y)],
                                (exact::Ball(1) - p0) * sqrt(geoB_.sq(g)));
@@ -1709,8 +1749,9 @@ class Engine {
   Geo<T> geo_;
   Geo<Expr> geoE_;
   Geo<exact::Ball> geoB_;
-  std::vector<T> sq_, len_, root_h_;
-  std::vector<Expr> sqE_, rootE_;  // exact values (exact modes and paths only)
+  PerElement<T> sq_, root_h_;
+  std::vector<T> len_;
+  PerElement<Expr> sqE_, rootE_;  // exact values (replays, paths), made on first use
   std::vector<T> apex_x_, apex_y_;  // by halfedge: the apex of its face in its frame
   std::vector<char> have_len_;
   std::vector<std::optional<T>> dist_;
@@ -1751,7 +1792,7 @@ class Engine {
   std::unordered_map<std::int32_t, Image<Expr>> exact_images_;  // by record that changed the frame
   std::unordered_map<std::int32_t, Image<exact::Ball>> ball_images_;
   std::unordered_map<std::int32_t, exact::Ball> ball_drs_;
-  std::vector<exact::Ball> sqB_, rootB_;  // filled at the first ball replay
+  PerElement<exact::Ball> sqB_, rootB_;  // made on first use
   std::unordered_map<std::int32_t, Expr> exact_drs_;
   std::vector<SurfacePoint> sources_, queries_;
   std::vector<std::optional<T>> qdist_;
