@@ -154,12 +154,20 @@ Decision decide_sign(const Expr& x) {
   // doubling from a modest start costs at most twice the final evaluation.
   slong start = opt.min_bits + static_cast<slong>(n->depth / 8);
   slong cap = (std::max)(static_cast<slong>(opt.cap_bits), 8 * start);
-  Decision d = refine(n, start, cap);
+  // Near-ties that are not ties end within twice the starting precision;
+  // a value still undecided there is most likely zero (mesh symmetries), and
+  // refining a zero to the cap cost twice the exact test that settles it
+  // (2/3 of a mesh tie's decision). So square roots of rationals go to exact
+  // arithmetic in their multiquadratic field (no factoring) first; a value
+  // it shows non-zero is refined on.
+  Decision d = refine(n, start, 2 * start);
   if (d.sign != 2) return record(d);
-  // Tie suspected: the graded procedure. Square roots of rationals first go
-  // to exact arithmetic in their multiquadratic field (no factoring).
   detail::ZeroTest z = detail::multiquadratic_zero_test(n, opt.field_max_base, opt.field_max_terms);
   Method zero_method = Method::kField;
+  if (z == detail::ZeroTest::kUnknown || z == detail::ZeroTest::kNonzero) {
+    d = refine(n, 4 * start, cap);
+    if (d.sign != 2) return record(d);
+  }
   if (z == detail::ZeroTest::kUnknown) {
     z = detail::calcium_zero_test(n, opt.calcium_max_radicals, opt.calcium_max_nested);
     zero_method = Method::kCalcium;

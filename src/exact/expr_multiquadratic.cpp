@@ -27,41 +27,60 @@ struct Field {
   // Coefficients beyond this size make exact arithmetic slower than the
   // modular test (deep unfoldings): give up, the next stage takes over.
   static constexpr std::size_t kMaxBits = 8192;
-  Elem normalize(std::unordered_map<Mask, Rational>& acc) {
-    Elem r;
-    r.reserve(acc.size());
-    for (auto& [m, q] : acc) {
-      if (sgn(q) == 0) continue;
-      if (mpz_sizeinbase(q.get_num_mpz_t(), 2) + mpz_sizeinbase(q.get_den_mpz_t(), 2) > kMaxBits) overflow = true;
-      r.push_back({m, std::move(q)});
-    }
-    std::sort(r.begin(), r.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    return r;
-  }
-  Elem add(const Elem& a, const Elem& b, bool negate_b) {
-    std::unordered_map<Mask, Rational> acc;
-    for (auto& [m, q] : a) acc[m] += q;
-    for (auto& [m, q] : b) acc[m] += negate_b ? Rational(-q) : q;
-    Elem r = normalize(acc);
+  void check(const Elem& r) {
     if (r.size() > max_terms) overflow = true;
+    for (const auto& t : r)
+      if (mpz_sizeinbase(t.second.get_num_mpz_t(), 2) + mpz_sizeinbase(t.second.get_den_mpz_t(), 2) > kMaxBits) {
+        overflow = true;
+        return;
+      }
+  }
+  // Sum of sorted elements: a merge (mesh ties have a handful of terms;
+  // a hash map per operation was most of the test's cost).
+  Elem add(const Elem& a, const Elem& b, bool negate_b) {
+    Elem r;
+    r.reserve(a.size() + b.size());
+    size_t i = 0, j = 0;
+    while (i < a.size() || j < b.size()) {
+      if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
+        r.push_back(a[i++]);
+      } else if (i == a.size() || b[j].first < a[i].first) {
+        r.push_back({b[j].first, negate_b ? Rational(-b[j].second) : b[j].second});
+        ++j;
+      } else {
+        Rational q = negate_b ? Rational(a[i].second - b[j].second) : Rational(a[i].second + b[j].second);
+        if (sgn(q) != 0) r.push_back({a[i].first, std::move(q)});
+        ++i, ++j;
+      }
+    }
+    check(r);
     return r;
   }
+  // Product: every pair of terms, sorted by subset, equal subsets combined.
   Elem mul(const Elem& a, const Elem& b) {
     if (a.size() * b.size() > 64 * max_terms) {
       overflow = true;
       return {};
     }
-    std::unordered_map<Mask, Rational> acc;
+    Elem all;
+    all.reserve(a.size() * b.size());
     for (auto& [ma, qa] : a)
       for (auto& [mb, qb] : b) {
         Rational c = qa * qb;
         Mask both = ma & mb;
         for (std::size_t j = 0; both; ++j, both >>= 1)
           if (both & 1) c *= base[j];
-        acc[ma ^ mb] += c;
+        all.push_back({ma ^ mb, std::move(c)});
       }
-    Elem r = normalize(acc);
-    if (r.size() > max_terms) overflow = true;
+    std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    Elem r;
+    r.reserve(all.size());
+    for (auto& t : all) {
+      if (!r.empty() && r.back().first == t.first) r.back().second += t.second;
+      else r.push_back(std::move(t));
+    }
+    r.erase(std::remove_if(r.begin(), r.end(), [](const auto& t) { return sgn(t.second) == 0; }), r.end());
+    check(r);
     return r;
   }
   static Elem conj(const Elem& a, std::size_t j) {
@@ -106,6 +125,7 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
     Field F{coprime_base(radicands, static_cast<std::size_t>((std::min)(max_base, 31))), max_terms};
     if (F.base.size() > static_cast<std::size_t>(max_base) || F.base.size() > 31) return ZeroTest::kUnknown;
     std::unordered_map<const Node*, Elem> val;
+    val.reserve(order.size());
     std::unordered_set<const Node*> waiting;  // depends on a root found this round
     bool restart = false;
     for (const Node* n : order) {

@@ -38,6 +38,17 @@ using Interval = CGAL::Interval_nt<false>;
 struct ToNearest {
   CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_TONEAREST};
 };
+// √x for the engine's intervals, with the FPU rounding upward: the upper
+// end is the upward-rounded root, the lower end the double just below it
+// (below the true root unless that is the double itself; one ulp looser
+// than the best). CGAL's sqrt switches the rounding mode twice per call to
+// round the lower end down unless built for AVX-512, which we cannot assume.
+inline Interval sqrt_up(const Interval& x) {
+  const double hi = x.sup() > 0 ? std::sqrt(x.sup()) : 0.0;
+  if (!(x.inf() > 0)) return Interval(0, hi);
+  const double r = std::sqrt(x.inf());
+  return Interval(std::nextafter(r, 0.0), hi);
+}
 
 // Exact sign with undecidable ties counted (treated as ties).
 int exact_sign(const Expr& x, Stats& st) {
@@ -90,7 +101,7 @@ struct FilteredNum {
     ToNearest n;
     return T(e.lo(), e.hi());
   }
-  static T sqrt(const T& x) { return CGAL::sqrt(T((std::max)(0.0, x.inf()), (std::max)(0.0, x.sup()))); }
+  static T sqrt(const T& x) { return sqrt_up(x); }
   static T zero() { return T(0); }
   static T one() { return T(1); }
   static T two() { return T(2); }
@@ -272,7 +283,7 @@ inline Disc disc_of_box(const Interval& x, const Interval& y) {
   d.cy = 0.5 * (y.inf() + y.sup());
   const Interval hx = (CGAL::max)(Interval(x.sup()) - Interval(d.cx), Interval(d.cx) - Interval(x.inf()));
   const Interval hy = (CGAL::max)(Interval(y.sup()) - Interval(d.cy), Interval(d.cy) - Interval(y.inf()));
-  d.r = CGAL::sqrt(hx * hx + hy * hy).sup();
+  d.r = sqrt_up(hx * hx + hy * hy).sup();
   return d;
 }
 // The image of disc d under z ↦ (z − z0)·M (M given by |M| ≤ mabs and a map
@@ -328,7 +339,7 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
     } else {
       // |M| = |C|/L2 (left) or |B − C|/L2 (right), B = (L2, 0)
       const U mx = side == kLeft ? cx : L2 - cx;
-      const U mabs = CGAL::sqrt(mx * mx + cy * cy) / L2;
+      const U mabs = sqrt_up(mx * mx + cy * cy) / L2;
       c.disc = map_disc(d, mabs, map, c.sx, c.sy);
     }
   } else {
@@ -663,7 +674,7 @@ class Engine {
     const T &a = geo_.sq(h), &b = geo_.sq(m_.next(h)), &c = geo_.sq(m_.prev(h));
     const T x = a + b - c;
     const T q = T(4) * a * b - x * x;
-    if (q.inf() > 0 && q.sup() - q.inf() <= 0x1p-44 * q.inf()) return CGAL::sqrt(q);
+    if (q.inf() > 0 && q.sup() - q.inf() <= 0x1p-44 * q.inf()) return sqrt_up(q);
     ToNearest n;
     return N::from(rootE_[static_cast<size_t>(f)]);
   }
