@@ -886,16 +886,17 @@ class Engine {
   // vertex-offer ties of the 208K subdivided armadillo: 12 s before).
   template <class U, class Local>
   U difference(std::int32_t a, U x, std::int32_t b, U y, Local&& local) {
-    std::unordered_map<std::int32_t, size_t> above_a;  // ancestor of a → its place on a's chain
-    std::vector<std::int32_t> chain_a;
-    for (std::int32_t k = a; k >= 0; k = parent_dr(k)) {
-      above_a.emplace(k, chain_a.size());
-      chain_a.push_back(k);
+    // A record is made after the one it extends (parent id < id): stepping
+    // up from the larger id meets the common ancestor (or -1 for both).
+    while (a != b) {
+      if (a > b) {
+        x = x + local(a);
+        a = parent_dr(a);
+      } else {
+        y = y + local(b);
+        b = parent_dr(b);
+      }
     }
-    std::int32_t k = b;
-    for (; k >= 0 && !above_a.count(k); k = parent_dr(k)) y = y + local(k);
-    const size_t stop = k >= 0 ? above_a.at(k) : chain_a.size();
-    for (size_t i = 0; i < stop; ++i) x = x + local(chain_a[i]);
     return x - y;
   }
   Expr exact_difference(std::int32_t a, Expr x, std::int32_t b, Expr y) {
