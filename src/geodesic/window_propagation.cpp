@@ -9,6 +9,8 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <functional>
 #include <array>
 #include <chrono>
@@ -46,8 +48,8 @@ struct ToNearest {
 inline Interval sqrt_up(const Interval& x) {
   const double hi = x.sup() > 0 ? std::sqrt(x.sup()) : 0.0;
   if (!(x.inf() > 0)) return Interval(0, hi);
-  const double r = std::sqrt(x.inf());
-  return Interval(std::nextafter(r, 0.0), hi);
+  const double r = std::sqrt(x.inf());  // > 0: its predecessor is one less in the bits
+  return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
 }
 
 // Exact sign with undecidable ties counted (treated as ties).
@@ -1523,16 +1525,55 @@ class Engine {
     return s == 0 || s == 1;
   }
 
+  // The vertex X whose ray from S bounds window record r at end p0 (first)
+  // or p1, as a point of r's frame: every end is such a ray (a child's end
+  // is the ray through its parent's, down from an end at a vertex), unless
+  // a trim moved it to a point of another window (then false).
+  bool exact_anchor(std::int32_t r, bool first, Image<Expr>& out) {
+    std::vector<std::int32_t> frames;  // records below the anchor's that change the frame, leaf first
+    for (std::int32_t k = r;;) {
+      const Hist& hr = hist_[static_cast<size_t>(k)];
+      if (hr.side == kTrim) {
+        if ((hr.k == 0) == first) return false;
+        k = hr.parent;
+        continue;
+      }
+      const End e = first ? hr.e0 : hr.e1;
+      if (hr.parent < 0 || e == kZero || e == kOne) {
+        out = {first ? Expr(0) : sqE(hr.h), Expr(0)};  // origin or tip of the record's edge
+        break;
+      }
+      frames.push_back(k);
+      k = hr.parent;
+    }
+    for (size_t i = frames.size(); i-- > 0;) {
+      const Hist& hr = hist_[static_cast<size_t>(frames[i])];
+      Image<Expr> next;
+      map_image(geoE_, parent_h(hr), hr.side, out.x, out.y, next.x, next.y);
+      out = std::move(next);
+    }
+    return true;
+  }
   // orient(S, end, Q) exactly for window record hist on h, whose end in the
-  // engine is p; Q is the apex, or the query point of weights qw.
+  // engine is p; Q is the apex, or the query point of weights qw. The end
+  // lies on the ray from S through its anchor X beyond X, so orient(S, X, Q)
+  // has the same sign: no replay of the window's interval (which, through
+  // the windows that trimmed it, pulled in 8 windows per step on the 832K
+  // subdivided armadillo: 188K replays, 114 s for 20K ties).
   Expr orient_exact(Index h, std::int32_t hist, bool first, const T& p, const std::array<Expr, 3>* qw) {
-    const Expr end = exact_end(hist, first, p);
+    Expr ex, ey(0);
+    bool point = false;
+    if constexpr (std::is_same_v<T, Interval>) point = p.inf() == p.sup();
+    Image<Expr> anchor;
+    if (point) ex = exact_end(hist, first, p) * sqE(h);
+    else if (exact_anchor(hist, first, anchor)) ex = anchor.x, ey = anchor.y;
+    else ex = exact_end(hist, first, p) * sqE(h);
     const Image<Expr>& e = exact_image(hist);
     Expr ecx, ecy;
     geoE_.apex_of(h, ecx, ecy);
     Expr qx = ecx, qy = ecy;
     if (qw) qx = (*qw)[1] * sqE(h) + (*qw)[2] * ecx, qy = (*qw)[2] * ecy;
-    return geoE_.orient(e.x, e.y, end * sqE(h), qx, qy);
+    return (ex - e.x) * (qy - e.y) - (ey - e.y) * (qx - e.x);  // cross(X − S, Q − S)
   }
 
   // Query points in the face of h inside the window's cone.
