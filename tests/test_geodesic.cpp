@@ -23,12 +23,6 @@ namespace {
 geometry::Surface surf(const std::string& kind, builtin::Params p = {}) {
   return io::to_surface(builtin::make(kind, p).input);
 }
-geodesic::Options exact_mode() { return {}; }
-geodesic::Options fast_mode() {
-  geodesic::Options o;
-  o.mode = Mode::kFast;
-  return o;
-}
 
 // An n×n grid of unit squares with opposite sides glued: a flat torus with n²
 // vertices, as an intrinsic surface (squared lengths 1, 1, 2).
@@ -401,6 +395,38 @@ TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
       }
     }
     EXPECT_EQ(df.stats.undecided, 0u);
+  }
+}
+
+// Midpoint subdivision puts vertices on straight lines through saddles:
+// window ends run exactly through vertices and many comparisons are true
+// ties, decided structurally (an end's ray through its anchor vertex,
+// distance records compared with their common history cancelled). A
+// subdivided genus-2 torus of unit cubes: the filtered engine must give the
+// unfiltered one's distances exactly, after replaying ties.
+TEST(Geodesic, SubdividedSurfaceTiesAgreeWithUnfilteredExactly) {
+  const geometry::Surface cubes = surf("multi-torus", {{"genus", "2"}});
+  ASSERT_TRUE(cubes.embedded());
+  std::vector<geometry::Point3> X = cubes.positions();
+  std::vector<std::array<Index, 3>> T;
+  const auto& m = cubes.mesh();
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    Index h = m.face_halfedge(f);
+    T.push_back({m.origin(h), m.tip(h), m.tip(m.next(h))});
+  }
+  systole::test::midpoint_subdivide(X, T);
+  systole::test::midpoint_subdivide(X, T);
+  geometry::Surface s(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X);
+  geodesic::GeodesicSolver solver(s);
+  geodesic::Options u;
+  u.mode = Mode::kExactUnfiltered;
+  auto df = solver.solve({SurfacePoint::vertex(0)}, geodesic::Options{});
+  auto du = solver.solve({SurfacePoint::vertex(0)}, u);
+  EXPECT_GT(df.stats.replays, 0u);  // ties were met and replayed
+  EXPECT_EQ(df.stats.undecided, 0u);
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
+    ASSERT_TRUE(df.exact[static_cast<size_t>(v)] && du.exact[static_cast<size_t>(v)]) << v;
+    EXPECT_EQ(exact::sign(*df.exact[static_cast<size_t>(v)] - *du.exact[static_cast<size_t>(v)]), 0) << v;
   }
 }
 

@@ -309,24 +309,8 @@ TEST(Geometry, SubdividedCreaseVerticesAreFlat) {
   for (auto& p : X)
     for (auto& c : p) c *= scale;
   std::vector<std::array<Index, 3>> T = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  std::map<std::pair<Index, Index>, Index> mid;
-  auto midpoint = [&](Index a, Index b) {
-    auto key = std::minmax(a, b);
-    auto it = mid.find(key);
-    if (it != mid.end()) return it->second;
-    geometry::Point3 p;
-    for (size_t c = 0; c < 3; ++c) p[c] = (X[static_cast<size_t>(a)][c] + X[static_cast<size_t>(b)][c]) / 2;
-    X.push_back(p);
-    return mid[key] = static_cast<Index>(X.size() - 1);
-  };
-  std::vector<std::array<Index, 3>> F;
-  for (auto [a, b, c] : T) {
-    Index ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    F.push_back({a, ab, ca});
-    F.push_back({ab, b, bc});
-    F.push_back({ca, bc, c});
-    F.push_back({ab, bc, ca});
-  }
+  std::vector<std::array<Index, 3>> F = T;
+  systole::test::midpoint_subdivide(X, F);
   Surface s(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), F), X);
   for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
     auto want = v < 6 ? geometry::Curvature::kPositive : geometry::Curvature::kFlat;
