@@ -301,10 +301,11 @@ TEST(SurfacePoint, ParseValidateAndPosition) {
 // a straight segment between two neighbours with a planar fan on each side,
 // so it is flat (decided in Q by the crease test); the six old vertices keep
 // their positive curvature. Cross-checked against the certified cone angle.
-// Both integer paths of the star tests: small coordinates (128-bit) and a
-// huge scale (GMP).
+// Every integer path of the star tests: small coordinates (128-bit), 2^50
+// and 2^100 (Boost's 256- and 512-bit integers) and a huge scale (GMP).
 TEST(Geometry, SubdividedCreaseVerticesAreFlat) {
- for (Rational scale : {Rational(1), Rational(mpz_class("100000000000000000000000000000"), 7)}) {
+ for (Rational scale : {Rational(1), Rational(mpz_class(1) << 50), Rational(mpz_class(1) << 100),
+                        Rational(mpz_class("1") << 200, 7)}) {
   std::vector<geometry::Point3> X = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (auto& p : X)
     for (auto& c : p) c *= scale;
