@@ -12,6 +12,7 @@
 #include <bit>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -46,7 +47,8 @@ struct ToNearest {
 // than the best). CGAL's sqrt switches the rounding mode twice per call to
 // round the lower end down unless built for AVX-512, which we cannot assume.
 inline Interval sqrt_up(const Interval& x) {
-  const double hi = x.sup() > 0 ? std::sqrt(x.sup()) : 0.0;
+  if (!(x.sup() >= 0)) return Interval(0, std::numeric_limits<double>::infinity());  // NaN: no information
+  const double hi = std::sqrt(x.sup());
   if (!(x.inf() > 0)) return Interval(0, hi);
   const double r = std::sqrt(x.inf());  // > 0: its predecessor is one less in the bits
   return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);

@@ -42,8 +42,8 @@ std::vector<std::pair<Expr, Expr>> corners_at(const Surface& s, Index v) {
 // degree ≤ 3 in the coordinates (values below 2^(3B+6) for coordinates
 // below 2^B), so coordinates below 2^39 use 128-bit integers, below 2^80
 // and 2^165 Boost's fixed 256- and 512-bit integers (no allocation: the
-// double coordinates of a twice-subdivided armadillo need ~60 bits, and
-// GMP's allocations made its 416K-vertex classification 2.7 s), others GMP.
+// twice-subdivided armadillo needs more than 39 bits, and GMP's allocations
+// made its 416K-vertex classification 2.7 s; now 2.1 s), others GMP.
 __extension__ typedef __int128 Int128;  // GCC/Clang; exact for |values| < 2^127
 template <unsigned Bits>
 using FixedInt = boost::multiprecision::number<boost::multiprecision::cpp_int_backend<
