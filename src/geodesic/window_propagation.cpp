@@ -192,30 +192,40 @@ struct FastNum {
 
 // Values by edge or face, either all given or each made on first use: exact
 // and ball replays touch few faces, and making every face's exact root up
-// front cost 0.5 s on the 208K subdivided armadillo.
+// front cost 0.5 s on the 208K subdivided armadillo. Storage for values made
+// on use is allocated at the first use (a fast run never touches its exact
+// or ball tables: 0.13 KB per face at 832K faces).
 template <class U>
 class PerElement {
  public:
   void assign(std::vector<U> v) {
     v_ = std::move(v);
-    have_.clear();
+    n_ = 0;
   }
   void make_on_use(size_t n, std::function<U(size_t)> make) {
-    v_.assign(n, U());
-    have_.assign(n, 0);
+    v_.clear();
+    have_.clear();
+    n_ = n;
     make_ = std::move(make);
   }
   const U& operator[](size_t i) const {
-    if (!have_.empty() && !have_[i]) {
-      v_[i] = make_(i);
-      have_[i] = 1;
+    if (n_) {
+      if (have_.empty()) {
+        v_.resize(n_);
+        have_.assign(n_, 0);
+      }
+      if (!have_[i]) {
+        v_[i] = make_(i);
+        have_[i] = 1;
+      }
     }
     return v_[i];
   }
 
  private:
   mutable std::vector<U> v_;
-  mutable std::vector<char> have_;  // empty: all given
+  mutable std::vector<char> have_;
+  size_t n_ = 0;  // 0: all given
   std::function<U(size_t)> make_;
 };
 
@@ -490,12 +500,7 @@ class Engine {
     sq.reserve(E);
     for (Index e = 0; e < m_.num_edges(); ++e) sq.push_back(N::from(s.squared_length(e)));
     sq_.assign(std::move(sq));
-    {
-      std::vector<Expr> sqE;
-      sqE.reserve(E);
-      for (Index e = 0; e < m_.num_edges(); ++e) sqE.push_back(s.squared_length(e));
-      sqE_.assign(std::move(sqE));
-    }
+    sqE_.make_on_use(E, [&s](size_t e) { return s.squared_length(static_cast<Index>(e)); });
     rootE_.make_on_use(F, [&s](size_t f) {
       ToNearest n;
       return s.sqrt_heron16(static_cast<Index>(f));
