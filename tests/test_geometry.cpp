@@ -301,8 +301,8 @@ TEST(SurfacePoint, ParseValidateAndPosition) {
 // a straight segment between two neighbours with a planar fan on each side,
 // so it is flat (decided in Q by the crease test); the six old vertices keep
 // their positive curvature. Cross-checked against the certified cone angle.
-// Every integer path of the star tests: small coordinates (128-bit), 2^50
-// and 2^100 (Boost's 256- and 512-bit integers) and a huge scale (GMP).
+// Both integer paths of the star tests: small coordinates (128-bit) and
+// larger ones (2^50, 2^100, 2^200/7: GMP).
 TEST(Geometry, SubdividedCreaseVerticesAreFlat) {
  for (Rational scale : {Rational(1), Rational(mpz_class(1) << 50), Rational(mpz_class(1) << 100),
                         Rational(mpz_class("1") << 200, 7)}) {

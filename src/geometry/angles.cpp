@@ -2,13 +2,10 @@
 
 #include <CGAL/Interval_nt.h>
 
-#include <boost/multiprecision/cpp_int.hpp>
-
 #include <array>
 #include <cmath>
 #include <optional>
 #include <unordered_map>
-#include <variant>
 #include <vector>
 
 #include "systole/errors.hpp"
@@ -38,18 +35,10 @@ std::vector<std::pair<Expr, Expr>> corners_at(const Surface& s, Index v) {
 
 // Positions over one common denominator, as integer vectors: the star tests
 // below then never pay the gcd of rational arithmetic. Scaling by a positive
-// constant changes no coplanarity, direction or sign. The tests are of
-// degree ≤ 3 in the coordinates (values below 2^(3B+6) for coordinates
-// below 2^B), so coordinates below 2^39 use 128-bit integers, below 2^80
-// and 2^165 Boost's fixed 256- and 512-bit integers (no allocation: the
-// twice-subdivided armadillo needs more than 39 bits, and GMP's allocations
-// made its 416K-vertex classification 2.7 s; now 2.1 s), others GMP.
+// constant changes no coplanarity, direction or sign. Coordinates below 2^39
+// use 128-bit integers (the tests are of degree ≤ 3 in the coordinates),
+// others GMP integers.
 __extension__ typedef __int128 Int128;  // GCC/Clang; exact for |values| < 2^127
-template <unsigned Bits>
-using FixedInt = boost::multiprecision::number<boost::multiprecision::cpp_int_backend<
-    Bits, Bits, boost::multiprecision::signed_magnitude, boost::multiprecision::unchecked, void>>;
-using Int256 = FixedInt<256>;
-using Int512 = FixedInt<512>;
 
 template <class I>
 struct StarGeometry {
@@ -181,7 +170,7 @@ class ScaledStar {
     }
     mpz_class last_den = 0, last_factor = 0;  // d / den of the previous coordinate
     std::vector<std::array<mpz_class, 3>> z(vs.size());
-    size_t bits = 0;
+    bool small = true;
     for (size_t i = 0; i < vs.size(); ++i) {
       const Point3& p = s.positions()[static_cast<size_t>(vs[i])];
       for (size_t c = 0; c < 3; ++c) {
@@ -190,24 +179,14 @@ class ScaledStar {
           if (p[c].get_den() != last_den) last_den = p[c].get_den(), last_factor = d / last_den;
           z[i][c] = p[c].get_num() * last_factor;
         }
-        bits = (std::max)(bits, mpz_sizeinbase(z[i][c].get_mpz_t(), 2));
+        small = small && mpz_sizeinbase(z[i][c].get_mpz_t(), 2) < 39;
       }
     }
     auto fill = [&](auto& g) {
       using I = typename std::decay_t<decltype(g)>::V3::value_type;
-      auto conv = [](const mpz_class& x) -> I {
-        if constexpr (std::is_same_v<I, mpz_class>) {
-          return x;
-        } else if constexpr (std::is_same_v<I, Int128>) {
-          return static_cast<I>(x.get_si());
-        } else {
-          I r = 0;
-          const mpz_srcptr p = x.get_mpz_t();
-          if (mpz_size(p) == 0) return r;
-          const mp_limb_t* limbs = mpz_limbs_read(p);
-          boost::multiprecision::import_bits(r, limbs, limbs + mpz_size(p), 8 * sizeof(mp_limb_t), false);
-          return sgn(x) < 0 ? I(-r) : r;
-        }
+      auto conv = [](const mpz_class& x) {
+        if constexpr (std::is_same_v<I, mpz_class>) return x;
+        else return static_cast<I>(x.get_si());
       };
       for (size_t i = 0; i < vs.size(); ++i) {
         typename std::decay_t<decltype(g)>::V3 p{conv(z[i][0]), conv(z[i][1]), conv(z[i][2])};
@@ -216,22 +195,17 @@ class ScaledStar {
       }
       if (only == mesh::kNone) g.normals.resize(static_cast<size_t>(s.mesh().num_faces()));
     };
-    if (bits < 39) fill(geo_.emplace<StarGeometry<Int128>>(StarGeometry<Int128>{s, {}, {}, {}, {}, {}, {}}));
-    else if (bits < 80) fill(geo_.emplace<StarGeometry<Int256>>(StarGeometry<Int256>{s, {}, {}, {}, {}, {}, {}}));
-    else if (bits < 165) fill(geo_.emplace<StarGeometry<Int512>>(StarGeometry<Int512>{s, {}, {}, {}, {}, {}, {}}));
-    else fill(geo_.emplace<StarGeometry<mpz_class>>(StarGeometry<mpz_class>{s, {}, {}, {}, {}, {}, {}}));
+    if (small) fill(small_.emplace(StarGeometry<Int128>{s, {}, {}, {}, {}}));
+    else fill(big_.emplace(StarGeometry<mpz_class>{s, {}, {}, {}, {}}));
   }
   bool flat_star(Index v) {
-    return std::visit(
-        [v](auto& g) {
-          if constexpr (std::is_same_v<std::decay_t<decltype(g)>, std::monostate>) return false;
-          else return g.coplanar(v) || g.crease(v);
-        },
-        geo_);
+    if (small_) return small_->coplanar(v) || small_->crease(v);
+    return big_->coplanar(v) || big_->crease(v);
   }
 
  private:
-  std::variant<std::monostate, StarGeometry<Int128>, StarGeometry<Int256>, StarGeometry<Int512>, StarGeometry<mpz_class>> geo_;
+  std::optional<StarGeometry<Int128>> small_;
+  std::optional<StarGeometry<mpz_class>> big_;
 };
 }  // namespace
 
