@@ -195,8 +195,8 @@ class ScaledStar {
       }
       if (only == mesh::kNone) g.normals.resize(static_cast<size_t>(s.mesh().num_faces()));
     };
-    if (small) fill(small_.emplace(StarGeometry<Int128>{s, {}, {}, {}, {}}));
-    else fill(big_.emplace(StarGeometry<mpz_class>{s, {}, {}, {}, {}}));
+    if (small) fill(small_.emplace(StarGeometry<Int128>{s, {}, {}, {}, {}, {}, {}}));
+    else fill(big_.emplace(StarGeometry<mpz_class>{s, {}, {}, {}, {}, {}, {}}));
   }
   bool flat_star(Index v) {
     if (small_) return small_->coplanar(v) || small_->crease(v);
