@@ -398,6 +398,57 @@ TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
   }
 }
 
+// A point source or query given in a face but lying exactly at a corner (or
+// on a side) is that vertex (or edge point): its windows must go into every
+// face around it. Regression: a face point at a corner of an icosphere left
+// the vertices behind that corner unreached (+inf) in both modes. (Tested on
+// a torus of cubes: the icosphere's nested radicals make each exact solve
+// from a point source seconds long.)
+TEST(Geodesic, SourcesAtCornersAndSidesAreTheirVertexAndEdge) {
+  const geometry::Surface s = surf("multi-torus", {{"genus", "1"}});
+  const auto& m = s.mesh();
+  const Index f = 7;
+  const Index h0 = m.face_halfedge(f);
+  const Index hs[3] = {h0, m.next(h0), m.prev(h0)};
+  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+    geodesic::Options o;
+    o.mode = mode;
+    o.exact_values = false;  // certified bounds suffice here
+    geodesic::GeodesicSolver solver(s);
+    auto same = [&](const SurfacePoint& a, const SurfacePoint& b, const std::string& what) {
+      auto da = solver.solve({a}, o), db = solver.solve({b}, o);
+      for (Index v = 0; v < m.num_vertices(); ++v) {
+        ASSERT_TRUE(std::isfinite(da.value[static_cast<size_t>(v)])) << what << " v" << v;
+        // The same distance: the certified bounds overlap (and the values agree).
+        EXPECT_LE(da.lower[static_cast<size_t>(v)], db.upper[static_cast<size_t>(v)] + 1e-12) << what << " v" << v;
+        EXPECT_LE(db.lower[static_cast<size_t>(v)], da.upper[static_cast<size_t>(v)] + 1e-12) << what << " v" << v;
+      }
+    };
+    for (int k = 0; k < 3; ++k) {
+      std::array<Rational, 3> corner{0, 0, 0};
+      corner[static_cast<size_t>(k)] = 1;
+      const Index v = m.origin(hs[k]);
+      same(SurfacePoint::in_face(f, corner), SurfacePoint::vertex(v), "corner " + std::to_string(k));
+      const Index e = m.edge(hs[k]);
+      same(SurfacePoint::on_edge(e, hs[k] == mesh::HalfedgeMesh::halfedge(e) ? Rational(0) : Rational(1)),
+           SurfacePoint::vertex(v), "edge end " + std::to_string(k));
+      // the side from corner k to corner k+1, a quarter of the way
+      std::array<Rational, 3> side{0, 0, 0};
+      side[static_cast<size_t>(k)] = Rational(3, 4);
+      side[static_cast<size_t>((k + 1) % 3)] = Rational(1, 4);
+      const Rational t = hs[k] == mesh::HalfedgeMesh::halfedge(e) ? Rational(1, 4) : Rational(3, 4);
+      same(SurfacePoint::in_face(f, side), SurfacePoint::on_edge(e, t), "side " + std::to_string(k));
+    }
+    // A query at a corner is answered by the vertex.
+    geodesic::Options q = o;
+    std::array<Rational, 3> corner{0, 1, 0};
+    q.query_points = {SurfacePoint::in_face(f, corner)};
+    auto d = solver.solve({SurfacePoint::vertex(0)}, q);
+    ASSERT_EQ(d.query_paths.size(), 1u);
+    EXPECT_NEAR(d.query_paths[0].length_value, d.value[static_cast<size_t>(m.origin(hs[1]))], 1e-12);
+  }
+}
+
 // Midpoint subdivision puts vertices on straight lines through saddles:
 // window ends run exactly through vertices and many comparisons are true
 // ties, decided structurally (an end's ray through its anchor vertex,

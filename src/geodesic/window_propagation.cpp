@@ -547,8 +547,8 @@ class Engine {
     face_queries_.resize(static_cast<size_t>(m_.num_faces()));
   }
 
-  void add_source(const SurfacePoint& p, int src) {
-    geometry::validate(p, s_);
+  void add_source(const SurfacePoint& given, int src) {
+    const SurfacePoint p = geometry::canonical(given, s_);
     sources_.push_back(p);
     switch (p.kind) {
       case SurfacePoint::Kind::kVertex:
@@ -562,8 +562,8 @@ class Engine {
     }
   }
 
-  void add_query(const SurfacePoint& q) {
-    geometry::validate(q, s_);
+  void add_query(const SurfacePoint& given) {
+    const SurfacePoint q = geometry::canonical(given, s_);
     size_t i = queries_.size();
     queries_.push_back(q);
     qdist_.emplace_back(std::nullopt);

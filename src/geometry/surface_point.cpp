@@ -107,6 +107,32 @@ void validate(const SurfacePoint& p, const Surface& s) {
   }
 }
 
+SurfacePoint canonical(const SurfacePoint& p, const Surface& s) {
+  validate(p, s);
+  const auto& m = s.mesh();
+  if (p.kind == SurfacePoint::Kind::kEdge) {
+    const Index h = mesh::HalfedgeMesh::halfedge(p.element);
+    if (p.t == 0) return SurfacePoint::vertex(m.origin(h));
+    if (p.t == 1) return SurfacePoint::vertex(m.tip(h));
+    return p;
+  }
+  if (p.kind != SurfacePoint::Kind::kFace) return p;
+  const Index h0 = m.face_halfedge(p.element);
+  const Index hs[3] = {h0, m.next(h0), m.prev(h0)};  // corner k = origin(hs[k])
+  int zeros = 0, zero = -1;
+  for (int k = 0; k < 3; ++k)
+    if (sgn(p.bary[static_cast<size_t>(k)]) == 0) ++zeros, zero = k;
+  if (zeros == 2)
+    for (int k = 0; k < 3; ++k)
+      if (sgn(p.bary[static_cast<size_t>(k)]) != 0) return SurfacePoint::vertex(m.origin(hs[k]));
+  if (zeros != 1) return p;
+  // On the side from corner zero+1 to corner zero+2, at the weight of the latter.
+  const Index g = hs[(zero + 1) % 3];
+  const Index e = mesh::HalfedgeMesh::edge(g);
+  const Rational& t = p.bary[static_cast<size_t>((zero + 2) % 3)];
+  return SurfacePoint::on_edge(e, g == mesh::HalfedgeMesh::halfedge(e) ? t : Rational(1 - t));
+}
+
 Point3 position(const SurfacePoint& p, const Surface& s) {
   if (!s.embedded()) throw InvalidInput("an intrinsic surface has no 3D positions");
   validate(p, s);

@@ -33,6 +33,14 @@ SurfacePoint parse_surface_point(const std::string& spec);
 /// range, t outside [0,1], barycentrics negative or not summing to one).
 void validate(const SurfacePoint& p, const Surface& s);
 
+/// The same point given by its lowest-dimensional element: a face point
+/// with two zero barycentrics is that vertex, with one zero a point of that
+/// edge; an edge point at t = 0 or 1 is that vertex. (Geodesic sources and
+/// queries are canonical: a point source exactly at a vertex must send
+/// windows into every face around it, not just into the face it was given
+/// in.) Validates p first.
+SurfacePoint canonical(const SurfacePoint& p, const Surface& s);
+
 /// Exact 3D position on an embedded surface.
 Point3 position(const SurfacePoint& p, const Surface& s);
 
