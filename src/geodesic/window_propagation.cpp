@@ -1011,15 +1011,17 @@ class Engine {
   // End p0 (or p1) of window record r, whose interval in the engine is p:
   // an interval that is a single double encloses only that double, so the
   // end is known exactly without a replay.
+  static bool is_point(const T& p) {
+    if constexpr (std::is_same_v<T, Interval>) return p.inf() == p.sup();
+    else return false;
+  }
   Expr exact_end(std::int32_t r, bool first, const T& p) {
-    if constexpr (std::is_same_v<T, Interval>)
-      if (p.inf() == p.sup()) return Expr(exact::rational_from_double(p.inf()));
+    if (is_point(p)) return Expr(exact::rational_from_double(N::approx(p)));
     const WE& e = exact_window(r);
     return first ? e.p0 : e.p1;
   }
   exact::Ball ball_end(std::int32_t r, bool first, const T& p) {
-    if constexpr (std::is_same_v<T, Interval>)
-      if (p.inf() == p.sup()) return exact::Ball(Expr(exact::rational_from_double(p.inf())));
+    if (is_point(p)) return exact::Ball(Expr(exact::rational_from_double(N::approx(p))));
     const WindowValues<exact::Ball>& b = ball_window(r);
     return first ? b.p0 : b.p1;
   }
@@ -1568,13 +1570,9 @@ class Engine {
   // the windows that trimmed it, pulled in 8 windows per step on the 832K
   // subdivided armadillo: 188K replays, 114 s for 20K ties).
   Expr orient_exact(Index h, std::int32_t hist, bool first, const T& p, const std::array<Expr, 3>* qw) {
-    Expr ex, ey(0);
-    bool point = false;
-    if constexpr (std::is_same_v<T, Interval>) point = p.inf() == p.sup();
-    Image<Expr> anchor;
-    if (point) ex = exact_end(hist, first, p) * sqE(h);
-    else if (exact_anchor(hist, first, anchor)) ex = anchor.x, ey = anchor.y;
-    else ex = exact_end(hist, first, p) * sqE(h);
+    Image<Expr> end;  // the end, or its anchor
+    if (is_point(p) || !exact_anchor(hist, first, end)) end = {exact_end(hist, first, p) * sqE(h), Expr(0)};
+    const Expr &ex = end.x, &ey = end.y;
     const Image<Expr>& e = exact_image(hist);
     Expr ecx, ecy;
     geoE_.apex_of(h, ecx, ecy);
