@@ -6,8 +6,6 @@
 //     graph is only built for the rare undecided comparisons;
 //   * exact-unfiltered (every value an Expr; kept to cross-check the filter);
 //   * fast (plain double; same code, no guarantee).
-#include <CGAL/Interval_nt.h>
-
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -26,33 +24,36 @@
 #include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/geometry/angles.hpp"
+#include "engine_interval.hpp"
 
 namespace systole::geodesic {
 
 namespace {
 using mesh::HalfedgeMesh;
-// Exact mode's double intervals do not switch the rounding mode per
-// operation (CGAL's unprotected intervals: 1.9 s → 0.8 s on armadillo's
-// run): the engine works with the FPU rounding upward (RoundingFor), and every
-// step that leaves the intervals — balls, expressions, conversions from
-// expressions, user callbacks — goes back to rounding to nearest
-// (ToNearest). Both are RAII guards, so exceptions restore the mode.
-using Interval = CGAL::Interval_nt<false>;
-struct ToNearest {
-  CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_TONEAREST};
-};
-// √x for the engine's intervals, with the FPU rounding upward: the upper
-// end is the upward-rounded root, the lower end the double just below it
-// (below the true root unless that is the double itself; one ulp looser
-// than the best). CGAL's sqrt switches the rounding mode twice per call to
-// round the lower end down unless built for AVX-512, which we cannot assume.
-inline Interval sqrt_up(const Interval& x) {
-  if (!(x.sup() >= 0)) return Interval(0, std::numeric_limits<double>::infinity());  // NaN: no information
-  const double hi = std::sqrt(x.sup());
-  if (!(x.inf() > 0)) return Interval(0, hi);
-  const double r = std::sqrt(x.inf());  // > 0: its predecessor is one less in the bits
-  return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
 }
+double g_replay_s = 0;
+namespace {
+using detail::Interval;
+using detail::sqrt_up;
+using detail::ToNearest;
+// Squares and quotients by squared lengths (> 0), for any number type; the
+// engine's intervals use the sign-aware inline versions (engine_interval.hpp).
+template <class U>
+U squared(const U& x) {
+  return x * x;
+}
+inline Interval squared(const Interval& x) { return detail::square(x); }
+template <class U>
+U div_positive(const U& a, const U& b) {
+  return a / b;
+}
+inline Interval div_positive(const Interval& a, const Interval& b) { return detail::over_positive(a, b); }
+template <class U>
+U halve(const U& x) {
+  return x / U(2);
+}
+inline double halve(double x) { return 0.5 * x; }
+inline Interval halve(const Interval& x) { return Interval(0.5) * x; }  // exact scaling
 
 // Exact sign with undecidable ties counted (treated as ties).
 int exact_sign(const Expr& x, Stats& st) {
@@ -119,7 +120,10 @@ struct FilteredNum {
     if (x.inf() == 0 && x.sup() == 0) return 0;  // an interval [0,0] encloses only 0
     ++st.replays;
     ToNearest n;
-    return exact_sign(exact(), st);
+    auto t0 = std::chrono::steady_clock::now();
+    int r = exact_sign(exact(), st);
+    g_replay_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
   }
   // Signs for optional pruning (skipping a pruning is always safe): what the
   // interval settles, else 2 — never an exact replay.
@@ -154,9 +158,7 @@ struct FilteredNum {
 template <class N>
 struct RoundingFor {};
 template <>
-struct RoundingFor<FilteredNum> {
-  CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_UPWARD};
-};
+struct RoundingFor<FilteredNum> : detail::RoundUpward {};
 
 struct FastNum {
   using T = double;
@@ -208,21 +210,23 @@ class PerElement {
     n_ = n;
     make_ = std::move(make);
   }
+  // The engine reads the given tables on every step: that path is inline,
+  // the making out of line.
   const U& operator[](size_t i) const {
-    if (n_) {
-      if (have_.empty()) {
-        v_.resize(n_);
-        have_.assign(n_, 0);
-      }
-      if (!have_[i]) {
-        v_[i] = make_(i);
-        have_[i] = 1;
-      }
-    }
+    if (n_ && (have_.empty() || !have_[i])) [[unlikely]]
+      make(i);
     return v_[i];
   }
 
  private:
+  [[gnu::noinline]] void make(size_t i) const {
+    if (have_.empty()) {
+      v_.resize(n_);
+      have_.assign(n_, 0);
+    }
+    v_[i] = make_(i);
+    have_[i] = 1;
+  }
   mutable std::vector<U> v_;
   mutable std::vector<char> have_;
   size_t n_ = 0;  // 0: all given
@@ -238,35 +242,55 @@ struct Geo {
   const PerElement<U>& sq_by_edge;    // squared edge lengths
   const PerElement<U>& root_by_face;  // √h_f = 4·area
 
+  // Apexes by halfedge, when the engine has them (its own number type).
+  const std::vector<U>* apex_x = nullptr;
+  const std::vector<U>* apex_y = nullptr;
+
   const U& sq(Index h) const { return sq_by_edge[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   const U& root(Index f) const { return root_by_face[static_cast<size_t>(f)]; }
-  static U two() { return U(2); }
   // Apex of face(h) in frame(h).
   void apex_of(Index h, U& cx, U& cy) const {
-    cx = (sq(h) + sq(m.prev(h)) - sq(m.next(h))) / two();
-    cy = root(m.face(h)) / two();
+    if (apex_x) {
+      cx = (*apex_x)[static_cast<size_t>(h)];
+      cy = (*apex_y)[static_cast<size_t>(h)];
+      return;
+    }
+    cx = halve(sq(h) + sq(m.prev(h)) - sq(m.next(h)));
+    cy = halve(root(m.face(h)));
   }
   // The vertex opposite g in the face on the right of g, in frame(g).
   void right_apex(Index g, U& x, U& y) const {
     Index t = HalfedgeMesh::twin(g);
-    x = (sq(g) + sq(m.next(t)) - sq(m.prev(t))) / two();
-    y = -root(m.face(t)) / two();
+    x = halve(sq(g) + sq(m.next(t)) - sq(m.prev(t)));
+    y = -halve(root(m.face(t)));
   }
   // frame(h) → frame(twin(prev(h))): z ↦ z·conj(C)/L2
   void map_left(const U& cx, const U& cy, const U& L2, const U& x, const U& y, U& X, U& Y) const {
-    X = (x * cx + y * cy) / L2;
-    Y = (y * cx - x * cy) / L2;
+    X = div_positive(x * cx + y * cy, L2);
+    Y = div_positive(y * cx - x * cy, L2);
   }
   // frame(h) → frame(twin(next(h))): z ↦ (z - C)·conj(B - C)/L2
   void map_right(const U& cx, const U& cy, const U& L2, const U& x, const U& y, U& X, U& Y) const {
     U ux = L2 - cx, uy = cy, dx = x - cx, dy = y - cy;
-    X = (dx * ux - dy * uy) / L2;
-    Y = (dx * uy + dy * ux) / L2;
+    X = div_positive(dx * ux - dy * uy, L2);
+    Y = div_positive(dx * uy + dy * ux, L2);
+  }
+  // The point p·L2 of h's axis (p ∈ [0, 1]) in the frame of h's left (C–A)
+  // or right (C–B) edge, without the maps' division: on the left it is
+  // p·conj(C); on the right (p·L2 − C)·conj(B − C)/L2 = (p(L2 − cx) + |CA|² −
+  // cx, (p − 1)·cy), using |C|² = L2·|CA|² (frame(h) is the plane scaled by |h|).
+  void map_axis_left(const U& cx, const U& cy, const U& p, U& X, U& Y) const {
+    X = p * cx;
+    Y = -(p * cy);
+  }
+  void map_axis_right(Index h, const U& cx, const U& cy, const U& L2, const U& p, U& X, U& Y) const {
+    X = p * (L2 - cx) + (sq(m.prev(h)) - cx);
+    Y = (p - U(1)) * cy;
   }
   // Parameter on an edge of squared length L2c (its x axis) where the ray from
-  // S through R crosses it.
+  // S through R crosses it: (sx·ry − sy·rx)/((ry − sy)·L2c), one division.
   U hit(const U& sx, const U& sy, const U& rx, const U& ry, const U& L2c) const {
-    return (sx - sy * (rx - sx) / (ry - sy)) / L2c;
+    return (sx * ry - sy * rx) / ((ry - sy) * L2c);
   }
   // orient(S, (px, 0), Q) = cross(P - S, Q - S)
   U orient(const U& sx, const U& sy, const U& px, const U& qx, const U& qy) const {
@@ -289,26 +313,28 @@ struct WindowValues {
   [[no_unique_address]] std::conditional_t<std::is_same_v<U, Interval>, Disc, NoDisc> disc{};
 };
 
-// The disc around a box's centre through its corners.
+// The disc around a box's centre through its corners. Plain doubles: the
+// engine computes with the FPU rounding upward, so each rounded step is an
+// upper bound of the exact one and r covers the box.
 inline Disc disc_of_box(const Interval& x, const Interval& y) {
   Disc d;
   if (!std::isfinite(x.inf()) || !std::isfinite(x.sup()) || !std::isfinite(y.inf()) || !std::isfinite(y.sup())) return d;
   d.cx = 0.5 * (x.inf() + x.sup());
   d.cy = 0.5 * (y.inf() + y.sup());
-  const Interval hx = (CGAL::max)(Interval(x.sup()) - Interval(d.cx), Interval(d.cx) - Interval(x.inf()));
-  const Interval hy = (CGAL::max)(Interval(y.sup()) - Interval(d.cy), Interval(d.cy) - Interval(y.inf()));
-  d.r = sqrt_up(hx * hx + hy * hy).sup();
+  const double hx = (std::max)(x.sup() - d.cx, d.cx - x.inf());
+  const double hy = (std::max)(y.sup() - d.cy, d.cy - y.inf());
+  d.r = std::sqrt(hx * hx + hy * hy);
   return d;
 }
 // The image of disc d under z ↦ (z − z0)·M (M given by |M| ≤ mabs and a map
 // of points in intervals): the disc around the image of the centre (a small
-// box), widened by r·|M|.
+// box), widened by r·|M| (rounded upward, as above).
 template <class MapPoint>
-Disc map_disc(const Disc& d, const Interval& mabs, MapPoint&& map_point, Interval& X, Interval& Y) {
+Disc map_disc(const Disc& d, double mabs, MapPoint&& map_point, Interval& X, Interval& Y) {
   Interval bx, by;
   map_point(Interval(d.cx), Interval(d.cy), bx, by);
   Disc out = disc_of_box(bx, by);
-  if (out.r >= 0) out.r = (Interval(out.r) + Interval(d.r) * mabs).sup();
+  if (out.r >= 0) out.r = out.r + d.r * mabs;
   if (!std::isfinite(out.r)) out.r = -1;
   const Interval rr(-out.r, out.r);
   X = out.r >= 0 ? Interval(out.cx) + rr : bx;
@@ -346,14 +372,18 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
     if (side == kLeft) geo.map_left(cx, cy, L2, x, y, X, Y);
     else geo.map_right(cx, cy, L2, x, y, X, Y);
   };
+  auto map_axis = [&](const U& p, U& X, U& Y) {
+    if (side == kLeft) geo.map_axis_left(cx, cy, p, X, Y);
+    else geo.map_axis_right(h, cx, cy, L2, p, X, Y);
+  };
   if constexpr (std::is_same_v<U, Interval>) {
     const Disc d = w.disc.r >= 0 ? w.disc : disc_of_box(w.sx, w.sy);
     if (d.r < 0) {
       map(w.sx, w.sy, c.sx, c.sy);
     } else {
-      // |M| = |C|/L2 (left) or |B − C|/L2 (right), B = (L2, 0)
-      const U mx = side == kLeft ? cx : L2 - cx;
-      const U mabs = sqrt_up(mx * mx + cy * cy) / L2;
+      // |M| = |C|/L2 = √(|CA|²/L2) (left) or |B − C|/L2 = √(|CB|²/L2)
+      // (right), rounded upward
+      const double mabs = std::sqrt(geo.sq(side == kLeft ? geo.m.prev(h) : geo.m.next(h)).sup() / L2.inf());
       c.disc = map_disc(d, mabs, map, c.sx, c.sy);
     }
   } else {
@@ -376,17 +406,23 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
       const U& p = e == kRayP0 ? w.p0 : w.p1;
       if (p.inf() != p.sup()) {
         U rx0, ry0, rx1, ry1;
-        map(U(p.inf()) * L2, zero(), rx0, ry0);
-        map(U(p.sup()) * L2, zero(), rx1, ry1);
+        map_axis(U(p.inf()), rx0, ry0);
+        map_axis(U(p.sup()), rx1, ry1);
         const U d0 = ry0 - c.sy, d1 = ry1 - c.sy;
-        if ((d0.inf() > 0 && d1.inf() > 0) || (d0.sup() < 0 && d1.sup() < 0)) {
-          const U q0 = (c.sx - c.sy * (rx0 - c.sx) / d0) / L2c, q1 = (c.sx - c.sy * (rx1 - c.sx) / d1) / L2c;
+        const bool up = d0.inf() > 0 && d1.inf() > 0;
+        if (up || (d0.sup() < 0 && d1.sup() < 0)) {
+          // geo.hit with the denominator's sign known: quotients by positives
+          auto hit = [&](const U& rx, const U& ry, const U& d) {
+            const U num = c.sx * ry - c.sy * rx;
+            return up ? div_positive(num, detail::times_positive(d, L2c)) : div_positive(-num, detail::times_positive(-d, L2c));
+          };
+          const U q0 = hit(rx0, ry0, d0), q1 = hit(rx1, ry1, d1);
           return U((std::min)(q0.inf(), q1.inf()), (std::max)(q0.sup(), q1.sup()));
         }
       }
     }
     U rx, ry;
-    map((e == kRayP0 ? w.p0 : w.p1) * L2, zero(), rx, ry);
+    map_axis(e == kRayP0 ? w.p0 : w.p1, rx, ry);
     return geo.hit(c.sx, c.sy, rx, ry, L2c);
   };
   c.p0 = end(e0);
@@ -529,6 +565,8 @@ class Engine {
     apex_y_.resize(H);
     for (Index h = 0; h < static_cast<Index>(H); ++h)
       if (!m_.is_boundary(h)) geo_.apex_of(h, apex_x_[static_cast<size_t>(h)], apex_y_[static_cast<size_t>(h)]);
+    geo_.apex_x = &apex_x_;
+    geo_.apex_y = &apex_y_;
     head_.assign(H, -1);
     list_key_.assign(H, std::numeric_limits<double>::infinity());
     list_version_.assign(H, 0);
@@ -1097,9 +1135,9 @@ class Engine {
       point_image(geo_, g, wk, sx, sy);
       const T& L2 = geo_.sq(g);
       Prov how{Prov::kFromPoint, src};
-      offer_vertex(m_.tip(h), N::sqrt((sx * sx + sy * sy) / L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 0}));
+      offer_vertex(m_.tip(h), frame_length(sx, sy, L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 0}));
       T dx = sx - L2;
-      offer_vertex(m_.origin(h), N::sqrt((dx * dx + sy * sy) / L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 1}));
+      offer_vertex(m_.origin(h), frame_length(dx, sy, L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 1}));
       if (!m_.is_boundary(g)) {
         std::int32_t hr = new_hist({-1, g, -1 - src, new_dr({DR::kZero}), k, h0, kRoot, kZero, kOne});
         add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0);  // root 0: σ = 0
@@ -1132,9 +1170,10 @@ class Engine {
     }
   }
 
+  // |(dx, dy)| in true length, (dx, dy) given in a frame scaled by √L2.
+  static T frame_length(const T& dx, const T& dy, const T& L2) { return N::sqrt(div_positive(squared(dx) + squared(dy), L2)); }
   T through(const W& w, const T& p, const T& L2) {
-    T dx = w.sx - p * L2;
-    return w.sigma + N::sqrt((dx * dx + w.sy * w.sy) / L2);
+    return w.sigma + frame_length(w.sx - p * L2, w.sy, L2);
   }
   // through() without σ, for source images replayed exactly or in balls.
   template <class U>
@@ -1307,13 +1346,13 @@ class Engine {
         T scale = (cx - v.sx) * (cx - v.sx) + (cy - v.sy) * (cy - v.sy) + L2 * L2;
         if (N::grazes(or0, scale) || N::grazes(or1, scale)) {
           T dx = cx - v.sx, dy = cy - v.sy;
-          offer_vertex(C, v.sigma + N::sqrt((dx * dx + dy * dy) / L2), it.w.src, {Prov::kWindow, it.w.hist},
+          offer_vertex(C, v.sigma + frame_length(dx, dy, L2), it.w.src, {Prov::kWindow, it.w.hist},
                        new_dr({DR::kApex, it.w.hist}));
         }
         continue;
       }
       T dx = cx - v.sx, dy = cy - v.sy;
-      it.to_apex = v.sigma + N::sqrt((dx * dx + dy * dy) / L2);
+      it.to_apex = v.sigma + frame_length(dx, dy, L2);
       if (offer_vertex(C, it.to_apex, it.w.src, {Prov::kWindow, it.w.hist}, new_dr({DR::kApex, it.w.hist}))) {
         sep_h_[Cs] = h;
         sep_hist_[Cs] = it.w.hist;
@@ -1492,7 +1531,7 @@ class Engine {
       // line, which meets the edge once at most, so both ends suffice.
       auto sq_diff = [&](const T& t) {
         T dx1 = w1.sx - t * L2, dx2 = w2.sx - t * L2;
-        return dx1 * dx1 + w1.sy * w1.sy - dx2 * dx2 - w2.sy * w2.sy;
+        return squared(dx1) + squared(w1.sy) - squared(dx2) - squared(w2.sy);
       };
       return pos(sq_diff(ta)) && pos(sq_diff(tb));
     }
@@ -1525,7 +1564,7 @@ class Engine {
     const T& L2 = geo_.sq(h);
     const T& p = it.o0 > 0 ? v.p0 : v.p1;
     T dx = apex_x_[static_cast<size_t>(h)] - p * L2, dy = apex_y_[static_cast<size_t>(h)];
-    return through(v, p, L2) + N::sqrt((dx * dx + dy * dy) / L2);
+    return through(v, p, L2) + frame_length(dx, dy, L2);
   }
   // Whether the window's shortest way to C is surely no shorter than the separator's.
   bool no_shorter_to_apex(Index h, Item& it, const Sep& sep) {
@@ -1599,7 +1638,7 @@ class Engine {
       if (N::decide(geo_.orient(v.sx, v.sy, p0x, qx, qy), [&] { return qexact(true); }, st_) <= 0 &&
           N::decide(geo_.orient(v.sx, v.sy, p1x, qx, qy), [&] { return qexact(false); }, st_) >= 0) {
         T dx = qx - v.sx, dy = qy - v.sy;
-        offer_query(q.index, v.sigma + N::sqrt((dx * dx + dy * dy) / L2), w.src, {Prov::kWindow, w.hist},
+        offer_query(q.index, v.sigma + frame_length(dx, dy, L2), w.src, {Prov::kWindow, w.hist},
                     new_dr({DR::kQueryWindow, w.hist, static_cast<std::int32_t>(q.index)}));
       }
     }

@@ -1,0 +1,72 @@
+// Exact mode's double intervals, as the geodesic engine uses them.
+//
+// The engine does not switch the rounding mode per operation (CGAL's
+// unprotected intervals: 1.9 s → 0.8 s on armadillo's run): it works with the
+// FPU rounding upward for a whole solve (RoundUpward), and every step that
+// leaves the intervals — balls, expressions, conversions from expressions,
+// user callbacks — goes back to rounding to nearest (ToNearest). Both are RAII
+// guards, so exceptions restore the mode.
+//
+// With the FPU rounding upward, a rounded double result is an upper bound of
+// the exact one and −((−a)·b) a lower bound of a·b. The helpers below use that
+// for the operands whose signs the engine knows (squared lengths are > 0,
+// squares ≥ 0): CGAL's general operators branch on both operands' signs and
+// are not inlined, and the engine's geometry is mostly such operations.
+#pragma once
+
+#include <CGAL/Interval_nt.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace systole::geodesic::detail {
+
+using Interval = CGAL::Interval_nt<false>;
+
+struct ToNearest {
+  CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_TONEAREST};
+};
+struct RoundUpward {
+  CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_UPWARD};
+};
+
+// √x: the upper end is the upward-rounded root, the lower end the double just
+// below it (below the true root unless that is the double itself; one ulp
+// looser than the best). CGAL's sqrt switches the rounding mode twice per call
+// to round the lower end down unless built for AVX-512, which we cannot assume.
+inline Interval sqrt_up(const Interval& x) {
+  if (!(x.sup() >= 0)) return Interval(0, std::numeric_limits<double>::infinity());  // NaN: no information
+  const double hi = std::sqrt(x.sup());
+  if (!(x.inf() > 0)) return Interval(0, hi);
+  const double r = std::sqrt(x.inf());  // > 0: its predecessor is one less in the bits
+  return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
+}
+
+// x² (tighter than x·x, which does not know both factors are the same).
+inline Interval square(const Interval& x) {
+  double lo, hi;
+  if (x.inf() >= 0) {
+    lo = x.inf(), hi = x.sup();
+  } else if (x.sup() <= 0) {
+    lo = -x.sup(), hi = -x.inf();
+  } else {
+    lo = 0, hi = (std::max)(-x.inf(), x.sup());
+  }
+  return Interval(-((-lo) * lo), hi * hi);
+}
+
+// a·b for a, b > 0 (both lower ends > 0).
+inline Interval times_positive(const Interval& a, const Interval& b) {
+  return Interval(-((-a.inf()) * b.inf()), a.sup() * b.sup());
+}
+
+// a / b for b > 0 (b.inf() > 0: the engine's squared lengths).
+inline Interval over_positive(const Interval& a, const Interval& b) {
+  const double lo = a.inf() >= 0 ? -((-a.inf()) / b.sup()) : -((-a.inf()) / b.inf());
+  const double hi = a.sup() >= 0 ? a.sup() / b.inf() : a.sup() / b.sup();
+  return Interval(lo, hi);
+}
+
+}  // namespace systole::geodesic::detail
