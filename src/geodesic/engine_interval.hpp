@@ -57,6 +57,12 @@ inline Interval square(const Interval& x) {
   return Interval(-((-lo) * lo), hi * hi);
 }
 
+// s·x for a double s.
+inline Interval scale(double s, const Interval& x) {
+  if (s >= 0) return Interval(-((-x.inf()) * s), x.sup() * s);
+  return Interval(-((-s) * x.sup()), s * x.inf());
+}
+
 // a·b for a, b > 0 (both lower ends > 0).
 inline Interval times_positive(const Interval& a, const Interval& b) {
   return Interval(-((-a.inf()) * b.inf()), a.sup() * b.sup());

@@ -275,18 +275,6 @@ struct Geo {
     X = div_positive(dx * ux - dy * uy, L2);
     Y = div_positive(dx * uy + dy * ux, L2);
   }
-  // The point p·L2 of h's axis (p ∈ [0, 1]) in the frame of h's left (C–A)
-  // or right (C–B) edge, without the maps' division: on the left it is
-  // p·conj(C); on the right (p·L2 − C)·conj(B − C)/L2 = (p(L2 − cx) + |CA|² −
-  // cx, (p − 1)·cy), using |C|² = L2·|CA|² (frame(h) is the plane scaled by |h|).
-  void map_axis_left(const U& cx, const U& cy, const U& p, U& X, U& Y) const {
-    X = p * cx;
-    Y = -(p * cy);
-  }
-  void map_axis_right(Index h, const U& cx, const U& cy, const U& L2, const U& p, U& X, U& Y) const {
-    X = p * (L2 - cx) + (sq(m.prev(h)) - cx);
-    Y = (p - U(1)) * cy;
-  }
   // Parameter on an edge of squared length L2c (its x axis) where the ray from
   // S through R crosses it: (sx·ry − sy·rx)/((ry − sy)·L2c), one division.
   U hit(const U& sx, const U& sy, const U& rx, const U& ry, const U& L2c) const {
@@ -332,7 +320,7 @@ inline Disc disc_of_box(const Interval& x, const Interval& y) {
 template <class MapPoint>
 Disc map_disc(const Disc& d, double mabs, MapPoint&& map_point, Interval& X, Interval& Y) {
   Interval bx, by;
-  map_point(Interval(d.cx), Interval(d.cy), bx, by);
+  map_point(d.cx, d.cy, bx, by);
   Disc out = disc_of_box(bx, by);
   if (out.r >= 0) out.r = out.r + d.r * mabs;
   if (!std::isfinite(out.r)) out.r = -1;
@@ -359,6 +347,31 @@ void map_image(const Geo<U>& geo, Index h, Side side, const U& x, const U& y, U&
   else geo.map_right(cx, cy, geo.sq(h), x, y, X, Y);
 }
 
+// A point (x, y) given by doubles, in frame(h), mapped to the frame of h's
+// left or right edge (Geo::map_left / map_right with the constant part of
+// the right map, C·conj(B − C)/L2 = (cx − |CA|², cy), folded in).
+inline void map_point(const Geo<Interval>& geo, Index h, Side side, const Interval& cx, const Interval& cy,
+                      const Interval& L2, double x, double y, Interval& X, Interval& Y) {
+  using detail::scale;
+  if (side == kLeft) {
+    X = div_positive(scale(x, cx) + scale(y, cy), L2);
+    Y = div_positive(scale(y, cx) - scale(x, cy), L2);
+  } else {
+    const Interval ux = L2 - cx;
+    X = div_positive(scale(x, ux) - scale(y, cy), L2) + (geo.sq(geo.m.prev(h)) - cx);
+    Y = div_positive(scale(x, cy) + scale(y, ux), L2) - cy;
+  }
+}
+
+// a + b·p (b·p by scaling when p is a single double).
+template <class U>
+U affine(const U& a, const U& b, const U& p) {
+  return a + b * p;
+}
+inline Interval affine(const Interval& a, const Interval& b, const Interval& p) {
+  return p.inf() == p.sup() ? a + detail::scale(p.inf(), b) : a + b * p;
+}
+
 // The child of window w (on h) on its left (C–A) or right (C–B) edge.
 template <class U, class Z, class O>
 WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, Side side, End e0, End e1, Z zero,
@@ -372,10 +385,6 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
     if (side == kLeft) geo.map_left(cx, cy, L2, x, y, X, Y);
     else geo.map_right(cx, cy, L2, x, y, X, Y);
   };
-  auto map_axis = [&](const U& p, U& X, U& Y) {
-    if (side == kLeft) geo.map_axis_left(cx, cy, p, X, Y);
-    else geo.map_axis_right(h, cx, cy, L2, p, X, Y);
-  };
   if constexpr (std::is_same_v<U, Interval>) {
     const Disc d = w.disc.r >= 0 ? w.disc : disc_of_box(w.sx, w.sy);
     if (d.r < 0) {
@@ -384,46 +393,60 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
       // |M| = |C|/L2 = √(|CA|²/L2) (left) or |B − C|/L2 = √(|CB|²/L2)
       // (right), rounded upward
       const double mabs = std::sqrt(geo.sq(side == kLeft ? geo.m.prev(h) : geo.m.next(h)).sup() / L2.inf());
-      c.disc = map_disc(d, mabs, map, c.sx, c.sy);
+      auto centre = [&](double x, double y, Interval& X, Interval& Y) { map_point(geo, h, side, cx, cy, L2, x, y, X, Y); };
+      c.disc = map_disc(d, mabs, centre, c.sx, c.sy);
     }
   } else {
     map(w.sx, w.sy, c.sx, c.sy);
   }
-  Index g = HalfedgeMesh::twin(side == kLeft ? geo.m.prev(h) : geo.m.next(h));
-  const U& L2c = geo.sq(g);
+  const bool by_ray0 = e0 == kRayP0 || e0 == kRayP1, by_ray1 = e1 == kRayP0 || e1 == kRayP1;
+  if (!by_ray0 && !by_ray1) {
+    c.p0 = e0 == kZero ? zero() : one();
+    c.p1 = e1 == kZero ? zero() : one();
+    return c;
+  }
+  // An end given by a ray: the ray from S through the point p·L2 of h's
+  // axis, which lies at R(p) = R0 + p·R1 in the child's frame (left: R0 = 0,
+  // R1 = conj(C); right: R0 = (|CA|² − cx, −cy), R1 = (L2 − cx, cy), by
+  // |C|² = L2·|CA|² as frame(h) is the plane scaled by |h|), crosses the
+  // child's axis (squared length L2c) at
+  //   t(p) = cross(S, R(p)) / ((R(p).y − S.y)·L2c) = (ka + kb·p) / (kc + kd·p),
+  // a Möbius map of p whose four coefficients both ends share.
+  const U& L2c = geo.sq(HalfedgeMesh::twin(side == kLeft ? geo.m.prev(h) : geo.m.next(h)));
+  U ka, kb, kc, kd;
+  if (side == kLeft) {
+    ka = zero();
+    kb = -(c.sx * cy + c.sy * cx);
+    kc = -(c.sy * L2c);
+    kd = -(cy * L2c);
+  } else {
+    const U r0x = geo.sq(geo.m.prev(h)) - cx, r1x = L2 - cx;
+    ka = -(c.sx * cy + c.sy * r0x);
+    kb = c.sx * cy - c.sy * r1x;
+    kc = -((cy + c.sy) * L2c);
+    kd = cy * L2c;
+  }
   auto end = [&](End e) -> U {
     if (e == kZero) return zero();
     if (e == kOne) return one();
+    const U& p = e == kRayP0 ? w.p0 : w.p1;
     if constexpr (std::is_same_v<U, Interval>) {
-      // The child's end is the central projection from S of the parent's end
-      // onto this edge. Evaluated on the parent's interval at once, the
-      // rotated box of its image over-covers the ray pencil by a factor that
-      // compounds along a chain of windows (widths grew 1e-16 → 1e-4 over
-      // a few hundred steps). The projection is a Möbius map of the end's
-      // parameter, monotone where its denominator keeps one sign — linear
-      // in that parameter, so checked at both ends — and then the hull of
-      // its values at the two ends encloses it with no compounding.
-      const U& p = e == kRayP0 ? w.p0 : w.p1;
-      if (p.inf() != p.sup()) {
-        U rx0, ry0, rx1, ry1;
-        map_axis(U(p.inf()), rx0, ry0);
-        map_axis(U(p.sup()), rx1, ry1);
-        const U d0 = ry0 - c.sy, d1 = ry1 - c.sy;
-        const bool up = d0.inf() > 0 && d1.inf() > 0;
-        if (up || (d0.sup() < 0 && d1.sup() < 0)) {
-          // geo.hit with the denominator's sign known: quotients by positives
-          auto hit = [&](const U& rx, const U& ry, const U& d) {
-            const U num = c.sx * ry - c.sy * rx;
-            return up ? div_positive(num, detail::times_positive(d, L2c)) : div_positive(-num, detail::times_positive(-d, L2c));
-          };
-          const U q0 = hit(rx0, ry0, d0), q1 = hit(rx1, ry1, d1);
-          return U((std::min)(q0.inf(), q1.inf()), (std::max)(q0.sup(), q1.sup()));
-        }
+      // Evaluated on the parent's interval at once, the ray pencil is
+      // over-covered by a factor that compounds along a chain of windows
+      // (widths grew 1e-16 → 1e-4 over a few hundred steps). The Möbius map
+      // is monotone where its denominator keeps one sign — linear in p, so
+      // checked at both ends — and then the hull of its values at the two
+      // ends encloses it with no compounding.
+      const U pl(p.inf()), ph(p.sup());
+      const U d0 = affine(kc, kd, pl), d1 = affine(kc, kd, ph);
+      const bool up = d0.inf() > 0 && d1.inf() > 0;
+      if (up || (d0.sup() < 0 && d1.sup() < 0)) {
+        auto at = [&](const U& q, const U& d) { return up ? div_positive(affine(ka, kb, q), d) : div_positive(-affine(ka, kb, q), -d); };
+        const U q0 = at(pl, d0), q1 = at(ph, d1);
+        return U((std::min)(q0.inf(), q1.inf()), (std::max)(q0.sup(), q1.sup()));
       }
     }
-    U rx, ry;
-    map_axis(e == kRayP0 ? w.p0 : w.p1, rx, ry);
-    return geo.hit(c.sx, c.sy, rx, ry, L2c);
+    return affine(ka, kb, p) / affine(kc, kd, p);
   };
   c.p0 = end(e0);
   c.p1 = end(e1);
@@ -1489,9 +1512,8 @@ class Engine {
           const T& o_s = at_start ? o.p0 : o.p1;
           const T& o_e = at_start ? o.p1 : o.p0;
           const T& v_e = at_start ? v.p1 : v.p0;
-          const T sgn = at_start ? N::one() : -N::one();
-          if (!at_least_zero(N::sure(sgn * (v_s - o_s))) || N::sure(sgn * (v_e - o_e)) != 1 || N::sure(sgn * (o_e - v_s)) != 1)
-            return false;
+          auto along = [&](const T& x, const T& y) { return N::sure(at_start ? x - y : y - x); };  // sign of dir·(x − y)
+          if (!at_least_zero(along(v_s, o_s)) || along(v_e, o_e) != 1 || along(o_e, v_s) != 1) return false;
           if (!(at_start ? beats(h, batch_[j], batch_[i], v.p0, o.p1) : beats(h, batch_[j], batch_[i], o.p0, v.p1))) return false;
           (at_start ? v.p0 : v.p1) = o_e;
           batch_[i].w.hist =
@@ -1535,10 +1557,21 @@ class Engine {
       };
       return pos(sq_diff(ta)) && pos(sq_diff(tb));
     }
-    if (!pos(through(w1, ta, L2) - through(w2, ta, L2)) || !pos(through(w1, tb, L2) - through(w2, tb, L2))) return false;
-    // f > 0 at both ends: beaten throughout unless Q has two roots strictly inside.
-    const Bisector<T> q = bisector_quadratic(w1, w2, L2);
+    const T d1a = through(w1, ta, L2), d2a = through(w2, ta, L2);
+    if (!pos(d1a - d2a)) return false;
+    const T d1b = through(w1, tb, L2), d2b = through(w2, tb, L2);
+    if (!pos(d1b - d2b)) return false;
     const T xa = ta * L2, xb = tb * L2;
+    // f > 0 at both ends. Enough when a's least distance on [ta, tb] exceeds
+    // b's greatest, which is at an end (b's distance is convex); a's least is
+    // at an end when the foot of its image is outside the segment, else the
+    // distance to the edge's line.
+    const T low1 = N::sure(w1.sx - xa) == -1 ? d1a
+                   : N::sure(w1.sx - xb) == 1 ? d1b
+                                              : w1.sigma + frame_length(N::zero(), w1.sy, L2);
+    if (pos(low1 - d2a) && pos(low1 - d2b)) return true;
+    // Else beaten throughout unless Q has two roots strictly inside.
+    const Bisector<T> q = bisector_quadratic(w1, w2, L2);
     const int sA = N::sure(q.A);
     if (sA == 2) return false;
     if (sA == 0) {
