@@ -30,9 +30,6 @@ namespace systole::geodesic {
 
 namespace {
 using mesh::HalfedgeMesh;
-}
-double g_replay_s = 0;
-namespace {
 using detail::Interval;
 using detail::sqrt_up;
 using detail::ToNearest;
@@ -120,10 +117,7 @@ struct FilteredNum {
     if (x.inf() == 0 && x.sup() == 0) return 0;  // an interval [0,0] encloses only 0
     ++st.replays;
     ToNearest n;
-    auto t0 = std::chrono::steady_clock::now();
-    int r = exact_sign(exact(), st);
-    g_replay_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return r;
+    return exact_sign(exact(), st);
   }
   // Signs for optional pruning (skipping a pruning is always safe): what the
   // interval settles, else 2 — never an exact replay.
@@ -1562,14 +1556,17 @@ class Engine {
     const T d1b = through(w1, tb, L2), d2b = through(w2, tb, L2);
     if (!pos(d1b - d2b)) return false;
     const T xa = ta * L2, xb = tb * L2;
-    // f > 0 at both ends. Enough when a's least distance on [ta, tb] exceeds
-    // b's greatest, which is at an end (b's distance is convex); a's least is
-    // at an end when the foot of its image is outside the segment, else the
+    // f > 0 at both ends. In intervals, where the quadratic below is costly,
+    // that is enough when a's least distance on [ta, tb] exceeds b's
+    // greatest, which is at an end (b's distance is convex); a's least is at
+    // an end when the foot of its image is outside the segment, else the
     // distance to the edge's line.
-    const T low1 = N::sure(w1.sx - xa) == -1 ? d1a
-                   : N::sure(w1.sx - xb) == 1 ? d1b
-                                              : w1.sigma + frame_length(N::zero(), w1.sy, L2);
-    if (pos(low1 - d2a) && pos(low1 - d2b)) return true;
+    if constexpr (std::is_same_v<T, Interval>) {
+      const T low1 = N::sure(w1.sx - xa) == -1 ? d1a
+                     : N::sure(w1.sx - xb) == 1 ? d1b
+                                                : w1.sigma + frame_length(N::zero(), w1.sy, L2);
+      if (pos(low1 - d2a) && pos(low1 - d2b)) return true;
+    }
     // Else beaten throughout unless Q has two roots strictly inside.
     const Bisector<T> q = bisector_quadratic(w1, w2, L2);
     const int sA = N::sure(q.A);
