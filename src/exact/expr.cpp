@@ -64,11 +64,16 @@ void rational_interval(const Rational& q, double& lo, double& hi) {
     hi = std::numeric_limits<double>::infinity();
     return;
   }
-  Rational back;
-  mpq_set_d(back.get_mpq_t(), d);
-  if (back == q) {
-    lo = hi = d;
-    return;
+  // Only a dyadic rational (denominator a power of two) can be a double:
+  // the round trip, which allocates, is for those alone.
+  const mpz_srcptr den = q.get_den_mpz_t();
+  if (mpz_scan1(den, 0) + 1 == mpz_sizeinbase(den, 2)) {
+    Rational back;
+    mpq_set_d(back.get_mpq_t(), d);
+    if (back == q) {
+      lo = hi = d;
+      return;
+    }
   }
   lo = std::nextafter(d, -std::numeric_limits<double>::infinity());
   hi = std::nextafter(d, std::numeric_limits<double>::infinity());

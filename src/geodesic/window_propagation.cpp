@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -196,33 +197,33 @@ class PerElement {
  public:
   void assign(std::vector<U> v) {
     v_ = std::move(v);
+    made_.clear();
     n_ = 0;
   }
   void make_on_use(size_t n, std::function<U(size_t)> make) {
     v_.clear();
-    have_.clear();
+    made_.clear();
     n_ = n;
     make_ = std::move(make);
   }
   // The engine reads the given tables on every step: that path is inline,
   // the making out of line.
   const U& operator[](size_t i) const {
-    if (n_ && (have_.empty() || !have_[i])) [[unlikely]]
-      make(i);
+    if (n_) [[unlikely]]
+      return made(i);
     return v_[i];
   }
 
  private:
-  [[gnu::noinline]] void make(size_t i) const {
-    if (have_.empty()) {
-      v_.resize(n_);
-      have_.assign(n_, 0);
-    }
-    v_[i] = make_(i);
-    have_[i] = 1;
+  // Empty optionals until made (a vector of Exprs would construct and
+  // intern a zero per element: 6% of the exact replays' time).
+  [[gnu::noinline]] const U& made(size_t i) const {
+    if (made_.empty()) made_.resize(n_);
+    if (!made_[i]) made_[i] = make_(i);
+    return *made_[i];
   }
-  mutable std::vector<U> v_;
-  mutable std::vector<char> have_;
+  std::vector<U> v_;
+  mutable std::vector<std::optional<U>> made_;
   size_t n_ = 0;  // 0: all given
   std::function<U(size_t)> make_;
 };
@@ -236,9 +237,10 @@ struct Geo {
   const PerElement<U>& sq_by_edge;    // squared edge lengths
   const PerElement<U>& root_by_face;  // √h_f = 4·area
 
-  // Apexes by halfedge, when the engine has them (its own number type).
-  const std::vector<U>* apex_x = nullptr;
-  const std::vector<U>* apex_y = nullptr;
+  // Apexes by halfedge, when the engine keeps them (given for its own
+  // number type; made on first use for replays).
+  const PerElement<U>* apex_x = nullptr;
+  const PerElement<U>* apex_y = nullptr;
 
   const U& sq(Index h) const { return sq_by_edge[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   const U& root(Index f) const { return root_by_face[static_cast<size_t>(f)]; }
@@ -249,9 +251,11 @@ struct Geo {
       cy = (*apex_y)[static_cast<size_t>(h)];
       return;
     }
-    cx = halve(sq(h) + sq(m.prev(h)) - sq(m.next(h)));
-    cy = halve(root(m.face(h)));
+    cx = apex_x_of(h);
+    cy = apex_y_of(h);
   }
+  U apex_x_of(Index h) const { return halve(sq(h) + sq(m.prev(h)) - sq(m.next(h))); }
+  U apex_y_of(Index h) const { return halve(root(m.face(h))); }
   // The vertex opposite g in the face on the right of g, in frame(g).
   void right_apex(Index g, U& x, U& y) const {
     Index t = HalfedgeMesh::twin(g);
@@ -578,12 +582,30 @@ class Engine {
     root_h_.assign(std::move(roots));
     // The apex of every face in the frame of each of its halfedges.
     const size_t H = 2 * E;
-    apex_x_.resize(H);
-    apex_y_.resize(H);
-    for (Index h = 0; h < static_cast<Index>(H); ++h)
-      if (!m_.is_boundary(h)) geo_.apex_of(h, apex_x_[static_cast<size_t>(h)], apex_y_[static_cast<size_t>(h)]);
+    {
+      std::vector<T> ax(H), ay(H);
+      for (Index h = 0; h < static_cast<Index>(H); ++h)
+        if (!m_.is_boundary(h)) geo_.apex_of(h, ax[static_cast<size_t>(h)], ay[static_cast<size_t>(h)]);
+      apex_x_.assign(std::move(ax));
+      apex_y_.assign(std::move(ay));
+    }
     geo_.apex_x = &apex_x_;
     geo_.apex_y = &apex_y_;
+    // Replays cross the same faces again and again: their apexes are kept
+    // (the exact ones are rational arithmetic and radicals each time).
+    apexE_x_.make_on_use(H, [this](size_t h) {
+      ToNearest n;
+      return geoE_.apex_x_of(static_cast<Index>(h));
+    });
+    apexE_y_.make_on_use(H, [this](size_t h) {
+      ToNearest n;
+      return geoE_.apex_y_of(static_cast<Index>(h));
+    });
+    geoE_.apex_x = &apexE_x_;
+    geoE_.apex_y = &apexE_y_;
+    // A record per window made: room for the usual dozen or so per face
+    // up front (address space only until used) spares the copies of growth.
+    if (keep_history_) hist_.reserve(16 * F);
     head_.assign(H, -1);
     list_key_.assign(H, std::numeric_limits<double>::infinity());
     list_version_.assign(H, 0);
@@ -1878,8 +1900,8 @@ class Engine {
   Geo<exact::Ball> geoB_;
   PerElement<T> sq_, root_h_;
   std::vector<T> len_;
-  PerElement<Expr> sqE_, rootE_;  // exact values (replays, paths), made on first use
-  std::vector<T> apex_x_, apex_y_;  // by halfedge: the apex of its face in its frame
+  PerElement<Expr> sqE_, rootE_, apexE_x_, apexE_y_;  // exact values (replays, paths), made on first use
+  PerElement<T> apex_x_, apex_y_;  // by halfedge: the apex of its face in its frame
   std::vector<char> have_len_;
   std::vector<std::optional<T>> dist_;
   std::vector<std::int32_t> dr_;

@@ -78,8 +78,23 @@ Expr Surface::heron16(Index f) const {
   const Expr& b = squared_length(mesh_.edge(mesh_.next(h)));
   const Expr& c = squared_length(mesh_.edge(mesh_.prev(h)));
   if (a.is_rational() && b.is_rational() && c.is_rational()) {
+    // Over a common denominator D, in integers: 16·area² = (4xy − (x + y −
+    // z)²)/D² for numerators x, y, z. One normalization at the end instead
+    // of one per rational operation (this runs for every face an exact
+    // replay crosses).
     const Rational &A = a.rational(), &B = b.rational(), &C = c.rational();
-    return Expr(Rational(2 * (A * B + B * C + C * A) - A * A - B * B - C * C));
+    mpz_class D = A.get_den();
+    if (B.get_den() != D) D = lcm(D, B.get_den());
+    if (C.get_den() != D) D = lcm(D, C.get_den());
+    auto numerator = [&D](const Rational& q) -> mpz_class {
+      if (q.get_den() == D) return q.get_num();
+      return q.get_num() * (D / q.get_den());
+    };
+    const mpz_class x = numerator(A), y = numerator(B), z = numerator(C);
+    const mpz_class u = x + y - z;
+    Rational r(4 * x * y - u * u, D * D);
+    r.canonicalize();
+    return Expr(r);
   }
   return Expr(2) * (a * b + b * c + c * a) - a * a - b * b - c * c;
 }
