@@ -75,4 +75,24 @@ inline Interval over_positive(const Interval& a, const Interval& b) {
   return Interval(lo, hi);
 }
 
+// √((dx² + dy²)/L2) for L2 > 0, fused: the squares' ends from |dx| and |dy|
+// (no sign cases for the sum), one quotient per end, one root per end.
+inline Interval length_over(const Interval& dx, const Interval& dy, const Interval& L2) {
+  auto abs_ends = [](const Interval& x, double& lo, double& hi) {
+    if (x.inf() >= 0) lo = x.inf(), hi = x.sup();
+    else if (x.sup() <= 0) lo = -x.sup(), hi = -x.inf();
+    else lo = 0, hi = (std::max)(-x.inf(), x.sup());
+  };
+  double xl, xh, yl, yh;
+  abs_ends(dx, xl, xh);
+  abs_ends(dy, yl, yh);
+  const double hi = std::sqrt((xh * xh + yh * yh) / L2.inf());  // every step rounded up
+  // lower end: each step rounded down by negation, then the root's predecessor
+  const double q = -(((-xl) * xl + (-yl) * yl) / L2.sup());
+  if (!(hi >= 0)) return Interval(0, std::numeric_limits<double>::infinity());  // NaN: no information
+  if (!(q > 0)) return Interval(0, hi);
+  const double r = std::sqrt(q);
+  return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
+}
+
 }  // namespace systole::geodesic::detail

@@ -1210,7 +1210,10 @@ class Engine {
   }
 
   // |(dx, dy)| in true length, (dx, dy) given in a frame scaled by √L2.
-  static T frame_length(const T& dx, const T& dy, const T& L2) { return N::sqrt(div_positive(squared(dx) + squared(dy), L2)); }
+  static T frame_length(const T& dx, const T& dy, const T& L2) {
+    if constexpr (std::is_same_v<T, Interval>) return detail::length_over(dx, dy, L2);
+    else return N::sqrt(div_positive(squared(dx) + squared(dy), L2));
+  }
   T through(const W& w, const T& p, const T& L2) {
     return w.sigma + frame_length(w.sx - p * L2, w.sy, L2);
   }
