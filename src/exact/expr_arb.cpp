@@ -144,7 +144,8 @@ Decision refine(const Node* n, slong from, slong cap) {
 }
 }  // namespace
 
-Decision decide_sign(const Expr& x) {
+namespace {
+Decision decide_sign_from(const Expr& x, bool zero_first) {
   const Node* n = x.node();
   if (n->op == Op::kRational) return record({sgn((*n->q)), Method::kRational, 0});
   if (n->lo > 0) return record({1, Method::kInterval, 0});
@@ -160,9 +161,16 @@ Decision decide_sign(const Expr& x) {
   // (2/3 of a mesh tie's decision). So square roots of rationals go to exact
   // arithmetic in their multiquadratic field (no factoring) first; a value
   // it shows non-zero is refined on.
+  // A caller that suspects a tie (its own double enclosure of the value
+  // contains 0) has the exact test first: refining a zero settles nothing.
+  detail::ZeroTest z = detail::ZeroTest::kUnknown;
+  if (zero_first) {
+    z = detail::multiquadratic_zero_test(n, opt.field_max_base, opt.field_max_terms);
+    if (z == detail::ZeroTest::kZero) return record({0, Method::kField, 0});
+  }
   Decision d = refine(n, start, 2 * start);
   if (d.sign != 2) return record(d);
-  detail::ZeroTest z = detail::multiquadratic_zero_test(n, opt.field_max_base, opt.field_max_terms);
+  if (!zero_first) z = detail::multiquadratic_zero_test(n, opt.field_max_base, opt.field_max_terms);
   Method zero_method = Method::kField;
   if (z == detail::ZeroTest::kUnknown || z == detail::ZeroTest::kNonzero) {
     d = refine(n, 4 * start, cap);
@@ -187,6 +195,10 @@ Decision decide_sign(const Expr& x) {
                      " is zero: a suspected tie that Calcium could not settle (too many or too deeply nested "
                      "radicals) and that the modular test does not cover (nested radicals)");
 }
+}  // namespace
+
+Decision decide_sign(const Expr& x) { return decide_sign_from(x, false); }
+Decision decide_sign_of_suspected_tie(const Expr& x) { return decide_sign_from(x, true); }
 
 Decision decide_compare(const Expr& a, const Expr& b) {
   if (a.same_node(b)) return record({0, Method::kIdentical, 0});

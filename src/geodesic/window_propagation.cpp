@@ -53,10 +53,12 @@ U halve(const U& x) {
 inline double halve(double x) { return 0.5 * x; }
 inline Interval halve(const Interval& x) { return Interval(0.5) * x; }  // exact scaling
 
-// Exact sign with undecidable ties counted (treated as ties).
-int exact_sign(const Expr& x, Stats& st) {
+// Exact sign with undecidable ties counted (treated as ties). suspected:
+// the value's certified double enclosure contains 0 (the filtered engine's
+// replays: on the 208K subdivided armadillo all 9114 were true ties).
+int exact_sign(const Expr& x, Stats& st, bool suspected = false) {
   try {
-    return exact::decide_sign(x).sign;
+    return (suspected ? exact::decide_sign_of_suspected_tie(x) : exact::decide_sign(x)).sign;
   } catch (const NumericLimit&) {
     ++st.undecided;
     return 0;
@@ -118,7 +120,7 @@ struct FilteredNum {
     if (x.inf() == 0 && x.sup() == 0) return 0;  // an interval [0,0] encloses only 0
     ++st.replays;
     ToNearest n;
-    return exact_sign(exact(), st);
+    return exact_sign(exact(), st, true);
   }
   // Signs for optional pruning (skipping a pruning is always safe): what the
   // interval settles, else 2 — never an exact replay.

@@ -56,6 +56,11 @@ FilterOptions& filter_options();
 /// Certified sign of x.
 Decision decide_sign(const Expr& x);
 inline int sign(const Expr& x) { return decide_sign(x).sign; }
+/// The same for a value its caller suspects to be zero (a certified double
+/// enclosure of it contains 0; on meshes these are nearly always true ties):
+/// the exact zero test runs before any refinement, which cannot settle a
+/// zero. A non-zero value costs that test more.
+Decision decide_sign_of_suspected_tie(const Expr& x);
 /// Certified sign of a - b.
 Decision decide_compare(const Expr& a, const Expr& b);
 inline int compare(const Expr& a, const Expr& b) { return decide_compare(a, b).sign; }
