@@ -119,6 +119,28 @@ TEST(Predicates, MultiquadraticFieldDecidesTiesWithManyRadicals) {
   EXPECT_FALSE(m.probabilistic());
 }
 
+TEST(Predicates, SuspectedTiesAndNestedRationalRadicands) {
+  // √(u² + v²) with u = √2·√3, v = √5·√7: the radicand is irrational as
+  // written and rational (41) in the field, so the test finds it in a
+  // first round and restarts over the larger base (twice: the same nodes
+  // must give the same answers).
+  const Expr u = sqrt(Expr(2)) * sqrt(Expr(3)), v = sqrt(Expr(5)) * sqrt(Expr(7));
+  const Expr r = sqrt(u * u + v * v);
+  for (int pass = 0; pass < 2; ++pass) {
+    Decision z = decide_sign_of_suspected_tie(r - sqrt(Expr(41)));
+    EXPECT_EQ(z.sign, 0) << "pass " << pass;
+    EXPECT_EQ(z.method, Method::kField) << "pass " << pass;
+    // Near ties are still ordered, as non-zero values of the field.
+    Decision n = decide_sign_of_suspected_tie(r - sqrt(Expr(41)) - parse_expr("1e-300") * sqrt(Expr(11)));
+    EXPECT_EQ(n.sign, -1) << "pass " << pass;
+    Decision p = decide_sign_of_suspected_tie(r + parse_expr("1e-300") - sqrt(Expr(41)));
+    EXPECT_EQ(p.sign, 1) << "pass " << pass;
+    EXPECT_FALSE(p.probabilistic());
+  }
+  // The same sign as decide_sign on a value that is plainly not zero.
+  EXPECT_EQ(decide_sign_of_suspected_tie(sqrt(Expr(2)) - Expr(1)).sign, 1);
+}
+
 TEST(Predicates, ModularTestWhenRankIsLarge) {
   RestoreOptions keep;
   filter_options().calcium_max_radicals = 0;  // force the modular path
