@@ -51,7 +51,21 @@ U halve(const U& x) {
   return x / U(2);
 }
 inline double halve(double x) { return 0.5 * x; }
-inline Interval halve(const Interval& x) { return Interval(0.5) * x; }  // exact scaling
+inline Interval halve(const Interval& x) { return detail::scale(0.5, x); }  // exact scaling
+// |(dx, dy)| in true length for (dx, dy) in a frame scaled by √L2 (every
+// frame: see Geo), in any number type: √((dx² + dy²)/L2); exact-mode
+// intervals fused (engine_interval.hpp), doubles clamped at 0.
+template <class U>
+U frame_length(const U& dx, const U& dy, const U& L2) {
+  return sqrt(div_positive(squared(dx) + squared(dy), L2));  // exact::sqrt or the balls' sqrt
+}
+inline double frame_length(double dx, double dy, double L2) {
+  const double q = (dx * dx + dy * dy) / L2;
+  return std::sqrt(q > 0 ? q : 0);
+}
+inline Interval frame_length(const Interval& dx, const Interval& dy, const Interval& L2) {
+  return detail::length_over(dx, dy, L2);
+}
 
 // Exact sign with undecidable ties counted (treated as ties). suspected:
 // the value's certified double enclosure contains 0 (the filtered engine's
@@ -349,16 +363,17 @@ void map_image(const Geo<U>& geo, Index h, Side side, const U& x, const U& y, U&
 
 // A point (x, y) given by doubles, in frame(h), mapped to the frame of h's
 // left or right edge (Geo::map_left / map_right with the constant part of
-// the right map, C·conj(B − C)/L2 = (cx − |CA|², cy), folded in).
-inline void map_point(const Geo<Interval>& geo, Index h, Side side, const Interval& cx, const Interval& cy,
-                      const Interval& L2, double x, double y, Interval& X, Interval& Y) {
+// the right map, C·conj(B − C)/L2 = (cx − |CA|², cy), folded in; shift =
+// |CA|² − cx, used on the right only).
+inline void map_point(Side side, const Interval& cx, const Interval& cy, const Interval& L2, const Interval& shift,
+                      double x, double y, Interval& X, Interval& Y) {
   using detail::scale;
   if (side == kLeft) {
     X = div_positive(scale(x, cx) + scale(y, cy), L2);
     Y = div_positive(scale(y, cx) - scale(x, cy), L2);
   } else {
     const Interval ux = L2 - cx;
-    X = div_positive(scale(x, ux) - scale(y, cy), L2) + (geo.sq(geo.m.prev(h)) - cx);
+    X = div_positive(scale(x, ux) - scale(y, cy), L2) + shift;
     Y = div_positive(scale(x, cy) + scale(y, ux), L2) - cy;
   }
 }
@@ -379,6 +394,11 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
   const U& L2 = geo.sq(h);
   U cx, cy;
   geo.apex_of(h, cx, cy);
+  // On the right, the axis point p·L2 lands at (p(L2 − cx) + |CA|² − cx, ·)
+  // (|C|² = L2·|CA|², frame(h) being the plane scaled by |h|): the shift
+  // |CA|² − cx, wanted below twice.
+  U shift{};
+  if (side == kRight) shift = geo.sq(geo.m.prev(h)) - cx;
   WindowValues<U> c;
   c.sigma = w.sigma;
   auto map = [&](const U& x, const U& y, U& X, U& Y) {
@@ -393,7 +413,7 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
       // |M| = |C|/L2 = √(|CA|²/L2) (left) or |B − C|/L2 = √(|CB|²/L2)
       // (right), rounded upward
       const double mabs = std::sqrt(geo.sq(side == kLeft ? geo.m.prev(h) : geo.m.next(h)).sup() / L2.inf());
-      auto centre = [&](double x, double y, Interval& X, Interval& Y) { map_point(geo, h, side, cx, cy, L2, x, y, X, Y); };
+      auto centre = [&](double x, double y, Interval& X, Interval& Y) { map_point(side, cx, cy, L2, shift, x, y, X, Y); };
       c.disc = map_disc(d, mabs, centre, c.sx, c.sy);
     }
   } else {
@@ -407,9 +427,8 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
   }
   // An end given by a ray: the ray from S through the point p·L2 of h's
   // axis, which lies at R(p) = R0 + p·R1 in the child's frame (left: R0 = 0,
-  // R1 = conj(C); right: R0 = (|CA|² − cx, −cy), R1 = (L2 − cx, cy), by
-  // |C|² = L2·|CA|² as frame(h) is the plane scaled by |h|), crosses the
-  // child's axis (squared length L2c) at
+  // R1 = conj(C); right: R0 = (shift, −cy), R1 = (L2 − cx, cy)), crosses
+  // the child's axis (squared length L2c) at
   //   t(p) = cross(S, R(p)) / ((R(p).y − S.y)·L2c) = (ka + kb·p) / (kc + kd·p),
   // a Möbius map of p whose four coefficients both ends share.
   const U& L2c = geo.sq(HalfedgeMesh::twin(side == kLeft ? geo.m.prev(h) : geo.m.next(h)));
@@ -420,8 +439,8 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
     kc = -(c.sy * L2c);
     kd = -(cy * L2c);
   } else {
-    const U r0x = geo.sq(geo.m.prev(h)) - cx, r1x = L2 - cx;
-    ka = -(c.sx * cy + c.sy * r0x);
+    const U r1x = L2 - cx;
+    ka = -(c.sx * cy + c.sy * shift);
     kb = c.sx * cy - c.sy * r1x;
     kc = -((cy + c.sy) * L2c);
     kd = cy * L2c;
@@ -437,12 +456,15 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
       // is monotone where its denominator keeps one sign — linear in p, so
       // checked at both ends — and then the hull of its values at the two
       // ends encloses it with no compounding.
+      const bool point = p.inf() == p.sup();
       const U pl(p.inf()), ph(p.sup());
-      const U d0 = affine(kc, kd, pl), d1 = affine(kc, kd, ph);
+      const U d0 = affine(kc, kd, pl), d1 = point ? d0 : affine(kc, kd, ph);
       const bool up = d0.inf() > 0 && d1.inf() > 0;
       if (up || (d0.sup() < 0 && d1.sup() < 0)) {
         auto at = [&](const U& q, const U& d) { return up ? div_positive(affine(ka, kb, q), d) : div_positive(-affine(ka, kb, q), -d); };
-        const U q0 = at(pl, d0), q1 = at(ph, d1);
+        const U q0 = at(pl, d0);
+        if (point) return q0;
+        const U q1 = at(ph, d1);
         return U((std::min)(q0.inf(), q1.inf()), (std::max)(q0.sup(), q1.sup()));
       }
     }
@@ -761,7 +783,7 @@ class Engine {
     Index h = m_.face_halfedge(f);
     const T &a = geo_.sq(h), &b = geo_.sq(m_.next(h)), &c = geo_.sq(m_.prev(h));
     const T x = a + b - c;
-    const T q = T(4) * a * b - x * x;
+    const T q = T(4) * a * b - squared(x);
     if (q.inf() > 0 && q.sup() - q.inf() <= 0x1p-44 * q.inf()) return sqrt_up(q);
     ToNearest n;
     return N::from(rootE_[static_cast<size_t>(f)]);
@@ -892,8 +914,7 @@ class Engine {
         Index h = hist_[static_cast<size_t>(r.a)].h;
         Expr cx, cy;
         geoE_.apex_of(h, cx, cy);
-        Expr dx = cx - w.x, dy = cy - w.y;
-        return exact::sqrt((dx * dx + dy * dy) / sqE(h));
+        return frame_length(cx - w.x, cy - w.y, sqE(h));
       }
       case DR::kQueryWindow: {
         // a = hist, b = query index
@@ -903,8 +924,7 @@ class Engine {
         Expr cx, cy;
         geoE_.apex_of(h, cx, cy);
         Expr qx = q[1] * sqE(h) + q[2] * cx, qy = q[2] * cy;
-        Expr dx = qx - w.x, dy = qy - w.y;
-        return exact::sqrt((dx * dx + dy * dy) / sqE(h));
+        return frame_length(qx - w.x, qy - w.y, sqE(h));
       }
       case DR::kQueryVertex: {
         // a = vertex record, b = halfedge out of the vertex, c = query index
@@ -923,8 +943,7 @@ class Engine {
                                     w[static_cast<size_t>((r.c + 2) % 3)]};
           Expr sx, sy;
           point_image(geoE_, g, wk, sx, sy);
-          Expr dx = r.d == 0 ? sx : sx - sqE(g);
-          return exact::sqrt((dx * dx + sy * sy) / sqE(g));
+          return frame_length(r.d == 0 ? sx : sx - sqE(g), sy, sqE(g));
         }
         break;
       }
@@ -950,8 +969,7 @@ class Engine {
         Index h = hist_[static_cast<size_t>(r.a)].h;
         exact::Ball cx, cy;
         geoB_.apex_of(h, cx, cy);
-        exact::Ball dx = cx - w.x, dy = cy - w.y;
-        return sqrt((dx * dx + dy * dy) / geoB_.sq(h));
+        return frame_length(cx - w.x, cy - w.y, geoB_.sq(h));
       }
       default: return exact::Ball(local_exact(id));
     }
@@ -1212,18 +1230,13 @@ class Engine {
   }
 
   // |(dx, dy)| in true length, (dx, dy) given in a frame scaled by √L2.
-  static T frame_length(const T& dx, const T& dy, const T& L2) {
-    if constexpr (std::is_same_v<T, Interval>) return detail::length_over(dx, dy, L2);
-    else return N::sqrt(div_positive(squared(dx) + squared(dy), L2));
-  }
   T through(const W& w, const T& p, const T& L2) {
     return w.sigma + frame_length(w.sx - p * L2, w.sy, L2);
   }
   // through() without σ, for source images replayed exactly or in balls.
   template <class U>
   static U through_local(const Image<U>& s, const U& p, const U& L2) {
-    U dx = s.x - p * L2;
-    return sqrt((dx * dx + s.y * s.y) / L2);
+    return frame_length(s.x - p * L2, s.y, L2);
   }
 
   // A decision in exact mode: the double interval, then the same value in
