@@ -8,6 +8,7 @@ add_library(systole
   exact/calcium_bridge.c
   exact/expr_modular.cpp
   exact/expr_multiquadratic.cpp
+  exact/expr_nested.cpp
   exact/expr_text.cpp
   exact/real_functions.cpp
   exact/ball.cpp

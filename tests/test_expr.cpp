@@ -87,13 +87,70 @@ TEST(Predicates, NearTieOrderedCorrectly) {
 
 TEST(Predicates, TrueTiesDecidedExactly) {
   // √2·√3 = √6 (square roots of rationals: exact field arithmetic) and
-  // √(2+√3) = (√6+√2)/2 (nested: Calcium): different nodes, equal values.
+  // √(2+√3) = (√6+√2)/2 (nested: eliminated by squaring, then the field
+  // test): different nodes, equal values.
   Decision d = decide_compare(sqrt(Expr(2)) * sqrt(Expr(3)), sqrt(Expr(6)));
   EXPECT_EQ(d.sign, 0);
   EXPECT_EQ(d.method, Method::kField);
   Decision n = decide_compare(sqrt(Expr(2) + sqrt(Expr(3))), (sqrt(Expr(6)) + sqrt(Expr(2))) / Expr(2));
   EXPECT_EQ(n.sign, 0);
-  EXPECT_FALSE(n.probabilistic());
+  EXPECT_EQ(n.method, Method::kTower);
+}
+
+TEST(Predicates, NestedRadicalsEliminatedBySquaring) {
+  RestoreOptions restore;
+  const Expr r2 = sqrt(Expr(2)), r5 = sqrt(Expr(5));
+  const Expr s = sqrt(Expr(3) + Expr(2) * r2);  // = 1 + √2
+  // x = p + q·s with p = −(1 + √2), q = 1: p² = q²·(3 + 2√2) and the signs
+  // differ, so zero; with p = +(1 + √2) the same norm, same signs: not zero.
+  Decision z = decide_sign_of_suspected_tie(s - Expr(1) - r2);
+  EXPECT_EQ(z.sign, 0);
+  EXPECT_EQ(z.method, Method::kTower);
+  Decision nz = decide_sign_of_suspected_tie(s + Expr(1) + r2 - Expr(2) * (Expr(1) + r2));
+  EXPECT_EQ(nz.sign, 0);  // 2(1 + √2) − 2(1 + √2), through s
+  Decision pos = decide_sign_of_suspected_tie(s + Expr(1) + r2);
+  EXPECT_EQ(pos.sign, 1);
+  EXPECT_FALSE(pos.probabilistic());
+  // A quotient by a nested root (the conjugate's norm): 1/√(2+√2) = √(2−√2)/√2.
+  Decision q = decide_compare(Expr(1) / sqrt(Expr(2) + r2), sqrt(Expr(2) - r2) / r2);
+  EXPECT_EQ(q.sign, 0);
+  EXPECT_EQ(q.method, Method::kTower);
+  // p = 0, q = √2·√3 − √6 = 0: zero through the coefficient alone.
+  Decision pz = decide_sign_of_suspected_tie((r2 * sqrt(Expr(3)) - sqrt(Expr(6))) * sqrt(Expr(1) + r2));
+  EXPECT_EQ(pz.sign, 0);
+  EXPECT_FALSE(pz.probabilistic());
+  // The geodesic engine's ties: √A − √B with A and B equal values of the
+  // field of square roots of rationals built by different graphs, and the
+  // same off by 2^-300·√7 (decided exactly as non-zero, then ordered).
+  const Expr A = (Expr(3) + r5) * (Expr(1) + r2);
+  const Expr B = Expr(3) + Expr(3) * r2 + r5 + r5 * r2;
+  Decision tie = decide_sign_of_suspected_tie(sqrt(A) - sqrt(B));
+  EXPECT_EQ(tie.sign, 0);
+  EXPECT_EQ(tie.method, Method::kTower);
+  mpz_class two300 = 1;
+  two300 <<= 300;
+  const Expr tiny = Expr(Rational(1) / Rational(two300)) * sqrt(Expr(7));
+  Decision lo = decide_sign_of_suspected_tie(sqrt(A) - sqrt(B + tiny));
+  EXPECT_EQ(lo.sign, -1);
+  EXPECT_FALSE(lo.probabilistic());
+  Decision hi = decide_sign_of_suspected_tie(sqrt(A + tiny) - sqrt(B));
+  EXPECT_EQ(hi.sign, 1);
+  // Three nested roots (within the default limit), then four (past it: the
+  // next stage, still exact).
+  const Expr C = (Expr(2) + r2) * (Expr(2) + r2);  // √C = 2 + √2: a nested root equal to a field element
+  Decision three = decide_sign_of_suspected_tie(sqrt(A) + sqrt(C) - sqrt(B) - Expr(2) - r2);
+  EXPECT_EQ(three.sign, 0);
+  EXPECT_EQ(three.method, Method::kTower);
+  const Expr D = Expr(5) + r5, D2 = (Expr(10) + Expr(2) * r5) / Expr(2);
+  Decision four = decide_sign_of_suspected_tie(sqrt(A) + sqrt(D) - sqrt(B) - sqrt(D2));
+  EXPECT_EQ(four.sign, 0);
+  EXPECT_NE(four.method, Method::kTower);
+  EXPECT_FALSE(four.probabilistic());
+  // With eliminations off, the nested tie goes to the next stage.
+  filter_options().nested_max_eliminations = 0;
+  Decision off = decide_sign_of_suspected_tie(sqrt(A) - sqrt(B + Expr(0) * r2 + Expr(1) - Expr(1)));
+  EXPECT_EQ(off.sign, 0);
+  EXPECT_NE(off.method, Method::kTower);
 }
 
 TEST(Predicates, MultiquadraticFieldDecidesTiesWithManyRadicals) {

@@ -99,6 +99,7 @@ const char* method_name(Method m) {
     case Method::kCalcium: return "calcium";
     case Method::kModular: return "modular";
     case Method::kField: return "field";
+    case Method::kTower: return "tower";
   }
   return "?";
 }
@@ -110,7 +111,8 @@ std::uint64_t DecisionCounters::total() const {
 }
 std::uint64_t DecisionCounters::escalated() const {
   return by_method[static_cast<int>(Method::kBall)] + by_method[static_cast<int>(Method::kCalcium)] +
-         by_method[static_cast<int>(Method::kModular)] + by_method[static_cast<int>(Method::kField)];
+         by_method[static_cast<int>(Method::kModular)] + by_method[static_cast<int>(Method::kField)] +
+         by_method[static_cast<int>(Method::kTower)];
 }
 DecisionCounters& decision_counters() {
   static DecisionCounters c;
@@ -163,15 +165,19 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
   // it shows non-zero is refined on.
   // A caller that suspects a tie (its own double enclosure of the value
   // contains 0) has the exact test first: refining a zero settles nothing.
+  // Nested square roots are first eliminated by squaring (expr_nested.cpp).
   detail::ZeroTest z = detail::ZeroTest::kUnknown;
+  bool eliminated = false;
+  const detail::ExactZeroLimits limits{opt.field_max_base, opt.field_max_terms, opt.nested_max_eliminations,
+                                       opt.nested_max_nodes};
   if (zero_first) {
-    z = detail::multiquadratic_zero_test(n, opt.field_max_base, opt.field_max_terms);
-    if (z == detail::ZeroTest::kZero) return record({0, Method::kField, 0});
+    z = detail::exact_zero_test(n, limits, &eliminated);
+    if (z == detail::ZeroTest::kZero) return record({0, eliminated ? Method::kTower : Method::kField, 0});
   }
   Decision d = refine(n, start, 2 * start);
   if (d.sign != 2) return record(d);
-  if (!zero_first) z = detail::multiquadratic_zero_test(n, opt.field_max_base, opt.field_max_terms);
-  Method zero_method = Method::kField;
+  if (!zero_first) z = detail::exact_zero_test(n, limits, &eliminated);
+  Method zero_method = eliminated ? Method::kTower : Method::kField;
   if (z == detail::ZeroTest::kUnknown || z == detail::ZeroTest::kNonzero) {
     d = refine(n, 4 * start, cap);
     if (d.sign != 2) return record(d);

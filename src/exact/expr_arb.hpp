@@ -24,7 +24,21 @@ ZeroTest modular_zero_test(const Node* root, int primes);
 /// Exact arithmetic in the multiquadratic field Q(√b_1..√b_k) over a coprime
 /// base of the graph's radicands (square roots of rationals only, k ≤
 /// max_base): a proof either way, no factoring. kUnknown when out of reach.
-ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms);
+/// `nested_at`, when given, receives the first square root whose radicand is
+/// not rational in the field (a truly nested radical), if that is why.
+ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms,
+                                  const Node** nested_at = nullptr);
+
+/// The exact zero test (expr_nested.cpp): the multiquadratic field test, with
+/// truly nested square roots eliminated first by squaring, one at a time.
+/// `eliminated` is set when a nested root was eliminated.
+struct ExactZeroLimits {
+  int field_max_base = 12;
+  std::size_t field_max_terms = 4096;
+  int nested_max_eliminations = 3;
+  std::size_t nested_max_nodes = 20000;
+};
+ZeroTest exact_zero_test(const Node* root, const ExactZeroLimits& limits, bool* eliminated = nullptr);
 
 /// Splits positive integers into a coprime base: pairwise coprime factors
 /// (> 1, none a perfect square) such that every input is a product of powers

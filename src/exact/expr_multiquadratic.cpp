@@ -16,8 +16,16 @@ namespace systole::exact::detail {
 
 namespace {
 using Mask = std::uint32_t;
-// Sparse element: (S, coefficient) sorted by S, no zero coefficients.
-using Elem = std::vector<std::pair<Mask, Rational>>;
+// Sparse element: Σ_S (num_S / den)·√b_S, terms sorted by S, no zero
+// numerators, den > 0 and gcd(den, every num_S) = 1. One denominator for
+// all terms: a product of elements is integer products only (with a
+// rational per term, canonicalizing each product and sum was 3/4 of the
+// test's time, in GCDs).
+struct Elem {
+  mpz_class den = 1;
+  std::vector<std::pair<Mask, mpz_class>> t;
+  bool empty() const { return t.empty(); }
+};
 
 struct Field {
   std::vector<mpz_class> base;
@@ -27,46 +35,101 @@ struct Field {
   // Coefficients beyond this size make exact arithmetic slower than the
   // modular test (deep unfoldings): give up, the next stage takes over.
   static constexpr std::size_t kMaxBits = 8192;
-  void check(const Elem& r) {
-    if (r.size() > max_terms) overflow = true;
-    for (const auto& t : r)
-      if (mpz_sizeinbase(t.second.get_num_mpz_t(), 2) + mpz_sizeinbase(t.second.get_den_mpz_t(), 2) > kMaxBits) {
+  // Drops zero terms, divides out the common content (when `content`: sums
+  // over a least common denominator rarely have any, products often), checks
+  // the limits.
+  void normalize(Elem& r, bool content = true) {
+    auto zero = [](const auto& x) { return sgn(x.second) == 0; };
+    if (std::any_of(r.t.begin(), r.t.end(), zero)) r.t.erase(std::remove_if(r.t.begin(), r.t.end(), zero), r.t.end());
+    if (r.t.empty()) {
+      r.den = 1;
+      return;
+    }
+    if (content && r.den != 1) {
+      mpz_class g = r.den;
+      for (const auto& x : r.t) {
+        if (g == 1) break;
+        mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x.second.get_mpz_t());
+      }
+      if (g != 1) {
+        mpz_divexact(r.den.get_mpz_t(), r.den.get_mpz_t(), g.get_mpz_t());
+        for (auto& x : r.t) mpz_divexact(x.second.get_mpz_t(), x.second.get_mpz_t(), g.get_mpz_t());
+      }
+    }
+    if (r.t.size() > max_terms) overflow = true;
+    const std::size_t den_bits = mpz_sizeinbase(r.den.get_mpz_t(), 2);
+    for (const auto& x : r.t)
+      if (mpz_sizeinbase(x.second.get_mpz_t(), 2) + den_bits > kMaxBits) {
         overflow = true;
         return;
       }
   }
-  // Sum of sorted elements: a merge (mesh ties have a handful of terms;
-  // a hash map per operation was most of the test's cost).
-  Elem add(const Elem& a, const Elem& b, bool negate_b) {
+  static Elem from_rational(const Rational& q) {
     Elem r;
-    r.reserve(a.size() + b.size());
+    if (sgn(q) == 0) return r;
+    r.den = q.get_den();
+    r.t.push_back({0, q.get_num()});
+    return r;
+  }
+  // a ± b: over lcm(den_a, den_b), then a merge of the sorted terms.
+  Elem add(const Elem& a, const Elem& b, bool negate_b) {
+    if (b.empty()) return a;
+    if (a.empty()) return negate_b ? neg(b) : b;
+    Elem r;
+    // The factors taking a and b to the common denominator (none when equal:
+    // mesh ties mostly add values over the same power of two).
+    const bool same = a.den == b.den;
+    mpz_class fa, fb;
+    if (same) {
+      r.den = a.den;
+    } else {
+      mpz_class g;
+      mpz_gcd(g.get_mpz_t(), a.den.get_mpz_t(), b.den.get_mpz_t());
+      fa = b.den / g;
+      fb = a.den / g;
+      r.den = a.den * fa;
+    }
+    auto term_a = [&](const mpz_class& x) { return same ? x : mpz_class(x * fa); };
+    auto term_b = [&](const mpz_class& x) {
+      mpz_class y = same ? x : mpz_class(x * fb);
+      if (negate_b) mpz_neg(y.get_mpz_t(), y.get_mpz_t());
+      return y;
+    };
+    r.t.reserve(a.t.size() + b.t.size());
     size_t i = 0, j = 0;
-    while (i < a.size() || j < b.size()) {
-      if (j == b.size() || (i < a.size() && a[i].first < b[j].first)) {
-        r.push_back(a[i++]);
-      } else if (i == a.size() || b[j].first < a[i].first) {
-        r.push_back({b[j].first, negate_b ? Rational(-b[j].second) : b[j].second});
+    while (i < a.t.size() || j < b.t.size()) {
+      if (j == b.t.size() || (i < a.t.size() && a.t[i].first < b.t[j].first)) {
+        r.t.push_back({a.t[i].first, term_a(a.t[i].second)});
+        ++i;
+      } else if (i == a.t.size() || b.t[j].first < a.t[i].first) {
+        r.t.push_back({b.t[j].first, term_b(b.t[j].second)});
         ++j;
       } else {
-        Rational q = negate_b ? Rational(a[i].second - b[j].second) : Rational(a[i].second + b[j].second);
-        if (sgn(q) != 0) r.push_back({a[i].first, std::move(q)});
+        mpz_class x = term_a(a.t[i].second);
+        x += term_b(b.t[j].second);
+        r.t.push_back({a.t[i].first, std::move(x)});
         ++i, ++j;
       }
     }
-    check(r);
+    normalize(r, false);
     return r;
+  }
+  static Elem neg(Elem a) {
+    for (auto& x : a.t) x.second = -x.second;
+    return a;
   }
   // Product: every pair of terms, sorted by subset, equal subsets combined.
   Elem mul(const Elem& a, const Elem& b) {
-    if (a.size() * b.size() > 64 * max_terms) {
+    if (a.empty() || b.empty()) return {};
+    if (a.t.size() * b.t.size() > 64 * max_terms) {
       overflow = true;
       return {};
     }
-    Elem all;
-    all.reserve(a.size() * b.size());
-    for (auto& [ma, qa] : a)
-      for (auto& [mb, qb] : b) {
-        Rational c = qa * qb;
+    std::vector<std::pair<Mask, mpz_class>> all;
+    all.reserve(a.t.size() * b.t.size());
+    for (const auto& [ma, na] : a.t)
+      for (const auto& [mb, nb] : b.t) {
+        mpz_class c = na * nb;
         Mask both = ma & mb;
         for (std::size_t j = 0; both; ++j, both >>= 1)
           if (both & 1) c *= base[j];
@@ -74,18 +137,18 @@ struct Field {
       }
     std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     Elem r;
-    r.reserve(all.size());
-    for (auto& t : all) {
-      if (!r.empty() && r.back().first == t.first) r.back().second += t.second;
-      else r.push_back(std::move(t));
+    r.den = a.den * b.den;
+    r.t.reserve(all.size());
+    for (auto& x : all) {
+      if (!r.t.empty() && r.t.back().first == x.first) r.t.back().second += x.second;
+      else r.t.push_back(std::move(x));
     }
-    r.erase(std::remove_if(r.begin(), r.end(), [](const auto& t) { return sgn(t.second) == 0; }), r.end());
-    check(r);
+    normalize(r);
     return r;
   }
   static Elem conj(const Elem& a, std::size_t j) {
     Elem r = a;
-    for (auto& [m, q] : r)
+    for (auto& [m, q] : r.t)
       if (m >> j & 1) q = -q;
     return r;
   }
@@ -93,7 +156,7 @@ struct Field {
   Elem div(Elem a, Elem b) {
     for (std::size_t j = 0; j < base.size() && !overflow; ++j) {
       bool has = false;
-      for (auto& t : b) has = has || (t.first >> j & 1);
+      for (auto& x : b.t) has = has || (x.first >> j & 1);
       if (!has) continue;
       Elem c = conj(b, j);
       a = mul(a, c);
@@ -103,8 +166,11 @@ struct Field {
       overflow = true;
       return {};
     }
-    Rational inv = 1 / b[0].second;  // b is rational now: its only term has S = ∅
-    for (auto& t : a) t.second *= inv;
+    // b is rational now (its only term has S = ∅): a · den_b / num_b.
+    const mpz_class& nb = b.t[0].second;
+    a.den *= abs(nb);
+    for (auto& x : a.t) x.second *= sgn(nb) < 0 ? mpz_class(-b.den) : b.den;
+    normalize(a);
     return a;
   }
 };
@@ -115,7 +181,7 @@ struct Field {
 // Q(√h_f) frames are rational) joins the radicands, and the evaluation
 // restarts over the larger base (one round per level of such nesting: what
 // depends on a newly found root waits for the next round).
-ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms) {
+ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms, const Node** nested_at) {
   std::vector<const Node*> order = topological_order(root);
   std::vector<mpz_class> radicands;
   for (const Node* n : order)
@@ -135,9 +201,7 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
       }
       Elem r;
       switch (n->op) {
-        case Op::kRational:
-          if (sgn(*n->q) != 0) r.push_back({0, *n->q});
-          break;
+        case Op::kRational: r = Field::from_rational(*n->q); break;
         case Op::kAdd: r = F.add(val[n->a], val[n->b], false); break;
         case Op::kSub: r = F.add(val[n->a], val[n->b], true); break;
         case Op::kMul: r = F.mul(val[n->a], val[n->b]); break;
@@ -145,10 +209,7 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
           if (val[n->b].empty()) return ZeroTest::kUnknown;  // division by zero: not ours to judge
           r = F.div(val[n->a], val[n->b]);
           break;
-        case Op::kNeg:
-          r = val[n->a];
-          for (auto& t : r) t.second = -t.second;
-          break;
+        case Op::kNeg: r = Field::neg(val[n->a]); break;
         case Op::kSqrt: {
           Rational q;
           if (n->a->op == Op::kRational) {
@@ -159,8 +220,12 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
               q = known->second;
             } else {
               const Elem& x = val[n->a];
-              if (x.size() > 1 || (x.size() == 1 && x[0].first != 0)) return ZeroTest::kUnknown;  // truly nested
-              q = x.empty() ? Rational(0) : x[0].second;
+              if (x.t.size() > 1 || (x.t.size() == 1 && x.t[0].first != 0)) {  // truly nested
+                if (nested_at) *nested_at = n;
+                return ZeroTest::kUnknown;
+              }
+              q = x.empty() ? Rational(0) : Rational(x.t[0].second, x.den);
+              q.canonicalize();
               if (sgn(q) < 0) return ZeroTest::kUnknown;
               rational_radicand.emplace(n, q);
               radicands.push_back(q.get_num() * q.get_den());
@@ -172,7 +237,10 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
           RadicalForm f = factor_radical(q, F.base);
           Mask m = 0;
           for (int j : f.odd) m |= Mask(1) << j;
-          if (sgn(f.c) != 0) r.push_back({m, f.c});
+          if (sgn(f.c) != 0) {
+            r.den = f.c.get_den();
+            r.t.push_back({m, f.c.get_num()});
+          }
           break;
         }
       }

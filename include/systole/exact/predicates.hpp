@@ -18,8 +18,9 @@ enum class Method : std::uint8_t {
   kCalcium,    // Calcium proved the value is zero
   kModular,    // zero in several prime fields: declared a tie, probabilistic
   kField,      // exact arithmetic in Q(√b_1..√b_k) (square roots of rationals): exact
+  kTower,      // nested square roots eliminated by squaring, then kField: exact
 };
-inline constexpr int kNumMethods = 7;
+inline constexpr int kNumMethods = 8;
 const char* method_name(Method m);
 
 struct Decision {
@@ -46,6 +47,8 @@ struct FilterOptions {
   long hard_cap_bits = 1L << 16;  // refining a (believed) non-zero stops here (NumericLimit)
   int field_max_base = 12;        // multiquadratic exact test: at most this many independent radicals
   std::size_t field_max_terms = 4096;  // ... and elements of at most this many terms
+  int nested_max_eliminations = 3;     // at most this many nested square roots are removed by squaring (then the field test)
+  std::size_t nested_max_nodes = 20000;  // ... in graphs of at most this many nodes
   int calcium_max_radicals = 8;   // "small rank" for Calcium (square roots of rationals)
   int calcium_max_nested = 16;    // the same when some radicand is itself irrational
   int modular_primes = 4;
