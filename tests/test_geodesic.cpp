@@ -398,6 +398,49 @@ TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
   }
 }
 
+// Ties between geodesic distances on an embedded mesh are √A = √B with A, B
+// in the field of the face roots: a source on an edge of the icosphere lying
+// in its mirror plane x = 0 (the double-rounded coordinates keep that
+// symmetry exactly) makes every vertex and its mirror image a true tie.
+// They are proven exactly — nested roots eliminated by squaring — where
+// Calcium took tens of seconds and left one tie to the probabilistic test.
+TEST(Geodesic, MirrorTiesFromAnEdgePointAreProvenExactly) {
+  const geometry::Surface s = surf("icosphere", {{"subdivisions", "1"}});
+  const auto& m = s.mesh();
+  const auto& P = s.positions();
+  Index e = -1;
+  for (Index k = 0; k < m.num_edges() && e < 0; ++k)
+    if (sgn(P[static_cast<size_t>(m.origin(2 * k))][0]) == 0 && sgn(P[static_cast<size_t>(m.tip(2 * k))][0]) == 0) e = k;
+  ASSERT_GE(e, 0);
+  const SurfacePoint src = SurfacePoint::on_edge(e, Rational(1, 4));
+  geodesic::GeodesicSolver solver(s);
+  exact::reset_decision_counters();
+  auto d = solver.solve({src}, geodesic::Options{});
+  const auto counted = exact::decision_counters();
+  EXPECT_EQ(counted.probabilistic(), 0u);
+  EXPECT_GT(counted.by_method[static_cast<int>(exact::Method::kTower)], 0u);
+  EXPECT_EQ(d.stats.undecided, 0u);
+  geodesic::Options fast;
+  fast.mode = Mode::kFast;
+  auto f = solver.solve({src}, fast);
+  size_t pairs = 0;
+  for (Index v = 0; v < m.num_vertices(); ++v) {
+    const auto& p = P[static_cast<size_t>(v)];
+    ASSERT_TRUE(d.exact[static_cast<size_t>(v)]);
+    EXPECT_NEAR(f.value[static_cast<size_t>(v)], d.value[static_cast<size_t>(v)], 1e-12) << v;
+    if (sgn(p[0]) <= 0) continue;
+    for (Index w = 0; w < m.num_vertices(); ++w) {
+      const auto& q = P[static_cast<size_t>(w)];
+      if (q[0] != -p[0] || q[1] != p[1] || q[2] != p[2]) continue;
+      exact::Decision tie = exact::decide_compare(*d.exact[static_cast<size_t>(v)], *d.exact[static_cast<size_t>(w)]);
+      EXPECT_EQ(tie.sign, 0) << v << " and its mirror image " << w;
+      EXPECT_FALSE(tie.probabilistic()) << v;
+      ++pairs;
+    }
+  }
+  EXPECT_GE(pairs, 10u);
+}
+
 // A point source or query given in a face but lying exactly at a corner (or
 // on a side) is that vertex (or edge point): its windows must go into every
 // face around it. Regression: a face point at a corner of an icosphere left
