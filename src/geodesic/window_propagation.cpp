@@ -487,13 +487,13 @@ struct Bisector {
 };
 template <class U>
 Bisector<U> bisector_quadratic(const WindowValues<U>& w1, const WindowValues<U>& w2, const U& L2) {
-  U c = w2.sigma - w1.sigma;
-  U k2 = c * c * L2;
+  // Squares as squares (the intervals' inline, sign-aware square).
+  U k2 = squared(w2.sigma - w1.sigma) * L2;
   U alpha = U(-2) * (w1.sx - w2.sx);
-  U beta = w1.sx * w1.sx + w1.sy * w1.sy - w2.sx * w2.sx - w2.sy * w2.sy - k2;
+  U beta = squared(w1.sx) + squared(w1.sy) - squared(w2.sx) - squared(w2.sy) - k2;
   U four_k2 = U(4) * k2;
-  return {alpha * alpha - four_k2, U(2) * alpha * beta + U(2) * four_k2 * w2.sx,
-          beta * beta - four_k2 * (w2.sx * w2.sx + w2.sy * w2.sy)};
+  return {squared(alpha) - four_k2, U(2) * alpha * beta + U(2) * four_k2 * w2.sx,
+          squared(beta) - four_k2 * (squared(w2.sx) + squared(w2.sy))};
 }
 
 template <class N>
