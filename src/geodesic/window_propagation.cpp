@@ -25,6 +25,7 @@
 #include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/geometry/angles.hpp"
+#include "chunked_vector.hpp"
 #include "engine_interval.hpp"
 
 namespace systole::geodesic {
@@ -513,18 +514,25 @@ class Engine {
   };
   // The tree of windows, kept compactly: enough to replay any window exactly
   // and to trace paths back.
+  // One per window made (exact mode keeps them all): 16 bytes, what roots
+  // alone need is in RootRec (28 bytes per record cost 0.3 KB per face at
+  // 832K faces).
   struct Hist {
     std::int32_t parent;  // -1 for a root
     Index h;
     std::int32_t origin;  // roots: pseudo-source vertex (>= 0) or -1 - source index
-    std::int32_t dr;      // roots: distance record of σ
-    std::int32_t k;       // roots of point sources: which of the face's edges; -1 otherwise
-    Index h0;             // roots of point sources: the face halfedge of the weights
     // kTrim records (parent = the window before trimming): origin = the
     // window that beat it, k = 0 when p0 became that window's p1, 1 when p1
-    // became its p0.
+    // became its p0. Roots of point sources: which of the face's edges.
+    std::int8_t k;
     Side side;
     End e0, e1;
+  };
+  static_assert(sizeof(Hist) == 16);
+  struct RootRec {
+    std::int32_t hist;  // the root's record
+    std::int32_t dr;    // distance record of σ
+    Index h0;           // point sources: the face halfedge of the weights
   };
   // Immutable records of how a distance was obtained (for exact replay).
   struct DR {
@@ -627,9 +635,6 @@ class Engine {
     });
     geoE_.apex_x = &apexE_x_;
     geoE_.apex_y = &apexE_y_;
-    // A record per window made: room for the usual dozen or so per face
-    // up front (address space only until used) spares the copies of growth.
-    if (keep_history_) hist_.reserve(16 * F);
     head_.assign(H, -1);
     list_key_.assign(H, std::numeric_limits<double>::infinity());
     list_version_.assign(H, 0);
@@ -886,7 +891,7 @@ class Engine {
   // The distance record of window record r's σ.
   std::int32_t sigma_dr(std::int32_t r) const {
     while (hist_[static_cast<size_t>(r)].parent >= 0) r = hist_[static_cast<size_t>(r)].parent;
-    return hist_[static_cast<size_t>(r)].dr;
+    return root_rec(r).dr;
   }
   Expr exact_sigma(std::int32_t r) { return exact_dr(sigma_dr(r)); }
   exact::Ball ball_sigma(std::int32_t r) { return ball_dr(sigma_dr(r)); }
@@ -1027,7 +1032,7 @@ class Engine {
       const Hist& hr = hist_[static_cast<size_t>(chain[i])];
       WindowValues<U> v;
       if (hr.parent < 0) {
-        root_image(hr, geo, conv, v.sx, v.sy);
+        root_image(chain[i], geo, conv, v.sx, v.sy);
         v.p0 = U(0);
         v.p1 = U(1);
         v.sigma = U(0);  // not replayed: sigma_dr
@@ -1049,14 +1054,15 @@ class Engine {
 
   // The source image of a root record.
   template <class U, class Conv>
-  void root_image(const Hist& hr, const Geo<U>& geo, Conv conv, U& sx, U& sy) {
+  void root_image(std::int32_t r, const Geo<U>& geo, Conv conv, U& sx, U& sy) {
+    const Hist& hr = hist_[static_cast<size_t>(r)];
     if (hr.origin >= 0) {
       geo.right_apex(hr.h, sx, sy);
       return;
     }
     const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - hr.origin)];
     for (auto& [h0, w] : face_weights<ExactNum>(sp)) {
-      if (h0 != hr.h0) continue;
+      if (h0 != root_rec(r).h0) continue;
       std::array<U, 3> wk = {conv(w[static_cast<size_t>(hr.k)]), conv(w[static_cast<size_t>((hr.k + 1) % 3)]),
                              conv(w[static_cast<size_t>((hr.k + 2) % 3)])};
       point_image(geo, hr.h, wk, sx, sy);
@@ -1085,7 +1091,7 @@ class Engine {
     for (size_t i = chain.size(); i-- > 0;) {
       const Hist& hr = hist_[static_cast<size_t>(chain[i])];
       if (hr.parent < 0) {
-        root_image(hr, geo, conv, at.x, at.y);
+        root_image(chain[i], geo, conv, at.x, at.y);
       } else {
         Image<U> next;
         map_image(geo, parent_h(hr), hr.side, at.x, at.y, next.x, next.y);
@@ -1180,6 +1186,16 @@ class Engine {
     hist_.push_back(h);
     return static_cast<std::int32_t>(hist_.size() - 1);
   }
+  std::int32_t new_root(Hist h, std::int32_t dr, Index h0) {
+    const std::int32_t r = new_hist(h);
+    if (r >= 0) roots_rec_.push_back({r, dr, h0});
+    return r;
+  }
+  // Roots are recorded in the order of their records: found by bisection.
+  const RootRec& root_rec(std::int32_t r) const {
+    auto it = std::lower_bound(roots_rec_.begin(), roots_rec_.end(), r, [](const RootRec& x, std::int32_t v) { return x.hist < v; });
+    return *it;
+  }
 
   // A point source inside the face of halfedge h0 (non-boundary), given by its
   // weights on the corners origin(h0), tip(h0), apex. Windows go out through
@@ -1198,7 +1214,7 @@ class Engine {
       T dx = sx - L2;
       offer_vertex(m_.origin(h), frame_length(dx, sy, L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 1}));
       if (!m_.is_boundary(g)) {
-        std::int32_t hr = new_hist({-1, g, -1 - src, new_dr({DR::kZero}), k, h0, kRoot, kZero, kOne});
+        std::int32_t hr = new_root({-1, g, -1 - src, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, new_dr({DR::kZero}), h0);
         add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0);  // root 0: σ = 0
       }
     }
@@ -1224,7 +1240,7 @@ class Engine {
       if (m_.is_boundary(g)) continue;
       T sx, sy;
       geo_.right_apex(g, sx, sy);
-      std::int32_t hr = new_hist({-1, g, v, vdr, -1, mesh::kNone, kRoot, kZero, kOne});
+      std::int32_t hr = new_root({-1, g, v, -1, kRoot, kZero, kOne}, vdr, mesh::kNone);
       add_window(g, {sx, sy, N::zero(), N::one(), sigma}, src, hr, root);
     }
   }
@@ -1551,7 +1567,7 @@ class Engine {
           if (!(at_start ? beats(h, batch_[j], batch_[i], v.p0, o.p1) : beats(h, batch_[j], batch_[i], o.p0, v.p1))) return false;
           (at_start ? v.p0 : v.p1) = o_e;
           batch_[i].w.hist =
-              new_hist({batch_[i].w.hist, h, batch_[j].w.hist, -1, at_start ? 0 : 1, mesh::kNone, kTrim, kZero, kOne});
+              new_hist({batch_[i].w.hist, h, batch_[j].w.hist, static_cast<std::int8_t>(at_start ? 0 : 1), kTrim, kZero, kOne});
           (at_start ? approx_[i].p0 : approx_[i].p1) = oe;
           (at_start ? approx_[i].d0 : approx_[i].d1) = at(approx_[i], oe);
           ++st_.windows_trimmed;
@@ -1724,7 +1740,7 @@ class Engine {
       if (!m_.is_boundary(g)) {
         End e0 = N::is_exact_zero(v.p0) ? kZero : kRayP0;  // ray through A
         End e1 = split ? kOne : kRayP1;                      // ray through C
-        std::int32_t hr = new_hist({w.hist, g, 0, -1, -1, mesh::kNone, kLeft, e0, e1});
+        std::int32_t hr = new_hist({w.hist, g, 0, -1, kLeft, e0, e1});
         add_window(g, child_values<T>(geo_, v, h, kLeft, e0, e1, zero, one), w.src, hr, w.root);
       }
     }
@@ -1733,7 +1749,7 @@ class Engine {
       if (!m_.is_boundary(g)) {
         End e0 = split ? kZero : kRayP0;                 // ray through C
         End e1 = N::is_exact_one(v.p1) ? kOne : kRayP1;  // ray through B
-        std::int32_t hr = new_hist({w.hist, g, 0, -1, -1, mesh::kNone, kRight, e0, e1});
+        std::int32_t hr = new_hist({w.hist, g, 0, -1, kRight, e0, e1});
         add_window(g, child_values<T>(geo_, v, h, kRight, e0, e1, zero, one), w.src, hr, w.root);
       }
     }
@@ -1952,7 +1968,8 @@ class Engine {
   std::vector<double> reach_;         // farthest end among the first r + 1 in that order
   std::vector<double> start_;         // start of the r-th in that order
   std::vector<char> dead_;
-  std::vector<Hist> hist_;
+  detail::ChunkedVector<Hist> hist_;
+  std::vector<RootRec> roots_rec_;
   std::vector<DR> drs_;
   std::unordered_map<std::int32_t, WE> exact_windows_;
   std::unordered_map<std::int32_t, WindowValues<exact::Ball>> ball_windows_;

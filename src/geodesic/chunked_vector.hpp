@@ -1,0 +1,37 @@
+// An append-only array in fixed-size blocks, for the engine's window history.
+//
+// A std::vector that outgrows its capacity copies into one twice as large,
+// so for a moment it holds both: the history of a solve on 832K faces
+// (20M records) peaked at 1.5 times its size that way. Blocks never move,
+// and a block's untouched tail costs address space only (the records are
+// trivially constructible: new T[] leaves the memory as the kernel gave it).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <type_traits>
+#include <vector>
+
+namespace systole::geodesic::detail {
+
+template <class T, std::size_t kLogBlock = 16>
+class ChunkedVector {
+  static_assert(std::is_trivially_default_constructible_v<T> && std::is_trivially_destructible_v<T>);
+  static constexpr std::size_t kBlock = std::size_t(1) << kLogBlock;
+
+ public:
+  void push_back(const T& x) {
+    if ((size_ & (kBlock - 1)) == 0) blocks_.emplace_back(new T[kBlock]);
+    blocks_.back()[size_ & (kBlock - 1)] = x;
+    ++size_;
+  }
+  std::size_t size() const { return size_; }
+  T& operator[](std::size_t i) { return blocks_[i >> kLogBlock][i & (kBlock - 1)]; }
+  const T& operator[](std::size_t i) const { return blocks_[i >> kLogBlock][i & (kBlock - 1)]; }
+
+ private:
+  std::vector<std::unique_ptr<T[]>> blocks_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace systole::geodesic::detail
