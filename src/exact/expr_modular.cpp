@@ -28,7 +28,7 @@ namespace systole::exact::detail {
 
 namespace {
 using u64 = unsigned long long;
-using u128 = unsigned __int128;
+__extension__ using u128 = unsigned __int128;  // GCC/Clang extension: 64×64→128-bit products
 
 struct Fp2 {
   u64 a = 0, b = 0;  // a + b·i, i² = -1
@@ -102,9 +102,9 @@ struct Field {
     u64 c2 = mul(add(x.a, r), half);
     if (!is_qr(c2)) c2 = mul(sub(x.a, r), half);
     if (!is_qr(c2) || c2 == 0) return false;
-    u64 c = pow(c2, (p + 1) / 4);
-    u64 d = mul(x.b, inv(add(c, c)));
-    Fp2 y{c, d};
+    u64 root = pow(c2, (p + 1) / 4);
+    u64 d = mul(x.b, inv(add(root, root)));
+    Fp2 y{root, d};
     Fp2 yy = mul(y, y);
     if (yy.a != x.a || yy.b != x.b) return false;
     out = y;
@@ -113,9 +113,9 @@ struct Field {
   bool is_square_fp2(Fp2 x) const { return is_qr(add(mul(x.a, x.a), mul(x.b, x.b))); }
   void find_nu() {
     for (u64 k = 1;; ++k) {
-      Fp2 c{k, 1};
-      if (!is_square_fp2(c)) {
-        nu = c;
+      Fp2 cand{k, 1};
+      if (!is_square_fp2(cand)) {
+        nu = cand;
         return;
       }
     }

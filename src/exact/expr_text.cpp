@@ -10,6 +10,12 @@ using detail::Node;
 using detail::Op;
 
 namespace {
+// p + s by appending (GCC 12 warns falsely, -Wrestrict, on "literal" + string).
+std::string prefixed(const char* p, const std::string& s) {
+  std::string r(p);
+  r += s;
+  return r;
+}
 int precedence(const Node* n) {
   switch (n->op) {
     case Op::kAdd:
@@ -37,7 +43,7 @@ struct Printer {
   std::string print(const Node* n, bool top) const {
     if (!top && names) {
       auto it = names->find(n);
-      if (it != names->end()) return "t" + std::to_string(it->second);
+      if (it != names->end()) return prefixed("t", std::to_string(it->second));
     }
     switch (n->op) {
       case Op::kRational: return (*n->q).get_str();
@@ -65,7 +71,7 @@ struct Printer {
         return operand(n->a, 2, false) + "*" + operand(n->b, 2, false);
       }
       case Op::kDiv: return operand(n->a, 2, false) + "/" + operand(n->b, 2, true);
-      case Op::kNeg: return "-" + operand(n->a, 3, false);
+      case Op::kNeg: return prefixed("-", operand(n->a, 3, false));
       case Op::kSqrt: return "sqrt(" + print(n->a, false) + ")";
     }
     return "?";

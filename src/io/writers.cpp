@@ -123,7 +123,11 @@ std::string intrinsic_json(const IntrinsicData& d) {
   auto tris = nlohmann::ordered_json::array();
   for (auto& t : d.triangles) {
     auto row = nlohmann::ordered_json::array();
-    for (Index l : t) row.push_back(l >= 0 ? std::to_string(l) : "~" + std::to_string(-l - 1));
+    for (Index l : t) {
+      std::string label = l >= 0 ? "" : "~";  // appended: GCC 12 warns falsely (-Wrestrict) on "~" + string
+      label += std::to_string(l >= 0 ? l : -l - 1);
+      row.push_back(label);
+    }
     tris.push_back(row);
   }
   j["triangles"] = tris;

@@ -230,7 +230,7 @@ Index HalfedgeMesh::split_face(Index f) {
 Index HalfedgeMesh::split_edge(Index e) {
   Index h = 2 * e, t = 2 * e + 1;
   if (is_boundary(h) && is_boundary(t)) return kNone;
-  Index a = origin(h), b = origin(t);
+  Index b = origin(t);
   Index e2 = new_edge();
   Index H = 2 * e2, T = H + 1;  // H: m→b, T: b→m
   Index m = new_vertex(H);
