@@ -6,6 +6,7 @@
 #include <CGAL/Surface_mesh_shortest_path.h>
 #include <gtest/gtest.h>
 
+#include "systole/exact/predicates.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/io/input.hpp"
 #include "test_support.hpp"
@@ -26,7 +27,12 @@ void agree(const std::string& name, geodesic::Mode mode) {
   ASSERT_EQ(static_cast<size_t>(s.mesh().num_vertices()), num_vertices(cm));
   geodesic::Options o;
   o.mode = mode;
+  exact::reset_decision_counters();
   auto d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
+  // Exact mode proves its ties (cheese's co-circular ones: 183 decisions
+  // beyond doubles; 14 were left to the probabilistic test before the
+  // field test took 24 radicals).
+  if (mode != geodesic::Mode::kFast) EXPECT_EQ(exact::decision_counters().probabilistic(), 0u) << name;
   double worst = 0;
   mesh::Index at = -1;
   for (auto v : vertices(cm)) {
@@ -57,4 +63,5 @@ TEST(GeodesicVsCgal, Camel) {
 TEST(GeodesicVsCgal, Cheese) {
   SYSTOLE_REQUIRE_SHARED("cheese.off");
   agree("cheese.off", geodesic::Mode::kFast);
+  agree("cheese.off", geodesic::Mode::kExact);
 }

@@ -33,8 +33,8 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
 /// truly nested square roots eliminated first by squaring, one at a time.
 /// `eliminated` is set when a nested root was eliminated.
 struct ExactZeroLimits {
-  int field_max_base = 12;
-  std::size_t field_max_terms = 4096;
+  int field_max_base = 24;
+  std::size_t field_max_terms = 1024;
   int nested_max_eliminations = 3;
   std::size_t nested_max_nodes = 20000;
 };
