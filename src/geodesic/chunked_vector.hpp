@@ -1,8 +1,9 @@
 // An append-only array in fixed-size blocks, for the engine's window history.
 //
 // A std::vector that outgrows its capacity copies into one twice as large,
-// so for a moment it holds both: the history of a solve on 832K faces
-// (20M records) peaked at 1.5 times its size that way. Blocks never move,
+// so for a moment it holds both (the history of a solve on 832K faces has
+// some 20M records; with this and smaller records, exact mode's peak went
+// from 2.18 to 1.78 KB per face). Blocks never move,
 // and a block's untouched tail costs address space only (the records are
 // trivially constructible: new T[] leaves the memory as the kernel gave it).
 #pragma once

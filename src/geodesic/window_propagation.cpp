@@ -513,10 +513,9 @@ class Engine {
     std::int32_t root;   // which spawn (or point source) it descends from: same root, same σ
   };
   // The tree of windows, kept compactly: enough to replay any window exactly
-  // and to trace paths back.
-  // One per window made (exact mode keeps them all): 16 bytes, what roots
-  // alone need is in RootRec (28 bytes per record cost 0.3 KB per face at
-  // 832K faces).
+  // and to trace paths back. One record per window made (exact mode keeps
+  // them all), 16 bytes; what only roots need is in RootRec (at 28 bytes a
+  // record, the records alone were 0.6 KB per face at 832K faces).
   struct Hist {
     std::int32_t parent;  // -1 for a root
     Index h;
