@@ -402,8 +402,9 @@ TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
 // in the field of the face roots: a source on an edge of the icosphere lying
 // in its mirror plane x = 0 (the double-rounded coordinates keep that
 // symmetry exactly) makes every vertex and its mirror image a true tie.
-// They are proven exactly — nested roots eliminated by squaring — where
-// Calcium took tens of seconds and left one tie to the probabilistic test.
+// They are proven exactly — nested roots eliminated by squaring — where,
+// without that stage, Calcium took 42 s on this solve and left four ties to
+// the probabilistic test.
 TEST(Geodesic, MirrorTiesFromAnEdgePointAreProvenExactly) {
   const geometry::Surface s = surf("icosphere", {{"subdivisions", "1"}});
   const auto& m = s.mesh();
