@@ -31,12 +31,13 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
 
 /// The exact zero test (expr_nested.cpp): the multiquadratic field test, with
 /// truly nested square roots eliminated first by squaring, one at a time.
-/// `eliminated` is set when a nested root was eliminated.
+/// `eliminated` is set when a nested root was eliminated. The limits are
+/// FilterOptions' (predicates.hpp).
 struct ExactZeroLimits {
-  int field_max_base = 24;
-  std::size_t field_max_terms = 1024;
-  int nested_max_eliminations = 3;
-  std::size_t nested_max_nodes = 20000;
+  int field_max_base;
+  std::size_t field_max_terms;
+  int nested_max_eliminations;
+  std::size_t nested_max_nodes;
 };
 ZeroTest exact_zero_test(const Node* root, const ExactZeroLimits& limits, bool* eliminated = nullptr);
 

@@ -169,7 +169,8 @@ struct Field {
     // b is rational now (its only term has S = ∅): a · den_b / num_b.
     const mpz_class& nb = b.t[0].second;
     a.den *= abs(nb);
-    for (auto& x : a.t) x.second *= sgn(nb) < 0 ? mpz_class(-b.den) : b.den;
+    const mpz_class f = sgn(nb) < 0 ? mpz_class(-b.den) : b.den;
+    for (auto& x : a.t) x.second *= f;
     normalize(a);
     return a;
   }

@@ -40,18 +40,19 @@ const Node* outermost_nested_root(const std::vector<const Node*>& order, const N
   for (const Node* n : order)
     if (nested_root(n)) roots.push_back(n);
   if (roots.empty()) return nullptr;
-  // inside[t]: the nested roots in t's radicand.
+  // (At most a few nested roots reach here: their radicands are walked again freely.)
+  auto radicand_holds = [](const Node* t, const Node* x) {
+    const std::vector<const Node*> below = topological_order(t->a);
+    return std::find(below.begin(), below.end(), x) != below.end();
+  };
   std::unordered_set<const Node*> contained;
-  std::unordered_map<const Node*, std::unordered_set<const Node*>> inside;
-  for (const Node* t : roots) {
-    std::vector<const Node*> below = topological_order(t->a);
-    for (const Node* n : below)
-      if (nested_root(n)) contained.insert(n), inside[t].insert(n);
-  }
+  for (const Node* t : roots)
+    for (const Node* n : topological_order(t->a))
+      if (nested_root(n)) contained.insert(n);
   const Node* best = nullptr;
   for (const Node* t : roots) {
     if (contained.count(t)) continue;
-    if (t == hint || (hint && inside[t].count(hint))) return t;
+    if (t == hint || (hint && radicand_holds(t, hint))) return t;
     best = t;  // the last in the order: nearest the root of the graph
   }
   return best;
