@@ -327,6 +327,33 @@ TEST(Geometry, SubdividedCreaseVerticesAreFlat) {
  }
 }
 
+// Planar stars that go around their vertex twice: every face lies in one
+// plane with one orientation, yet the cone angle is 4π (a saddle). The star
+// tests alone would call them flat (they prove 2πk); the quick test must
+// count the turns of its running product of corner vectors to say k = 2.
+// One is a fully planar star of 8 faces (turns 90·3 + 135 + 90·3 + 45
+// degrees); the other a crease whose one side turns by 3π (4 faces of 135
+// degrees) and the other by π in a second plane. Small coordinates and
+// coordinates of 2^100.
+TEST(Geometry, PlanarStarsWindingTwiceAreSaddles) {
+  for (Rational scale : {Rational(1), Rational(mpz_class(1) << 100)}) {
+    auto check = [&](std::vector<geometry::Point3> X, const char* what) {
+      for (auto& p : X)
+        for (auto& c : p) c *= scale;
+      const Index n = static_cast<Index>(X.size()) - 1;  // neighbours 1..n around vertex 0
+      std::vector<std::array<Index, 3>> F;
+      for (Index i = 1; i <= n; ++i) F.push_back({0, i, i % n + 1});
+      Surface s(mesh::HalfedgeMesh::from_triangles(n + 1, F), X);
+      geometry::AngleEnclosure e = geometry::cone_angle(s, 0);
+      EXPECT_TRUE(e.lo <= 4 * M_PI + 1e-12 && e.hi >= 4 * M_PI - 1e-12) << what << ": " << e.lo;
+      EXPECT_EQ(geometry::classify_vertex(s, 0), geometry::Curvature::kNegative) << what;
+      EXPECT_EQ(geometry::classify_vertices(s)[0], geometry::Curvature::kNegative) << what;
+    };
+    check({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {2, 2, 0}, {-2, 2, 0}, {-2, -2, 0}, {2, -2, 0}}, "planar");
+    check({{0, 0, 0}, {1, 0, 0}, {-2, 2, 0}, {0, -2, 0}, {3, 3, 0}, {-1, 0, 0}, {0, 0, 1}}, "crease");
+  }
+}
+
 // An isolated vertex has an empty star (it turns by 0): classified without
 // touching the mesh around it (regression: classify_vertices read out of
 // bounds there, found by AddressSanitizer).

@@ -79,22 +79,34 @@ struct StarGeometry {
   // Faces out[from..to-1] (indices mod k) around v lie in one plane with one
   // orientation: every vertex of them in the plane of the first (degree 3),
   // and each normal nonzero on the side of the first — for parallel vectors
-  // the sign of one nonzero coordinate says which side.
+  // the sign of one nonzero coordinate says which side. The fan is cyclic
+  // (checked by the callers): each face's second side is the next face's
+  // first, so each side is tested once.
   bool planar_fan(Index v, const std::vector<Index>& out, size_t from, size_t to) {
     const size_t k = out.size();
     const auto& m = s.mesh();
     const V3 n0 = normal(out[from % k]);
     if (is_zero(n0)) return false;
-    size_t c = sign(n0[0]) ? 0 : sign(n0[1]) ? 1 : 2;
+    const size_t c = sign(n0[0]) ? 0 : sign(n0[1]) ? 1 : 2;
     for (size_t f = from; f < to; ++f) {
       Index h = out[f % k];
-      if (sign(dot(n0, rel(v, m.tip(h)))) != 0 || sign(dot(n0, rel(v, m.origin(m.prev(h))))) != 0) return false;
+      if (sign(dot(n0, rel(v, m.origin(m.prev(h))))) != 0) return false;
       if (sign(normal(h)[c]) != sign(n0[c])) return false;
     }
     return true;
   }
-  // Every face at interior vertex v in one plane, one orientation.
-  bool coplanar(Index v) { return interior_star(v) && planar_fan(v, out_, 0, out_.size()); }
+  // Every face at interior vertex v in one plane, one orientation: the faces
+  // turn around v by exactly 2πk (the callers know k = 1 from an enclosure).
+  bool coplanar(Index v) { return interior_star(v) && cyclic(v) && planar_fan(v, out_, 0, out_.size()); }
+  // The faces of out_ in rotational order: face i spans tip(out[i]) and
+  // tip(out[i+1]), so the turns of the faces add up around v.
+  bool cyclic(Index) const {
+    const auto& m = s.mesh();
+    const size_t k = out_.size();
+    for (size_t i = 0; i < k; ++i)
+      if (m.origin(m.prev(out_[i])) != m.tip(out_[(i + 1) % k])) return false;
+    return true;
+  }
   // out_ = the outgoing halfedges of v, counterclockwise; false at the boundary.
   bool interior_star(Index v) {
     const auto& m = s.mesh();
@@ -115,12 +127,10 @@ struct StarGeometry {
   // turns by π modulo 2π, so the angle sum is 2π modulo 2π.
   bool crease(Index v) {
     const auto& m = s.mesh();
-    if (!interior_star(v)) return false;
+    if (!interior_star(v) || !cyclic(v)) return false;
     const std::vector<Index>& out = out_;
     const size_t k = out.size();
     if (k < 4) return false;
-    for (size_t i = 0; i < k; ++i)  // rotational order: face i spans tip(out[i]) and tip(out[i+1])
-      if (m.origin(m.prev(out[i])) != m.tip(out[(i + 1) % k])) return false;
     std::vector<V3>& r = r_;
     r.resize(k);
     for (size_t i = 0; i < k; ++i) r[i] = rel(v, m.tip(out[i]));
@@ -168,35 +178,57 @@ class ScaledStar {
         for (const Rational& c : s.positions()[static_cast<size_t>(v)])
           if (!mpz_divisible_p(d.get_mpz_t(), c.get_den_mpz_t())) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), c.get_den_mpz_t());
     }
-    mpz_class last_den = 0, last_factor = 0;  // d / den of the previous coordinate
-    std::vector<std::array<mpz_class, 3>> z(vs.size());
+    // q·d for each coordinate q: a shift, or a product with d / den(q), kept
+    // for each denominator that fits a machine word (a division per
+    // coordinate was half the conversion's time).
+    std::unordered_map<unsigned long, mpz_class> factors;  // den -> d / den
+    mpz_class f;
+    auto scaled = [&](const Rational& q, mpz_class& out) {
+      if (dyadic) {
+        mpz_mul_2exp(out.get_mpz_t(), q.get_num_mpz_t(), max_shift - mpz_scan1(q.get_den_mpz_t(), 0));
+        return;
+      }
+      const mpz_class* fac = &f;
+      if (mpz_fits_ulong_p(q.get_den_mpz_t())) {
+        auto [it, fresh] = factors.try_emplace(mpz_get_ui(q.get_den_mpz_t()));
+        if (fresh) mpz_divexact(it->second.get_mpz_t(), d.get_mpz_t(), q.get_den_mpz_t());
+        fac = &it->second;
+      } else {
+        mpz_divexact(f.get_mpz_t(), d.get_mpz_t(), q.get_den_mpz_t());
+      }
+      mpz_mul(out.get_mpz_t(), q.get_num_mpz_t(), fac->get_mpz_t());
+    };
+    // 128-bit coordinates when every scaled one is below 2^39, filled
+    // directly; else (rare) GMP integers.
+    std::vector<std::array<Int128, 3>> zs(vs.size());
     bool small = true;
-    for (size_t i = 0; i < vs.size(); ++i) {
+    mpz_class t;
+    for (size_t i = 0; i < vs.size() && small; ++i) {
       const Point3& p = s.positions()[static_cast<size_t>(vs[i])];
-      for (size_t c = 0; c < 3; ++c) {
-        if (dyadic) mpz_mul_2exp(z[i][c].get_mpz_t(), p[c].get_num_mpz_t(), max_shift - mpz_scan1(p[c].get_den_mpz_t(), 0));
-        else {
-          if (p[c].get_den() != last_den) last_den = p[c].get_den(), last_factor = d / last_den;
-          z[i][c] = p[c].get_num() * last_factor;
-        }
-        small = small && mpz_sizeinbase(z[i][c].get_mpz_t(), 2) < 39;
+      for (size_t c = 0; c < 3 && small; ++c) {
+        scaled(p[c], t);
+        small = mpz_sizeinbase(t.get_mpz_t(), 2) < 39;
+        if (small) zs[i][c] = static_cast<Int128>(t.get_si());
       }
     }
-    auto fill = [&](auto& g) {
-      using I = typename std::decay_t<decltype(g)>::V3::value_type;
-      auto conv = [](const mpz_class& x) {
-        if constexpr (std::is_same_v<I, mpz_class>) return x;
-        else return static_cast<I>(x.get_si());
-      };
+    auto fill = [&](auto& g, auto&& coordinate) {
       for (size_t i = 0; i < vs.size(); ++i) {
-        typename std::decay_t<decltype(g)>::V3 p{conv(z[i][0]), conv(z[i][1]), conv(z[i][2])};
+        typename std::decay_t<decltype(g)>::V3 p{coordinate(i, 0), coordinate(i, 1), coordinate(i, 2)};
         if (only == mesh::kNone) g.z.push_back(p);
         else g.local.emplace(vs[i], p);
       }
       if (only == mesh::kNone) g.normals.resize(static_cast<size_t>(s.mesh().num_faces()));
     };
-    if (small) fill(small_.emplace(StarGeometry<Int128>{s, {}, {}, {}, {}, {}, {}}));
-    else fill(big_.emplace(StarGeometry<mpz_class>{s, {}, {}, {}, {}, {}, {}}));
+    if (small) {
+      fill(small_.emplace(StarGeometry<Int128>{s, {}, {}, {}, {}, {}, {}}), [&](size_t i, size_t c) { return zs[i][c]; });
+    } else {
+      zs = {};
+      fill(big_.emplace(StarGeometry<mpz_class>{s, {}, {}, {}, {}, {}, {}}), [&](size_t i, size_t c) {
+        mpz_class x;
+        scaled(s.positions()[static_cast<size_t>(vs[i])][c], x);
+        return x;
+      });
+    }
   }
   bool flat_star(Index v) {
     if (small_) return small_->coplanar(v) || small_->crease(v);
@@ -253,20 +285,26 @@ std::optional<long> cone_angle_in_pi(const Surface& s, Index v) {
 }
 
 namespace {
-// A cheap enclosure of the cone angle at v from double intervals of the
-// squared lengths: each corner angle atan2(√h, b + a - c) is monotone in both
-// arguments (increasing in y > 0, decreasing in x), so the corners of the
-// box bound it; libm's atan2 is accurate to a few ulps, far inside the 1e-12
-// slack added per corner. Empty when some face is too flat to bound.
-// `sq` gives certified double bounds of an edge's squared length.
-// The interval arithmetic runs unprotected with the rounding upward for the
-// whole star (a mode switch per operation cost as much as the rest), libm's
-// atan2 afterwards, at the default rounding.
+// A quick verdict on the cone angle at v from double intervals of the
+// squared lengths, with no transcendental function: the running product
+// z_k = Π_{j≤k} (x_j + i·y_j) of the corner vectors (y_j = √h > 0, so each
+// factor turns z by the corner's angle, in (0, π)) in interval arithmetic,
+// counting the turns: the angle passes a multiple of 2π exactly when z goes
+// from below the real axis to on or above it. Where an intermediate z_k is
+// too close to the real axis for its interval, it is safe only near the
+// negative half (an angle near an odd multiple of π, where no such pass can
+// hide: a corner turns by less than π); near the positive half the verdict
+// is kUnknown. At the end, near the positive half is kNear: the angle sum is
+// within rounding of 2π·m, and m = 1 (interior) is for the exact tests.
+// (libm's atan2, two per corner, was half the classification's time.)
+// `sq` gives certified double bounds of an edge's squared length. The
+// interval arithmetic runs unprotected with the rounding upward for the
+// whole star (a mode switch per operation cost as much as the rest).
+enum class Quick { kPositive, kNegative, kNear, kUnknown };
 struct SquaredLengthBounds {
   std::vector<double> lo, hi;  // by edge; empty: read the expressions
 };
-std::optional<exact::Enclosure> quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bounds,
-                                                 std::vector<std::array<double, 4>>& box) {
+Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bounds, bool boundary) {
   using I = CGAL::Interval_nt<false>;
   const auto& m = s.mesh();
   auto sq = [&](Index h) {
@@ -275,30 +313,63 @@ std::optional<exact::Enclosure> quick_cone_angle(const Surface& s, Index v, cons
     const Expr& x = s.squared_length(m.edge(h));
     return I(x.lo(), x.hi());
   };
-  box.clear();
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    const Index start = m.vertex_halfedge(v);
-    Index h = start;
-    do {
-      if (!m.is_boundary(h)) {
-        I b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
-        I x = b + a - c;
-        I h16 = 4 * a * b - x * x;
-        if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup()))
-          return std::nullopt;
-        I y = CGAL::sqrt(h16);
-        box.push_back({y.inf(), y.sup(), x.inf(), x.sup()});
+  CGAL::Protect_FPU_rounding<true> upward;
+  I re(1), im(0);
+  bool below = false;  // z_k strictly below the real axis
+  long turns = 0;      // passes of 2π so far
+  const Index start = m.vertex_halfedge(v);
+  Index h = start;
+  Index corners = 0;
+  do {
+    if (!m.is_boundary(h)) {
+      if (++corners > m.num_halfedges()) return Quick::kUnknown;
+      I b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
+      I x = b + a - c;
+      I h16 = 4 * a * b - x * x;
+      if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup()))
+        return Quick::kUnknown;
+      I y = CGAL::sqrt(h16);
+      I r = re * x - im * y, i = re * y + im * x;
+      // Rescale by a power of two (exact): the argument is unchanged and the
+      // product never overflows.
+      const double big = (std::max)((std::max)(std::fabs(r.inf()), std::fabs(r.sup())),
+                                    (std::max)(std::fabs(i.inf()), std::fabs(i.sup())));
+      if (!(big > 0) || !std::isfinite(big)) return Quick::kUnknown;
+      if (big > 0x1p256 || big < 0x1p-256) {
+        int e = 0;
+        std::frexp(big, &e);
+        const double scale = std::ldexp(1.0, -e);
+        r *= scale;
+        i *= scale;
       }
-      h = m.rotate_ccw(h);
-    } while (h != start && box.size() <= static_cast<size_t>(m.num_halfedges()));
-  }
-  double lo = 0, hi = 0;
-  for (const auto& [ylo, yhi, xlo, xhi] : box) {
-    lo += std::atan2(ylo, xhi) - 1e-12;
-    hi += std::atan2(yhi, xlo) + 1e-12;
-  }
-  return exact::Enclosure{lo, hi};
+      re = r;
+      im = i;
+      const bool last = m.rotate_ccw(h) == start;
+      bool now_below;
+      if (im.sup() < 0) now_below = true;
+      else if (im.inf() > 0) now_below = false;
+      else if (re.sup() < 0) now_below = false;  // near an odd multiple of π
+      else if (last && re.inf() > 0) {
+        // 2π·m with m = turns + 1: from below the axis the last corner either
+        // passed 2π·(turns + 1) or stopped just short of it; from above it
+        // reached just short of it.
+        const long mult = turns + 1;
+        if (boundary) return Quick::kNegative;  // ≥ 2π > π
+        return mult == 1 ? Quick::kNear : Quick::kNegative;
+      } else {
+        return Quick::kUnknown;
+      }
+      if (below && !now_below) ++turns;
+      below = now_below;
+    }
+    h = m.rotate_ccw(h);
+  } while (h != start);
+  if (corners == 0) return Quick::kPositive;
+  // The angle is 2π·turns + θ, θ in (0, 2π) and not near 0 or 2π.
+  if (!boundary) return turns == 0 ? Quick::kPositive : Quick::kNegative;
+  if (turns > 0 || below) return Quick::kNegative;  // beyond 2π, or θ in (π, 2π)
+  if (im.inf() > 0) return Quick::kPositive;         // θ in (0, π)
+  return Quick::kUnknown;                            // near π
 }
 SquaredLengthBounds all_squared_length_bounds(const Surface& s) {
   SquaredLengthBounds b;
@@ -316,24 +387,28 @@ SquaredLengthBounds all_squared_length_bounds(const Surface& s) {
 
 namespace {
 // `whole`: classifying every vertex (the scaled coordinates are shared).
-Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, bool whole, const SquaredLengthBounds& bounds,
-                   std::vector<std::array<double, 4>>& scratch) {
+Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, bool whole, const SquaredLengthBounds& bounds) {
   if (s.mesh().vertex_halfedge(v) == mesh::kNone) return Curvature::kPositive;  // isolated: an empty star
   const bool boundary = s.mesh().is_boundary_vertex(v);
+  // The exact star tests (coplanar, or a crease) prove an interior vertex of
+  // an embedded surface flat in the coordinates alone. (At the boundary
+  // coplanarity says nothing about the angle sum.) Run at most once.
+  const bool embedded_interior = !boundary && s.embedded();
+  std::optional<bool> flat_by_star;
   auto star_flat = [&] {
     if (!star) star.emplace(s, whole ? mesh::kNone : v);
-    return star->flat_star(v);
+    if (!flat_by_star) flat_by_star = star->flat_star(v);
+    return *flat_by_star;
   };
   const double target = boundary ? M_PI : 2 * M_PI;
-  // Clear cases from double intervals (margins far above rounding), without
-  // building an expression.
-  if (auto q = quick_cone_angle(s, v, bounds, scratch)) {
-    if (q->hi < target - 1e-9) return Curvature::kPositive;
-    if (q->lo > target + 1e-9) return Curvature::kNegative;
-    // Within 1e-6 of 2π, the exact rational star tests below pin 2πk to 2π.
-    if (!boundary && q->lo > target - 1e-6 && q->hi < target + 1e-6 && s.embedded() &&
-        star_flat())
-      return Curvature::kFlat;
+  // Clear cases from double intervals, without building an expression.
+  switch (quick_cone_angle(s, v, bounds, boundary)) {
+    case Quick::kPositive: return Curvature::kPositive;
+    case Quick::kNegative: return Curvature::kNegative;
+    case Quick::kNear:
+      if (embedded_interior && star_flat()) return Curvature::kFlat;
+      break;
+    case Quick::kUnknown: break;
   }
   auto corners = corners_at(s, v);
   auto e = exact::atan2_sum(corners);
@@ -342,11 +417,7 @@ Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, b
   const double margin = 1e-12;
   if (e.hi < target - margin) return Curvature::kPositive;
   if (e.lo > target + margin) return Curvature::kNegative;
-  // Embedded fast path, all in Q: if every face at an interior vertex lies in
-  // one plane with the same orientation, the faces turn around v by exactly
-  // 2πk, and the enclosure — within `margin` of 2π — says k = 1. (At the
-  // boundary coplanarity says nothing about the angle sum.)
-  if (!boundary && s.embedded() && star_flat()) return Curvature::kFlat;
+  if (embedded_interior && star_flat()) return Curvature::kFlat;
   // Near the target: the product of the corner vectors has argument equal to
   // the cone angle; its imaginary part decides the sign of (angle - 2π),
   // and of -(angle - π) at the boundary.
@@ -360,8 +431,7 @@ Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, b
 
 Curvature classify_vertex(const Surface& s, Index v) {
   std::optional<ScaledStar> star;
-  std::vector<std::array<double, 4>> scratch;
-  return classify(s, v, star, false, SquaredLengthBounds{}, scratch);
+  return classify(s, v, star, false, SquaredLengthBounds{});
 }
 
 std::vector<Curvature> classify_vertices(const Surface& s) {
@@ -369,8 +439,7 @@ std::vector<Curvature> classify_vertices(const Surface& s) {
   std::vector<Curvature> out;
   out.reserve(static_cast<size_t>(s.mesh().num_vertices()));
   const SquaredLengthBounds bounds = all_squared_length_bounds(s);
-  std::vector<std::array<double, 4>> scratch;
-  for (Index v = 0; v < s.mesh().num_vertices(); ++v) out.push_back(classify(s, v, star, true, bounds, scratch));
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v) out.push_back(classify(s, v, star, true, bounds));
   return out;
 }
 
