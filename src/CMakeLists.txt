@@ -16,6 +16,7 @@ add_library(systole
   mesh/halfedge_mesh.cpp
   mesh/soup_analysis.cpp
   geometry/surface.cpp
+  geometry/scaled_coordinates.cpp
   geometry/angles.cpp
   geometry/layout.cpp
   geometry/surface_point.cpp

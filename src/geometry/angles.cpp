@@ -11,6 +11,7 @@
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
+#include "scaled_coordinates.hpp"
 
 namespace systole::geometry {
 
@@ -33,12 +34,14 @@ std::vector<std::pair<Expr, Expr>> corners_at(const Surface& s, Index v) {
   return out;
 }
 
-// Positions over one common denominator, as integer vectors: the star tests
-// below then never pay the gcd of rational arithmetic. Scaling by a positive
-// constant changes no coplanarity, direction or sign. Coordinates below 2^39
-// use 128-bit integers (the tests are of degree ≤ 3 in the coordinates),
-// others GMP integers.
-__extension__ typedef __int128 Int128;  // GCC/Clang; exact for |values| < 2^127
+// The star tests run on positions scaled to integers over one denominator
+// (scaled_coordinates.hpp). They are of degree ≤ 3 in differences of
+// positions within a star, so 128-bit integers are exact while those
+// differences are below 2^40; a star with a longer one (checked on every
+// difference) is tested again in GMP integers. Stars are small even where
+// the coordinates are not (a twice subdivided armadillo: coordinates up to
+// 2^39, edges under 2^33), so the bound is on differences, not coordinates.
+using detail::Int128;
 
 template <class I>
 struct StarGeometry {
@@ -51,10 +54,22 @@ struct StarGeometry {
   std::vector<Index> out_;  // scratch, reused from vertex to vertex (no allocation per vertex)
   std::vector<V3> r_;
 
+  bool too_far = false;  // a difference reached 2^40 (128-bit only): the results are void
+
   const V3& at(Index v) const { return local.empty() ? z[static_cast<size_t>(v)] : local.at(v); }
-  V3 rel(Index from, Index to) const {
+  V3 rel(Index from, Index to) {
     const V3 &a = at(from), &b = at(to);
-    return {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    V3 d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    if constexpr (std::is_same_v<I, Int128>) {
+      constexpr Int128 kLimit = Int128(1) << 40;
+      bool far = false;
+      for (const Int128& x : d) far = far || x >= kLimit || x <= -kLimit;
+      if (far) {
+        too_far = true;
+        return {};  // zeros: nothing downstream can overflow before the results are dropped
+      }
+    }
+    return d;
   }
   static V3 cross(const V3& u, const V3& w) {
     return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
@@ -62,19 +77,31 @@ struct StarGeometry {
   static I dot(const V3& u, const V3& w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; }
   static int sign(const I& x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
   static bool is_zero(const V3& u) { return sign(u[0]) == 0 && sign(u[1]) == 0 && sign(u[2]) == 0; }
-  // Twice the area vector of the face of h (the same from any corner).
-  const V3& normal(Index h) {
+  // Twice the area vector of the face of h (the same from any corner); one
+  // made from a difference too long is not kept.
+  V3 normal(Index h) {
     const auto& m = s.mesh();
     const Index f = m.face(h);
-    auto make = [&] { return cross(rel(m.origin(h), m.tip(h)), rel(m.origin(h), m.origin(m.prev(h)))); };
+    auto make = [&] {
+      const bool before = too_far;
+      too_far = false;
+      V3 n = cross(rel(m.origin(h), m.tip(h)), rel(m.origin(h), m.origin(m.prev(h))));
+      const bool keep = !too_far;
+      too_far = too_far || before;
+      return std::make_pair(n, keep);
+    };
     if (normals.empty()) {
       auto it = local_normals.find(f);
-      if (it == local_normals.end()) it = local_normals.emplace(f, make()).first;
-      return it->second;
+      if (it != local_normals.end()) return it->second;
+      auto [n, keep] = make();
+      if (keep) local_normals.emplace(f, n);
+      return n;
     }
-    auto& n = normals[static_cast<size_t>(f)];
-    if (!n) n = make();
-    return *n;
+    auto& slot = normals[static_cast<size_t>(f)];
+    if (slot) return *slot;
+    auto [n, keep] = make();
+    if (keep) slot = n;
+    return n;
   }
   // Faces out[from..to-1] (indices mod k) around v lie in one plane with one
   // orientation: every vertex of them in the plane of the first (degree 3),
@@ -150,89 +177,37 @@ class ScaledStar {
  public:
   ScaledStar(const Surface& s, Index only) {
     std::vector<Index> vs;
-    if (only == mesh::kNone) {
-      for (Index v = 0; v < s.mesh().num_vertices(); ++v) vs.push_back(v);
-    } else {
+    if (only != mesh::kNone) {
       vs.push_back(only);
       for (Index h : s.mesh().outgoing(only)) vs.push_back(s.mesh().tip(h));
     }
-    // Coordinates read from decimal or binary files mostly have power-of-two
-    // denominators (every double does): then the common denominator is the
-    // largest of them and scaling is a shift, with no gcd (at 104K vertices
-    // the lcm chain took most of the classification's time).
-    bool dyadic = true;
-    mp_bitcnt_t max_shift = 0;
-    for (Index v : vs)
-      for (const Rational& c : s.positions()[static_cast<size_t>(v)]) {
-        const mpz_srcptr den = c.get_den_mpz_t();
-        const mp_bitcnt_t k = mpz_scan1(den, 0);
-        if (mpz_sizeinbase(den, 2) != k + 1) dyadic = false;  // not a power of two
-        max_shift = (std::max)(max_shift, k);
-      }
-    mpz_class d = 1;
-    if (dyadic) {
-      mpz_mul_2exp(d.get_mpz_t(), d.get_mpz_t(), max_shift);
-    } else {
-      // few distinct denominators (decimal files: 10^k, halved by midpoints)
-      for (Index v : vs)
-        for (const Rational& c : s.positions()[static_cast<size_t>(v)])
-          if (!mpz_divisible_p(d.get_mpz_t(), c.get_den_mpz_t())) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), c.get_den_mpz_t());
-    }
-    // q·d for each coordinate q: a shift, or a product with d / den(q), kept
-    // for each denominator that fits a machine word (a division per
-    // coordinate was half the conversion's time).
-    std::unordered_map<unsigned long, mpz_class> factors;  // den -> d / den
-    mpz_class f;
-    auto scaled = [&](const Rational& q, mpz_class& out) {
-      if (dyadic) {
-        mpz_mul_2exp(out.get_mpz_t(), q.get_num_mpz_t(), max_shift - mpz_scan1(q.get_den_mpz_t(), 0));
-        return;
-      }
-      const mpz_class* fac = &f;
-      if (mpz_fits_ulong_p(q.get_den_mpz_t())) {
-        auto [it, fresh] = factors.try_emplace(mpz_get_ui(q.get_den_mpz_t()));
-        if (fresh) mpz_divexact(it->second.get_mpz_t(), d.get_mpz_t(), q.get_den_mpz_t());
-        fac = &it->second;
+    detail::ScaledCoordinates sc = detail::scale_to_integers(s.positions(), only == mesh::kNone ? nullptr : &vs);
+    auto fill = [&](auto& g, auto& z) {
+      if (only == mesh::kNone) {
+        g.z = std::move(z);
+        g.normals.resize(static_cast<size_t>(s.mesh().num_faces()));
       } else {
-        mpz_divexact(f.get_mpz_t(), d.get_mpz_t(), q.get_den_mpz_t());
+        for (size_t i = 0; i < vs.size(); ++i) g.local.emplace(vs[i], z[i]);
       }
-      mpz_mul(out.get_mpz_t(), q.get_num_mpz_t(), fac->get_mpz_t());
     };
-    // 128-bit coordinates when every scaled one is below 2^39, filled
-    // directly; else (rare) GMP integers.
-    std::vector<std::array<Int128, 3>> zs(vs.size());
-    bool small = true;
-    mpz_class t;
-    for (size_t i = 0; i < vs.size() && small; ++i) {
-      const Point3& p = s.positions()[static_cast<size_t>(vs[i])];
-      for (size_t c = 0; c < 3 && small; ++c) {
-        scaled(p[c], t);
-        small = mpz_sizeinbase(t.get_mpz_t(), 2) < 39;
-        if (small) zs[i][c] = static_cast<Int128>(t.get_si());
-      }
-    }
-    auto fill = [&](auto& g, auto&& coordinate) {
-      for (size_t i = 0; i < vs.size(); ++i) {
-        typename std::decay_t<decltype(g)>::V3 p{coordinate(i, 0), coordinate(i, 1), coordinate(i, 2)};
-        if (only == mesh::kNone) g.z.push_back(p);
-        else g.local.emplace(vs[i], p);
-      }
-      if (only == mesh::kNone) g.normals.resize(static_cast<size_t>(s.mesh().num_faces()));
-    };
-    if (small) {
-      fill(small_.emplace(StarGeometry<Int128>{s, {}, {}, {}, {}, {}, {}}), [&](size_t i, size_t c) { return zs[i][c]; });
-    } else {
-      zs = {};
-      fill(big_.emplace(StarGeometry<mpz_class>{s, {}, {}, {}, {}, {}, {}}), [&](size_t i, size_t c) {
-        mpz_class x;
-        scaled(s.positions()[static_cast<size_t>(vs[i])][c], x);
-        return x;
-      });
-    }
+    if (sc.small) fill(small_.emplace(StarGeometry<Int128>{s, {}, {}, {}, {}, {}, {}, false}), sc.narrow);
+    else fill(big_.emplace(StarGeometry<mpz_class>{s, {}, {}, {}, {}, {}, {}, false}), sc.wide);
   }
   bool flat_star(Index v) {
-    if (small_) return small_->coplanar(v) || small_->crease(v);
-    return big_->coplanar(v) || big_->crease(v);
+    if (!small_) return big_->coplanar(v) || big_->crease(v);
+    small_->too_far = false;
+    const bool flat = small_->coplanar(v) || small_->crease(v);
+    if (!small_->too_far) return flat;
+    // A long edge in this star: its coordinates in GMP integers.
+    const Surface& s = small_->s;
+    StarGeometry<mpz_class> g{s, {}, {}, {}, {}, {}, {}, false};
+    auto put = [&](Index u) {
+      std::array<mpz_class, 3>& p = g.local[u];
+      for (size_t c = 0; c < 3; ++c) detail::set_mpz(p[c], small_->at(u)[c]);
+    };
+    put(v);
+    for (Index h : s.mesh().outgoing(v)) put(s.mesh().tip(h));
+    return g.coplanar(v) || g.crease(v);
   }
 
  private:
