@@ -1,17 +1,13 @@
 #include "systole/mesh/halfedge_mesh.hpp"
 
 #include <numeric>
-#include <unordered_map>
 
+#include "edge_groups.hpp"
 #include "systole/errors.hpp"
 
 namespace systole::mesh {
 
 namespace {
-std::uint64_t key(Index u, Index v) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(u)) << 32) | static_cast<std::uint32_t>(v);
-}
-
 struct UnionFind {
   std::vector<Index> parent;
   explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
@@ -104,39 +100,69 @@ void HalfedgeMesh::finish_boundary_and_vertices(Index num_vertices_hint, bool fr
 }
 
 HalfedgeMesh HalfedgeMesh::from_triangles(Index num_vertices, const std::vector<std::array<Index, 3>>& tris) {
+  // Sides 3f + i (from t[i] to t[i + 1]) are checked in that order and the
+  // first problem is reported: a vertex out of range or repeated, or a side
+  // that finds its edge's halfedge in its direction taken.
+  const std::uint32_t P = static_cast<std::uint32_t>(3 * tris.size());
+  auto from = [&](std::uint32_t p) { return tris[p / 3][p % 3]; };
+  auto to = [&](std::uint32_t p) { return tris[p / 3][(p % 3 + 1) % 3]; };
+  std::uint32_t valid = P;  // sides before this one are well formed
+  for (std::uint32_t p = 0; p < P && valid == P; ++p) {
+    const Index u = from(p), v = to(p);
+    if (u < 0 || u >= num_vertices || v < 0 || v >= num_vertices || u == v) valid = p;
+  }
+  const detail::EdgeGroups groups = detail::group_sides(num_vertices, tris, [&](std::uint32_t p) { return p < valid; });
+  // Edges are numbered in the order of their first side; halfedge 2e runs
+  // along that side, 2e + 1 the other way.
+  std::vector<Index> group_at(valid, kNone);  // the group whose first side is p
+  for (size_t g = 0; g < groups.size(); ++g) group_at[groups.side[groups.start[g]]] = static_cast<Index>(g);
+  std::vector<Index> edge_of(groups.size(), kNone);
+  Index edges = 0;
+  for (std::uint32_t p = 0; p < valid; ++p)
+    if (group_at[p] != kNone) edge_of[static_cast<size_t>(group_at[p])] = edges++;
+  group_at = {};
+  std::vector<Index> he(valid, kNone);
+  std::uint32_t conflict = valid;  // the first side finding its halfedge taken
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const std::uint32_t first = groups.side[groups.start[g]];
+    const Index e = edge_of[g];
+    bool twin_taken = false;
+    he[first] = 2 * e;
+    for (std::uint32_t k = groups.start[g] + 1; k < groups.start[g + 1]; ++k) {
+      const std::uint32_t p = groups.side[k];
+      if (from(p) == from(first) || twin_taken) {
+        conflict = (std::min)(conflict, p);
+        break;  // the sides after it in this group come later still
+      }
+      he[p] = 2 * e + 1;
+      twin_taken = true;
+    }
+  }
+  if (conflict < valid) {
+    const std::uint32_t p = conflict;
+    throw UnsupportedSurface("edge (" + std::to_string(from(p)) + "," + std::to_string(to(p)) + ") of face " +
+                             std::to_string(p / 3) +
+                             " is used twice in the same direction: nonmanifold edge or inconsistent orientation");
+  }
+  if (valid < P) {
+    const std::uint32_t p = valid;
+    const Index u = from(p), v = to(p);
+    if (u < 0 || u >= num_vertices || v < 0 || v >= num_vertices)
+      throw InvalidInput("face " + std::to_string(p / 3) + " has a vertex index out of range");
+    throw UnsupportedSurface("face " + std::to_string(p / 3) + " repeats vertex " + std::to_string(u));
+  }
   HalfedgeMesh m;
-  std::unordered_map<std::uint64_t, Index> he;  // directed (u,v) -> halfedge
-  he.reserve(tris.size() * 4);
+  for (Index e = 0; e < edges; ++e) m.new_edge();
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const std::uint32_t first = groups.side[groups.start[g]];
+    const Index h = 2 * edge_of[g];
+    m.origin_[static_cast<size_t>(h)] = from(first);
+    m.origin_[static_cast<size_t>(h + 1)] = to(first);
+  }
   m.face_he_.reserve(tris.size());
   for (size_t f = 0; f < tris.size(); ++f) {
-    const auto& t = tris[f];
-    std::array<Index, 3> hs{};
-    for (int i = 0; i < 3; ++i) {
-      Index u = t[static_cast<size_t>(i)], v = t[static_cast<size_t>((i + 1) % 3)];
-      if (u < 0 || u >= num_vertices || v < 0 || v >= num_vertices)
-        throw InvalidInput("face " + std::to_string(f) + " has a vertex index out of range");
-      if (u == v) throw UnsupportedSurface("face " + std::to_string(f) + " repeats vertex " + std::to_string(u));
-      auto it = he.find(key(u, v));
-      Index h;
-      if (it == he.end()) {
-        Index e = m.new_edge();
-        h = 2 * e;
-        he.emplace(key(u, v), h);
-        he.emplace(key(v, u), h + 1);
-        m.origin_[static_cast<size_t>(h)] = u;
-        m.origin_[static_cast<size_t>(h + 1)] = v;
-      } else {
-        h = it->second;
-        if (!m.is_boundary(h) || m.next_[static_cast<size_t>(h)] != kNone)
-          throw UnsupportedSurface("edge (" + std::to_string(u) + "," + std::to_string(v) + ") of face " +
-                                   std::to_string(f) +
-                                   " is used twice in the same direction: nonmanifold edge or inconsistent "
-                                   "orientation");
-      }
-      hs[static_cast<size_t>(i)] = h;
-    }
     Index fi = m.new_face();
-    m.set_face(fi, hs[0], hs[1], hs[2]);
+    m.set_face(fi, he[3 * f], he[3 * f + 1], he[3 * f + 2]);
   }
   m.finish_boundary_and_vertices(num_vertices, false);
   return m;

@@ -1,10 +1,9 @@
 #include "systole/mesh/soup_analysis.hpp"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
-#include <unordered_map>
 
+#include "edge_groups.hpp"
 #include "orientation_parity.hpp"
 #include "systole/errors.hpp"
 
@@ -20,11 +19,6 @@ struct DSU {
   }
   void unite(Index a, Index b) { p[static_cast<size_t>(find(a))] = find(b); }
 };
-
-std::uint64_t ukey(Index a, Index b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
 
 std::string ids(const std::vector<Index>& v, size_t limit) {
   std::string s;
@@ -53,117 +47,129 @@ std::vector<std::string> SoupReport::problems(size_t limit) const {
 
 SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 3>>* oriented) {
   SoupReport r;
-  const size_t F = soup.triangles.size();
+  const auto& T = soup.triangles;
+  const size_t F = T.size();
   const Index V = soup.num_vertices;
-  // Undirected edges -> list of (face, +1 if the face runs a→b with a<b).
-  std::unordered_map<std::uint64_t, std::vector<std::pair<Index, int>>> edges;
-  edges.reserve(F * 2);
-  std::vector<char> used(static_cast<size_t>(V), 0);
+  std::vector<char> used(static_cast<size_t>(V), 0), degenerate(F, 0);
   for (size_t f = 0; f < F; ++f) {
-    const auto& t = soup.triangles[f];
-    for (Index v : t) used[static_cast<size_t>(v)] = 1;
-    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
-      r.repeated_vertex_faces.push_back(static_cast<Index>(f));
-      continue;
+    const auto& t = T[f];
+    for (Index v : t) {
+      if (v < 0 || v >= V)
+        throw InvalidInput("face " + std::to_string(f) + " has a vertex index out of range (" + std::to_string(v) + ")");
+      used[static_cast<size_t>(v)] = 1;
     }
-    for (int i = 0; i < 3; ++i) {
-      Index a = t[static_cast<size_t>(i)], b = t[static_cast<size_t>((i + 1) % 3)];
-      edges[ukey(a, b)].push_back({static_cast<Index>(f), a < b ? 1 : -1});
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+      degenerate[f] = 1;
+      r.repeated_vertex_faces.push_back(static_cast<Index>(f));
     }
   }
   for (Index v = 0; v < V; ++v)
     if (!used[static_cast<size_t>(v)]) r.isolated_vertices.push_back(v);
-  r.edges = static_cast<Index>(edges.size());
+  auto end_a = [&](std::uint32_t p) { return T[p / 3][p % 3]; };
+  auto end_b = [&](std::uint32_t p) { return T[p / 3][(p % 3 + 1) % 3]; };
+  // Every side with two distinct ends, by undirected edge. The edges of the
+  // surface are those of the faces without a repeated vertex; the faces with
+  // one still join the fans at their vertices (below).
+  const detail::EdgeGroups groups = detail::group_sides(V, T, [&](std::uint32_t p) { return end_a(p) != end_b(p); });
+  auto face_of = [](std::uint32_t p) { return static_cast<Index>(p / 3); };
 
   // Orientation by 2-colouring faces across manifold edges: neighbours that
   // traverse their shared edge in the same direction need opposite parity.
+  // Fans: corner 3f + i (face f at its vertex t[i]) is joined to the corners
+  // of the same vertex in the faces sharing an edge with f there; a vertex is
+  // nonmanifold when its corners do not form a single class.
   std::vector<std::vector<std::pair<Index, int>>> adj(F);  // (neighbour, same-direction?)
-  DSU comp(F);
-  for (auto& [k, list] : edges) {
-    if (list.size() == 1) ++r.boundary_edges;
-    if (list.size() > 2) {
-      r.nonmanifold_edges.push_back({static_cast<Index>(k >> 32), static_cast<Index>(k & 0xffffffffu)});
+  DSU comp(F), corner(3 * F);
+  for (size_t f = 0; f < F; ++f)  // a vertex repeated in a face: one corner
+    for (size_t i = 0; i < 3; ++i)
+      for (size_t j = i + 1; j < 3; ++j)
+        if (T[f][i] == T[f][j]) corner.unite(static_cast<Index>(3 * f + i), static_cast<Index>(3 * f + j));
+  std::vector<std::uint32_t> list;  // the group's sides on faces without a repeated vertex
+  std::vector<std::uint32_t> edge_side;  // per surface edge: one of its sides
+  std::vector<std::uint32_t> edge_count;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    list.clear();
+    const std::uint32_t s0 = groups.side[groups.start[g]];
+    const Index lo = (std::min)(end_a(s0), end_b(s0));
+    Index first_lo = -1, first_hi = -1;
+    for (std::uint32_t k = groups.start[g]; k < groups.start[g + 1]; ++k) {
+      const std::uint32_t p = groups.side[k];
+      const std::uint32_t f = p / 3, i = p % 3, j = (i + 1) % 3;
+      // the corners of this face at the edge's smaller and larger end
+      const Index c_lo = static_cast<Index>(3 * f + (end_a(p) == lo ? i : j)), c_hi = static_cast<Index>(3 * f + (end_a(p) == lo ? j : i));
+      if (first_lo < 0) first_lo = c_lo, first_hi = c_hi;
+      corner.unite(first_lo, c_lo);
+      corner.unite(first_hi, c_hi);
+      if (!degenerate[f]) list.push_back(p);
     }
-    for (size_t i = 1; i < list.size(); ++i) comp.unite(list[0].first, list[i].first);
+    if (list.empty()) continue;
+    edge_side.push_back(list[0]);
+    edge_count.push_back(static_cast<std::uint32_t>(list.size()));
+    if (list.size() == 1) ++r.boundary_edges;
+    if (list.size() > 2) r.nonmanifold_edges.push_back({lo, (std::max)(end_a(s0), end_b(s0))});
+    for (size_t i = 1; i < list.size(); ++i) comp.unite(face_of(list[0]), face_of(list[i]));
     if (list.size() == 2) {
-      int same = list[0].second == list[1].second;
-      adj[static_cast<size_t>(list[0].first)].push_back({list[1].first, same});
-      adj[static_cast<size_t>(list[1].first)].push_back({list[0].first, same});
+      const int same = (end_a(list[0]) < end_b(list[0])) == (end_a(list[1]) < end_b(list[1]));
+      adj[static_cast<size_t>(face_of(list[0]))].push_back({face_of(list[1]), same});
+      adj[static_cast<size_t>(face_of(list[1]))].push_back({face_of(list[0]), same});
     }
   }
+  r.edges = static_cast<Index>(edge_side.size());
   std::sort(r.nonmanifold_edges.begin(), r.nonmanifold_edges.end());
   std::vector<int> parity;
   std::vector<char> comp_orientable(F, 1);
   for (Index f : detail::orientation_parity(adj, parity)) comp_orientable[static_cast<size_t>(comp.find(f))] = 0;
-
-  // Nonmanifold vertices: incident faces joined through edges at the vertex
-  // must form a single fan.
   {
-    std::vector<std::vector<Index>> vfaces(static_cast<size_t>(V));
-    for (size_t f = 0; f < F; ++f)
-      for (Index v : soup.triangles[f]) vfaces[static_cast<size_t>(v)].push_back(static_cast<Index>(f));
-    for (Index v = 0; v < V; ++v) {
-      auto& fs = vfaces[static_cast<size_t>(v)];
-      if (fs.size() < 2) continue;
-      std::sort(fs.begin(), fs.end());
-      fs.erase(std::unique(fs.begin(), fs.end()), fs.end());
-      std::map<Index, Index> local;
-      for (size_t i = 0; i < fs.size(); ++i) local[fs[i]] = static_cast<Index>(i);
-      DSU d(fs.size());
-      // faces sharing an edge (v, w)
-      std::unordered_map<Index, Index> first_with;
-      for (Index f : fs) {
-        const auto& t = soup.triangles[static_cast<size_t>(f)];
-        for (Index w : t) {
-          if (w == v) continue;
-          auto it = first_with.find(w);
-          if (it == first_with.end()) first_with[w] = f;
-          else d.unite(local[f], local[it->second]);
-        }
-      }
-      Index root = d.find(0);
-      for (size_t i = 1; i < fs.size(); ++i)
-        if (d.find(static_cast<Index>(i)) != root) {
-          r.nonmanifold_vertices.push_back(v);
-          break;
-        }
+    std::vector<Index> fan(static_cast<size_t>(V), kNone);  // the class of the vertex's first corner
+    std::vector<char> bad(static_cast<size_t>(V), 0);
+    for (size_t c = 0; c < 3 * F; ++c) {
+      const Index v = T[c / 3][c % 3];
+      const Index k = corner.find(static_cast<Index>(c));
+      Index& first = fan[static_cast<size_t>(v)];
+      if (first == kNone) first = k;
+      else if (first != k) bad[static_cast<size_t>(v)] = 1;
     }
+    for (Index v = 0; v < V; ++v)
+      if (bad[static_cast<size_t>(v)]) r.nonmanifold_vertices.push_back(v);
   }
 
-  // Components (over faces) with their Euler characteristic.
-  std::unordered_map<Index, size_t> cid;
+  // Components (over faces, numbered in order of their first face) with
+  // their Euler characteristic.
+  std::vector<Index> cid(F, kNone);  // by root face
   for (size_t f = 0; f < F; ++f) {
-    Index c = comp.find(static_cast<Index>(f));
-    if (!cid.count(c)) {
-      cid[c] = r.components.size();
+    Index& c = cid[static_cast<size_t>(comp.find(static_cast<Index>(f)))];
+    if (c == kNone) {
+      c = static_cast<Index>(r.components.size());
       r.components.emplace_back();
     }
   }
-  std::vector<char> vseen(static_cast<size_t>(V), 0);
+  auto component_of = [&](Index f) { return cid[static_cast<size_t>(comp.find(f))]; };
   std::vector<Index> vcomp(static_cast<size_t>(V), kNone);
   for (size_t f = 0; f < F; ++f) {
-    ComponentTopology& c = r.components[cid[comp.find(static_cast<Index>(f))]];
+    const Index id = component_of(static_cast<Index>(f));
+    ComponentTopology& c = r.components[static_cast<size_t>(id)];
     ++c.faces;
     if (!comp_orientable[static_cast<size_t>(comp.find(static_cast<Index>(f)))]) c.orientable = false;
-    for (Index v : soup.triangles[f]) {
-      if (vseen[static_cast<size_t>(v)]) {
-        if (vcomp[static_cast<size_t>(v)] != static_cast<Index>(cid[comp.find(static_cast<Index>(f))])) c.manifold = false;
+    for (Index v : T[f]) {
+      Index& vc = vcomp[static_cast<size_t>(v)];
+      if (vc != kNone) {
+        if (vc != id) c.manifold = false;
         continue;
       }
-      vseen[static_cast<size_t>(v)] = 1;
-      vcomp[static_cast<size_t>(v)] = static_cast<Index>(cid[comp.find(static_cast<Index>(f))]);
+      vc = id;
       ++c.vertices;
     }
   }
   // Boundary loops: components of the graph of boundary edges.
   DSU bl(static_cast<size_t>(V));
   std::vector<char> on_boundary(static_cast<size_t>(V), 0);
-  for (auto& [k, list] : edges) {
-    ComponentTopology& c = r.components[cid[comp.find(list[0].first)]];
+  for (size_t e = 0; e < edge_side.size(); ++e) {
+    const std::uint32_t p = edge_side[e];
+    ComponentTopology& c = r.components[static_cast<size_t>(component_of(face_of(p)))];
     ++c.edges;
-    if (list.size() > 2) c.manifold = false;
-    if (list.size() == 1) {
-      Index a = static_cast<Index>(k >> 32), b = static_cast<Index>(k & 0xffffffffu);
+    if (edge_count[e] > 2) c.manifold = false;
+    if (edge_count[e] == 1) {
+      const Index a = end_a(p), b = end_b(p);
       bl.unite(a, b);
       on_boundary[static_cast<size_t>(a)] = on_boundary[static_cast<size_t>(b)] = 1;
     }
@@ -177,7 +183,7 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
     ++r.components[static_cast<size_t>(vcomp[static_cast<size_t>(v)])].boundary_loops;
   }
   for (Index v : r.nonmanifold_vertices) r.components[static_cast<size_t>(vcomp[static_cast<size_t>(v)])].manifold = false;
-  for (Index f : r.repeated_vertex_faces) r.components[cid[comp.find(f)]].manifold = false;
+  for (Index f : r.repeated_vertex_faces) r.components[static_cast<size_t>(component_of(f))].manifold = false;
   for (auto& c : r.components) {
     c.euler = static_cast<long>(c.vertices) - c.edges + c.faces;
     long k = 2 - c.euler - c.boundary_loops;
