@@ -206,9 +206,10 @@ struct FastNum {
 
 // Values by edge or face, either all given or each made on first use: exact
 // and ball replays touch few faces, and making every face's exact root up
-// front cost 0.5 s on the 208K subdivided armadillo. Storage for values made
-// on use is allocated at the first use (a fast run never touches its exact
-// or ball tables: 0.13 KB per face at 832K faces).
+// front cost 0.5 s on the 208K subdivided armadillo. Values made on use are
+// kept in a hash map: a table with a slot per element, allocated at the
+// first use, held 0.28 KB per face at 832K faces (a 192-bit ball is 48
+// bytes) for the few thousand elements the replays read.
 template <class U>
 class PerElement {
  public:
@@ -232,15 +233,14 @@ class PerElement {
   }
 
  private:
-  // Empty optionals until made (a vector of Exprs would construct and
-  // intern a zero per element: 6% of the exact replays' time).
+  // References stay valid: the map's nodes never move.
   [[gnu::noinline]] const U& made(size_t i) const {
-    if (made_.empty()) made_.resize(n_);
-    if (!made_[i]) made_[i] = make_(i);
-    return *made_[i];
+    auto it = made_.find(i);
+    if (it == made_.end()) it = made_.emplace(i, make_(i)).first;
+    return it->second;
   }
   std::vector<U> v_;
-  mutable std::vector<std::optional<U>> made_;
+  mutable std::unordered_map<size_t, U> made_;
   size_t n_ = 0;  // 0: all given
   std::function<U(size_t)> make_;
 };
@@ -720,6 +720,7 @@ class Engine {
         continue;
       }
       if (ev.version != list_version_[static_cast<size_t>(ev.id)]) continue;  // stale
+      bound_replay_memos();
       const std::size_t before = st_.windows_processed;
       propagate_list(ev.id);
       if (opt.progress && (before >> 16) != (st_.windows_processed >> 16)) {
@@ -727,6 +728,23 @@ class Engine {
         opt.progress(st_.windows_processed, settled_count);
       }
     }
+  }
+
+  // The replays' memos (images, windows and distances by record) serve the
+  // replays of one neighbourhood; kept whole they held 48 MB at 832K faces.
+  // Between events nothing refers into them, so past a bound they are
+  // dropped and what a later replay needs is made again.
+  static constexpr size_t kMemoLimit = 1 << 13;
+  void bound_replay_memos() {
+    if (exact_images_.size() + exact_windows_.size() + exact_drs_.size() + ball_images_.size() + ball_windows_.size() +
+            ball_drs_.size() <= kMemoLimit)
+      return;
+    exact_images_.clear();
+    exact_windows_.clear();
+    exact_drs_.clear();
+    ball_images_.clear();
+    ball_windows_.clear();
+    ball_drs_.clear();
   }
 
   std::vector<double>& dist_approx() { return dist_approx_; }
