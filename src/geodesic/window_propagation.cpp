@@ -514,24 +514,30 @@ class Engine {
   };
   // The tree of windows, kept compactly: enough to replay any window exactly
   // and to trace paths back. One record per window made (exact mode keeps
-  // them all), 16 bytes; what only roots need is in RootRec (at 28 bytes a
-  // record, the records alone were 0.6 KB per face at 832K faces).
+  // them all), 12 bytes; what only roots and trims need is in RootRec and
+  // TrimRec (at 28 bytes a record, the records alone were 0.6 KB per face at
+  // 832K faces; at 16, with the trims' and roots' other window in the
+  // record, 0.42).
   struct Hist {
     std::int32_t parent;  // -1 for a root
     Index h;
-    std::int32_t origin;  // roots: pseudo-source vertex (>= 0) or -1 - source index
-    // kTrim records (parent = the window before trimming): origin = the
-    // window that beat it, k = 0 when p0 became that window's p1, 1 when p1
-    // became its p0. Roots of point sources: which of the face's edges.
+    // kTrim records (parent = the window before trimming): k = 0 when p0
+    // became the beating window's p1, 1 when p1 became its p0. Roots of
+    // point sources: which of the face's edges.
     std::int8_t k;
     Side side;
     End e0, e1;
   };
-  static_assert(sizeof(Hist) == 16);
+  static_assert(sizeof(Hist) == 12);
   struct RootRec {
-    std::int32_t hist;  // the root's record
-    std::int32_t dr;    // distance record of σ
-    Index h0;           // point sources: the face halfedge of the weights
+    std::int32_t hist;    // the root's record
+    std::int32_t dr;      // distance record of σ
+    Index h0;             // point sources: the face halfedge of the weights
+    std::int32_t origin;  // pseudo-source vertex (>= 0) or -1 - source index
+  };
+  struct TrimRec {
+    std::int32_t hist;    // the trim's record
+    std::int32_t beater;  // the record of the window that beat it
   };
   // Immutable records of how a distance was obtained (for exact replay).
   struct DR {
@@ -1055,7 +1061,7 @@ class Engine {
         v.sigma = U(0);  // not replayed: sigma_dr
       } else if (hr.side == kTrim) {
         v = memo.at(hr.parent);
-        const WindowValues<U>& other = replay(hr.origin, memo, geo, conv);
+        const WindowValues<U>& other = replay(trim_beater(chain[i]), memo, geo, conv);
         if (hr.k == 0) v.p0 = other.p1;
         else v.p1 = other.p0;
       } else {
@@ -1073,11 +1079,12 @@ class Engine {
   template <class U, class Conv>
   void root_image(std::int32_t r, const Geo<U>& geo, Conv conv, U& sx, U& sy) {
     const Hist& hr = hist_[static_cast<size_t>(r)];
-    if (hr.origin >= 0) {
+    const std::int32_t origin = root_rec(r).origin;
+    if (origin >= 0) {
       geo.right_apex(hr.h, sx, sy);
       return;
     }
-    const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - hr.origin)];
+    const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - origin)];
     for (auto& [h0, w] : face_weights<ExactNum>(sp)) {
       if (h0 != root_rec(r).h0) continue;
       std::array<U, 3> wk = {conv(w[static_cast<size_t>(hr.k)]), conv(w[static_cast<size_t>((hr.k + 1) % 3)]),
@@ -1203,15 +1210,30 @@ class Engine {
     hist_.push_back(h);
     return static_cast<std::int32_t>(hist_.size() - 1);
   }
-  std::int32_t new_root(Hist h, std::int32_t dr, Index h0) {
+  std::int32_t new_root(Hist h, std::int32_t origin, std::int32_t dr, Index h0) {
     const std::int32_t r = new_hist(h);
-    if (r >= 0) roots_rec_.push_back({r, dr, h0});
+    if (r >= 0) roots_rec_.push_back({r, dr, h0, origin});
     return r;
   }
-  // Roots are recorded in the order of their records: found by bisection.
+  std::int32_t new_trim(Hist h, std::int32_t beater) {
+    const std::int32_t r = new_hist(h);
+    if (r >= 0) trims_rec_.push_back({r, beater});
+    return r;
+  }
+  // Roots and trims are recorded in the order of their records: found by
+  // bisection.
   const RootRec& root_rec(std::int32_t r) const {
     auto it = std::lower_bound(roots_rec_.begin(), roots_rec_.end(), r, [](const RootRec& x, std::int32_t v) { return x.hist < v; });
     return *it;
+  }
+  std::int32_t trim_beater(std::int32_t r) const {
+    std::size_t lo = 0, hi = trims_rec_.size();
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (trims_rec_[mid].hist < r) lo = mid + 1;
+      else hi = mid;
+    }
+    return trims_rec_[lo].beater;
   }
 
   // A point source inside the face of halfedge h0 (non-boundary), given by its
@@ -1231,7 +1253,7 @@ class Engine {
       T dx = sx - L2;
       offer_vertex(m_.origin(h), frame_length(dx, sy, L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 1}));
       if (!m_.is_boundary(g)) {
-        std::int32_t hr = new_root({-1, g, -1 - src, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, new_dr({DR::kZero}), h0);
+        std::int32_t hr = new_root({-1, g, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, -1 - src, new_dr({DR::kZero}), h0);
         add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0);  // root 0: σ = 0
       }
     }
@@ -1257,7 +1279,7 @@ class Engine {
       if (m_.is_boundary(g)) continue;
       T sx, sy;
       geo_.right_apex(g, sx, sy);
-      std::int32_t hr = new_root({-1, g, v, -1, kRoot, kZero, kOne}, vdr, mesh::kNone);
+      std::int32_t hr = new_root({-1, g, -1, kRoot, kZero, kOne}, v, vdr, mesh::kNone);
       add_window(g, {sx, sy, N::zero(), N::one(), sigma}, src, hr, root);
     }
   }
@@ -1583,8 +1605,8 @@ class Engine {
           if (!at_least_zero(along(v_s, o_s)) || along(v_e, o_e) != 1 || along(o_e, v_s) != 1) return false;
           if (!(at_start ? beats(h, batch_[j], batch_[i], v.p0, o.p1) : beats(h, batch_[j], batch_[i], o.p0, v.p1))) return false;
           (at_start ? v.p0 : v.p1) = o_e;
-          batch_[i].w.hist =
-              new_hist({batch_[i].w.hist, h, batch_[j].w.hist, static_cast<std::int8_t>(at_start ? 0 : 1), kTrim, kZero, kOne});
+          batch_[i].w.hist = new_trim({batch_[i].w.hist, h, static_cast<std::int8_t>(at_start ? 0 : 1), kTrim, kZero, kOne},
+                                      batch_[j].w.hist);
           (at_start ? approx_[i].p0 : approx_[i].p1) = oe;
           (at_start ? approx_[i].d0 : approx_[i].d1) = at(approx_[i], oe);
           ++st_.windows_trimmed;
@@ -1757,7 +1779,7 @@ class Engine {
       if (!m_.is_boundary(g)) {
         End e0 = N::is_exact_zero(v.p0) ? kZero : kRayP0;  // ray through A
         End e1 = split ? kOne : kRayP1;                      // ray through C
-        std::int32_t hr = new_hist({w.hist, g, 0, -1, kLeft, e0, e1});
+        std::int32_t hr = new_hist({w.hist, g, -1, kLeft, e0, e1});
         add_window(g, child_values<T>(geo_, v, h, kLeft, e0, e1, zero, one), w.src, hr, w.root);
       }
     }
@@ -1766,7 +1788,7 @@ class Engine {
       if (!m_.is_boundary(g)) {
         End e0 = split ? kZero : kRayP0;                 // ray through C
         End e1 = N::is_exact_one(v.p1) ? kOne : kRayP1;  // ray through B
-        std::int32_t hr = new_hist({w.hist, g, 0, -1, kRight, e0, e1});
+        std::int32_t hr = new_hist({w.hist, g, -1, kRight, e0, e1});
         add_window(g, child_values<T>(geo_, v, h, kRight, e0, e1, zero, one), w.src, hr, w.root);
       }
     }
@@ -1824,7 +1846,7 @@ class Engine {
       out.push_back(edge_point(h, geoE_.hit(S.x, S.y, Q[i].first, Q[i].second, sqE(h))));
       edges.push_back(m_.edge(h));
     }
-    return hist_[static_cast<size_t>(chain[0])].origin;
+    return root_rec(chain[0]).origin;
   }
 
   // Walks provenance back to a source; builds the path target→source, then reverses.
@@ -1987,6 +2009,7 @@ class Engine {
   std::vector<char> dead_;
   detail::ChunkedVector<Hist> hist_;
   std::vector<RootRec> roots_rec_;
+  detail::ChunkedVector<TrimRec> trims_rec_;
   std::vector<DR> drs_;
   std::unordered_map<std::int32_t, WE> exact_windows_;
   std::unordered_map<std::int32_t, WindowValues<exact::Ball>> ball_windows_;
