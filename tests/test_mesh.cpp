@@ -168,6 +168,42 @@ TEST(SoupAnalysis, RepeatedVertexAndIsolatedVertex) {
   EXPECT_FALSE(r.manifold());
 }
 
+// A vertex id out of range is an input error naming the face, in both the
+// soup analysis and the halfedge construction. A fan of 40 triangles around
+// one vertex (a bucket of the edge grouping larger than its short sort)
+// and a face with a repeated vertex: the degenerate face is reported, the
+// fan's edges counted once each.
+TEST(SoupAnalysis, VertexIdOutOfRangeAndLargeFans) {
+  try {
+    mesh::analyze_soup(soup(3, {{0, 1, 2}, {0, 2, 7}}));
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("face 1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(HalfedgeMesh::from_triangles(3, {{0, 1, 2}, {0, 2, -1}}), InvalidInput);
+  std::vector<std::array<Index, 3>> fan;
+  const Index n = 40;
+  for (Index i = 1; i <= n; ++i) fan.push_back({0, i, i % n + 1});
+  fan.push_back({1, 1, 2});
+  mesh::SoupReport r = mesh::analyze_soup(soup(n + 1, fan));
+  EXPECT_EQ(r.repeated_vertex_faces, std::vector<Index>{n});
+  EXPECT_EQ(r.edges, 2 * n);
+  EXPECT_EQ(r.boundary_edges, n);
+  // The fan is a disc (41 - 80 + 40); the degenerate face, joined to it by no
+  // edge, is a component of its own whose vertices belong to the disc.
+  ASSERT_EQ(r.components.size(), 2u);
+  EXPECT_EQ(r.components[0].euler, 1);
+  EXPECT_EQ(r.components[0].boundary_loops, 1);
+  EXPECT_TRUE(r.components[0].manifold);
+  EXPECT_EQ(r.components[1].faces, 1);
+  EXPECT_FALSE(r.components[1].manifold);
+  fan.pop_back();
+  HalfedgeMesh m = HalfedgeMesh::from_triangles(n + 1, fan);
+  EXPECT_EQ(m.num_edges(), 2 * n);
+  EXPECT_EQ(static_cast<Index>(m.outgoing(0).size()), n);
+  EXPECT_TRUE(mesh::analyze_soup(soup(n + 1, fan)).nonmanifold_vertices.empty());
+}
+
 TEST(Gluing, SameSignTwiceIsReorientedOrNonorientable) {
   // Torus with the second triangle written clockwise: reorientable.
   std::vector<std::array<Index, 3>> f = {{0, 1, -3}, mesh::reverse_face({2, -1, -2})};
