@@ -354,6 +354,43 @@ TEST(Geometry, PlanarStarsWindingTwiceAreSaddles) {
   }
 }
 
+// The whole-surface corner and cone angles (double intervals, as `systole
+// info` reports them) enclose the same angles as the exact enclosures, at
+// most 2.1e-12 wide per corner; boundary halfedges are {0, 0}; a zero-area
+// face's corners are NaN. On a mesh with boundary (holes.off) and a grid
+// with a collinear (zero-area) triangle.
+TEST(Geometry, WholeSurfaceCornerAndConeAnglesEncloseTheExactOnes) {
+  SYSTOLE_REQUIRE_SHARED("holes.off");
+  Surface s = io::load_surface(test::shared_mesh("holes.off"));
+  const auto corners = geometry::corner_angles(s);
+  const auto cones = geometry::cone_angles(s, corners);
+  const auto& m = s.mesh();
+  for (Index h = 0; h < m.num_halfedges(); ++h) {
+    const auto& c = corners[static_cast<size_t>(h)];
+    if (m.is_boundary(h)) {
+      EXPECT_TRUE(c.lo == 0 && c.hi == 0) << h;
+      continue;
+    }
+    const auto e = geometry::corner_angle(s, h);
+    ASSERT_TRUE(c.lo <= e.hi && e.lo <= c.hi) << h;  // both certified: they overlap
+    EXPECT_LE(c.hi - c.lo, 2.1e-12) << h;
+  }
+  for (Index v = 0; v < m.num_vertices(); v += 7) {
+    const auto e = geometry::cone_angle(s, v);
+    const auto& c = cones[static_cast<size_t>(v)];
+    ASSERT_TRUE(c.lo <= e.hi && e.lo <= c.hi) << v;
+    EXPECT_LE(c.hi - c.lo, 1e-10) << v;
+  }
+  // (0,0), (1,0), (2,0) collinear: face 1 has zero area.
+  std::vector<geometry::Point3> X = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}};
+  Surface flat(mesh::HalfedgeMesh::from_triangles(4, {{0, 1, 3}, {0, 2, 1}, {1, 2, 3}}), X);
+  const auto fc = geometry::corner_angles(flat);
+  const Index h1 = flat.mesh().face_halfedge(1);
+  EXPECT_TRUE(std::isnan(fc[static_cast<size_t>(h1)].lo));
+  const Index h0 = flat.mesh().face_halfedge(0);
+  EXPECT_FALSE(std::isnan(fc[static_cast<size_t>(h0)].lo));
+}
+
 // An isolated vertex has an empty star (it turns by 0): classified without
 // touching the mesh around it (regression: classify_vertices read out of
 // bounds there, found by AddressSanitizer).

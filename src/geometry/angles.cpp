@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -403,6 +404,75 @@ Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, b
   return sg > 0 ? Curvature::kNegative : Curvature::kPositive;
 }
 }  // namespace
+
+std::vector<AngleEnclosure> corner_angles(const Surface& s) {
+  const auto& m = s.mesh();
+  const SquaredLengthBounds bounds = all_squared_length_bounds(s);
+  const Index H = m.num_halfedges();
+  std::vector<AngleEnclosure> out(static_cast<size_t>(H));
+  std::vector<Index> exact_ones;
+  // In blocks: the boxes with the rounding upward (unprotected, one mode
+  // switch per block), then libm's atan2 at the default rounding.
+  constexpr Index kBlock = 4096;
+  std::vector<std::array<double, 4>> box(kBlock);  // y_lo, y_hi, x_lo, x_hi
+  for (Index h0 = 0; h0 < H; h0 += kBlock) {
+    const Index h1 = (std::min)(H, h0 + kBlock);
+    {
+      using I = CGAL::Interval_nt<false>;
+      CGAL::Protect_FPU_rounding<true> upward;
+      auto sq = [&](Index g) {
+        const size_t e = static_cast<size_t>(m.edge(g));
+        return I(bounds.lo[e], bounds.hi[e]);
+      };
+      for (Index h = h0; h < h1; ++h) {
+        auto& bx = box[static_cast<size_t>(h - h0)];
+        bx = {0, 0, 0, 0};
+        if (m.is_boundary(h)) continue;
+        I b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
+        I x = b + a - c;
+        I h16 = 4 * a * b - x * x;
+        if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup())) {
+          exact_ones.push_back(h);
+          continue;
+        }
+        I y = CGAL::sqrt(h16);
+        bx = {y.inf(), y.sup(), x.inf(), x.sup()};
+      }
+    }
+    // atan2(y, x) for y > 0 increases with y and decreases with x, so the
+    // box's corners bound it; libm's atan2 is accurate to a few ulps, far
+    // inside the 1e-12 slack.
+    for (Index h = h0; h < h1; ++h) {
+      const auto& [ylo, yhi, xlo, xhi] = box[static_cast<size_t>(h - h0)];
+      if (ylo > 0) out[static_cast<size_t>(h)] = {std::atan2(ylo, xhi) - 1e-12, std::atan2(yhi, xlo) + 1e-12};
+    }
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (Index h : exact_ones)
+    out[static_cast<size_t>(h)] = exact::sign(s.heron16(m.face(h))) == 0 ? AngleEnclosure{nan, nan} : corner_angle(s, h);
+  return out;
+}
+
+std::vector<AngleEnclosure> cone_angles(const Surface& s, const std::vector<AngleEnclosure>& corners) {
+  const auto& m = s.mesh();
+  std::vector<AngleEnclosure> out(static_cast<size_t>(m.num_vertices()));
+  for (Index v = 0; v < m.num_vertices(); ++v) {
+    const Index start = m.vertex_halfedge(v);
+    if (start == mesh::kNone) continue;
+    double lo = 0, hi = 0;
+    Index h = start;
+    do {
+      if (!m.is_boundary(h)) {
+        // each sum rounded to nearest, then widened by an ulp: certified
+        lo = std::nextafter(lo + corners[static_cast<size_t>(h)].lo, -HUGE_VAL);
+        hi = std::nextafter(hi + corners[static_cast<size_t>(h)].hi, HUGE_VAL);
+      }
+      h = m.rotate_ccw(h);
+    } while (h != start);
+    out[static_cast<size_t>(v)] = {lo, hi};
+  }
+  return out;
+}
 
 Curvature classify_vertex(const Surface& s, Index v) {
   std::optional<ScaledStar> star;

@@ -1,5 +1,6 @@
 #include "systole/io/info.hpp"
 
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -23,17 +24,19 @@ GeometryReport geometry_of(const geometry::Surface& s) {
   GeometryReport g;
   const auto& m = s.mesh();
   g.area = s.total_area().decimal(12);
+  // Corner angles from double intervals (exact where those do not bound a
+  // corner): at 832K faces building two expressions per corner took 20 s.
+  const std::vector<geometry::AngleEnclosure> corners = geometry::corner_angles(s);
   bool first = true;
   for (Index f = 0; f < m.num_faces(); ++f) {
-    if (exact::sign(s.heron16(f)) == 0) {
+    Index h = m.face_halfedge(f);
+    if (std::isnan(corners[static_cast<size_t>(h)].lo)) {  // zero area, decided exactly
       g.degenerate_faces.push_back(f);
       continue;
     }
-    Index h = m.face_halfedge(f);
     for (int k = 0; k < 3; ++k, h = m.next(h)) {
-      auto a = geometry::corner_angle(s, h);
       double d[2];
-      to_degrees(a, d);
+      to_degrees(corners[static_cast<size_t>(h)], d);
       if (first || d[0] < g.min_corner_deg[0]) g.min_corner_deg[0] = d[0], g.min_corner_deg[1] = d[1];
       if (first || d[1] > g.max_corner_deg[1]) g.max_corner_deg[0] = d[0], g.max_corner_deg[1] = d[1];
       first = false;
@@ -42,9 +45,10 @@ GeometryReport geometry_of(const geometry::Surface& s) {
   if (!g.degenerate_faces.empty()) return g;  // angles at a zero-area face are undefined
   double lo = 0, hi = 0;
   const std::vector<geometry::Curvature> curvature = geometry::classify_vertices(s);
+  const std::vector<geometry::AngleEnclosure> cones = geometry::cone_angles(s, corners);
   for (Index v = 0; v < m.num_vertices(); ++v) {
     if (m.vertex_halfedge(v) == mesh::kNone) continue;
-    auto a = geometry::cone_angle(s, v);
+    const geometry::AngleEnclosure& a = cones[static_cast<size_t>(v)];
     if (g.min_cone_vertex == mesh::kNone || a.mid() < lo) lo = a.mid(), g.min_cone_vertex = v;
     if (g.max_cone_vertex == mesh::kNone || a.mid() > hi) hi = a.mid(), g.max_cone_vertex = v;
     switch (curvature[static_cast<size_t>(v)]) {

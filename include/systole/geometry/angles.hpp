@@ -24,6 +24,14 @@ struct AngleEnclosure {
 AngleEnclosure corner_angle(const Surface& s, Index h);
 /// Sum of corner angles at v.
 AngleEnclosure cone_angle(const Surface& s, Index v);
+/// corner_angle of every corner, by halfedge (boundary halfedges: {0, 0};
+/// corners of zero-area faces, where the angle is undefined: NaN), for
+/// reports over a whole surface: enclosed from double intervals of the
+/// squared lengths (width about 2e-12) where they bound the corner, else as
+/// corner_angle. No expression is built for the common case.
+std::vector<AngleEnclosure> corner_angles(const Surface& s);
+/// cone_angle of every vertex from corner_angles (certified sums).
+std::vector<AngleEnclosure> cone_angles(const Surface& s, const std::vector<AngleEnclosure>& corners);
 
 enum class Curvature { kFlat, kPositive, kNegative };
 /// Exact classification of the cone angle at v against 2π (interior) or π
