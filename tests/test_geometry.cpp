@@ -355,8 +355,8 @@ TEST(Geometry, PlanarStarsWindingTwiceAreSaddles) {
 }
 
 // The whole-surface corner and cone angles (double intervals, as `systole
-// info` reports them) enclose the same angles as the exact enclosures, at
-// most 2.1e-12 wide per corner; boundary halfedges are {0, 0}; a zero-area
+// info` reports them) contain the exact enclosures and are at most 2.1e-12
+// wide per corner; boundary halfedges are {0, 0}; a zero-area
 // face's corners are NaN. On a mesh with boundary (holes.off) and a grid
 // with a collinear (zero-area) triangle.
 TEST(Geometry, WholeSurfaceCornerAndConeAnglesEncloseTheExactOnes) {
@@ -371,14 +371,15 @@ TEST(Geometry, WholeSurfaceCornerAndConeAnglesEncloseTheExactOnes) {
       EXPECT_TRUE(c.lo == 0 && c.hi == 0) << h;
       continue;
     }
+    // the exact enclosure is some 1e-15 wide, well inside the 1e-12 slack
     const auto e = geometry::corner_angle(s, h);
-    ASSERT_TRUE(c.lo <= e.hi && e.lo <= c.hi) << h;  // both certified: they overlap
+    ASSERT_TRUE(c.lo <= e.lo && e.hi <= c.hi) << h;
     EXPECT_LE(c.hi - c.lo, 2.1e-12) << h;
   }
   for (Index v = 0; v < m.num_vertices(); v += 7) {
     const auto e = geometry::cone_angle(s, v);
     const auto& c = cones[static_cast<size_t>(v)];
-    ASSERT_TRUE(c.lo <= e.hi && e.lo <= c.hi) << v;
+    ASSERT_TRUE(c.lo <= e.lo && e.hi <= c.hi) << v;
     EXPECT_LE(c.hi - c.lo, 1e-10) << v;
   }
   // (0,0), (1,0), (2,0) collinear: face 1 has zero area.
