@@ -1079,14 +1079,14 @@ class Engine {
   template <class U, class Conv>
   void root_image(std::int32_t r, const Geo<U>& geo, Conv conv, U& sx, U& sy) {
     const Hist& hr = hist_[static_cast<size_t>(r)];
-    const std::int32_t origin = root_rec(r).origin;
-    if (origin >= 0) {
+    const RootRec& root = root_rec(r);
+    if (root.origin >= 0) {
       geo.right_apex(hr.h, sx, sy);
       return;
     }
-    const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - origin)];
+    const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - root.origin)];
     for (auto& [h0, w] : face_weights<ExactNum>(sp)) {
-      if (h0 != root_rec(r).h0) continue;
+      if (h0 != root.h0) continue;
       std::array<U, 3> wk = {conv(w[static_cast<size_t>(hr.k)]), conv(w[static_cast<size_t>((hr.k + 1) % 3)]),
                              conv(w[static_cast<size_t>((hr.k + 2) % 3)])};
       point_image(geo, hr.h, wk, sx, sy);
@@ -1222,19 +1222,18 @@ class Engine {
   }
   // Roots and trims are recorded in the order of their records: found by
   // bisection.
-  const RootRec& root_rec(std::int32_t r) const {
-    auto it = std::lower_bound(roots_rec_.begin(), roots_rec_.end(), r, [](const RootRec& x, std::int32_t v) { return x.hist < v; });
-    return *it;
-  }
-  std::int32_t trim_beater(std::int32_t r) const {
-    std::size_t lo = 0, hi = trims_rec_.size();
+  template <class Table>
+  static const auto& side_record(const Table& t, std::int32_t r) {
+    std::size_t lo = 0, hi = t.size();
     while (lo < hi) {
       const std::size_t mid = lo + (hi - lo) / 2;
-      if (trims_rec_[mid].hist < r) lo = mid + 1;
+      if (t[mid].hist < r) lo = mid + 1;
       else hi = mid;
     }
-    return trims_rec_[lo].beater;
+    return t[lo];
   }
+  const RootRec& root_rec(std::int32_t r) const { return side_record(roots_rec_, r); }
+  std::int32_t trim_beater(std::int32_t r) const { return side_record(trims_rec_, r).beater; }
 
   // A point source inside the face of halfedge h0 (non-boundary), given by its
   // weights on the corners origin(h0), tip(h0), apex. Windows go out through

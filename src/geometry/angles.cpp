@@ -268,9 +268,10 @@ namespace {
 // counting the turns: the angle passes a multiple of 2π exactly when z goes
 // from below the real axis to on or above it. Where an intermediate z_k is
 // too close to the real axis for its interval, it is safe only near the
-// negative half (an angle near an odd multiple of π, where no such pass can
-// hide: a corner turns by less than π); near the positive half the verdict
-// is kUnknown. At the end, near the positive half is kNear: the angle sum is
+// negative half (an angle near an odd multiple of π: a corner turns by less
+// than π, so whether it passed 2πm on the way there is read from the side of
+// the imaginary axis it came from); near the positive half the verdict is
+// kUnknown. At the end, near the positive half is kNear: the angle sum is
 // within rounding of 2π·m, and m = 1 (interior) is for the exact tests.
 // (libm's atan2, two per corner, was half the classification's time.)
 // `sq` gives certified double bounds of an edge's squared length. The
@@ -290,7 +291,7 @@ Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bou
     return I(x.lo(), x.hi());
   };
   CGAL::Protect_FPU_rounding<true> upward;
-  I re(1), im(0);
+  I re(1), im(0), prev_re(1);
   bool below = false;  // z_k strictly below the real axis
   long turns = 0;      // passes of 2π so far
   const Index start = m.vertex_halfedge(v);
@@ -321,11 +322,23 @@ Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bou
       re = r;
       im = i;
       const bool last = m.rotate_ccw(h) == start;
-      bool now_below;
-      if (im.sup() < 0) now_below = true;
-      else if (im.inf() > 0) now_below = false;
-      else if (re.sup() < 0) now_below = false;  // near an odd multiple of π
-      else if (last && re.inf() > 0) {
+      bool now_below, pass;  // pass: this corner took the angle past a multiple of 2π
+      if (im.sup() < 0) {
+        now_below = true;
+        pass = false;
+      } else if (im.inf() > 0) {
+        now_below = false;
+        pass = below;
+      } else if (re.sup() < 0) {
+        // Near an odd multiple of π. From below the axis, a corner (under π)
+        // reaches 2πm + π only from just below 2πm, right of the imaginary
+        // axis; from its left it is just past 2πm − π, with no pass.
+        now_below = false;
+        if (!below) pass = false;
+        else if (prev_re.inf() > 0) pass = true;
+        else if (prev_re.sup() < 0) pass = false;
+        else return Quick::kUnknown;
+      } else if (last && re.inf() > 0) {
         // 2π·m with m = turns + 1: from below the axis the last corner either
         // passed 2π·(turns + 1) or stopped just short of it; from above it
         // reached just short of it.
@@ -335,8 +348,9 @@ Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bou
       } else {
         return Quick::kUnknown;
       }
-      if (below && !now_below) ++turns;
+      if (pass) ++turns;
       below = now_below;
+      prev_re = re;
     }
     h = m.rotate_ccw(h);
   } while (h != start);
