@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 
 #include "systole/builtin/surfaces.hpp"
@@ -390,6 +391,55 @@ TEST(Geometry, WholeSurfaceCornerAndConeAnglesEncloseTheExactOnes) {
   EXPECT_TRUE(std::isnan(fc[static_cast<size_t>(h1)].lo));
   const Index h0 = flat.mesh().face_halfedge(0);
   EXPECT_FALSE(std::isnan(fc[static_cast<size_t>(h0)].lo));
+}
+
+// The quick test's turn counting against the certified angle sum (Arb's
+// atan2, an independent computation) on 400 random closed fans: neighbours
+// in directions from a set of integer vectors 15–45 degrees apart, so that
+// partial sums often land exactly on multiples of π (collinear neighbours),
+// lifted by random heights, which makes convex, flat and saddle stars (cone
+// angles up to about 4π). Planar ones must be flat.
+TEST(Geometry, RandomFansClassifiedAsTheirCertifiedAngleSums) {
+  const std::vector<std::array<int, 2>> dirs = {{1, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 1}, {-1, 2}, {-1, 1}, {-2, 1},
+                                                {-1, 0}, {-2, -1}, {-1, -1}, {-1, -2}, {0, -1}, {1, -2}, {1, -1}, {2, -1}};
+  std::mt19937 rng(20261215);
+  int flat = 0, convex = 0, saddle = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    // a walk around the circle, once or twice, in steps of 1..7 directions (< 180 degrees)
+    const int laps = trial % 5 == 4 ? 2 : 1;
+    std::vector<int> at;
+    for (int d = 0; d < 16 * laps; d += 1 + static_cast<int>(rng() % 7)) at.push_back(d % 16);
+    if (at.size() < 3 || (16 * laps - (at.back() + 16 * (laps - 1))) % 16 > 7) continue;
+    const bool planar = trial % 3 == 0;
+    std::vector<geometry::Point3> X = {{0, 0, 0}};
+    for (size_t i = 0; i < at.size(); ++i) {
+      const Rational r(1 + static_cast<int>(i % 3));
+      const Rational z = planar ? Rational(0) : Rational(static_cast<int>(rng() % 5) - 2, 4);
+      X.push_back({r * dirs[static_cast<size_t>(at[i])][0], r * dirs[static_cast<size_t>(at[i])][1], z});
+    }
+    const Index n = static_cast<Index>(at.size());
+    std::vector<std::array<Index, 3>> F;
+    for (Index i = 1; i <= n; ++i) F.push_back({0, i, i % n + 1});
+    Surface s(mesh::HalfedgeMesh::from_triangles(n + 1, F), X);
+    if (s.first_zero_area_face() != mesh::kNone) continue;
+    const geometry::AngleEnclosure e = geometry::cone_angle(s, 0);
+    const geometry::Curvature c = geometry::classify_vertex(s, 0);
+    EXPECT_EQ(geometry::classify_vertices(s)[0], c) << trial;
+    if (planar && laps == 1) {
+      EXPECT_EQ(c, geometry::Curvature::kFlat) << trial;
+    } else if (e.hi < 2 * M_PI - 1e-9) {
+      EXPECT_EQ(c, geometry::Curvature::kPositive) << trial << " " << e.lo;
+    } else if (e.lo > 2 * M_PI + 1e-9) {
+      EXPECT_EQ(c, geometry::Curvature::kNegative) << trial << " " << e.lo;
+    }
+    flat += c == geometry::Curvature::kFlat;
+    convex += c == geometry::Curvature::kPositive;
+    saddle += c == geometry::Curvature::kNegative;
+  }
+  // every kind occurs (the walk's laps make saddles even when planar)
+  EXPECT_GT(flat, 20);
+  EXPECT_GT(convex, 20);
+  EXPECT_GT(saddle, 20);
 }
 
 // An isolated vertex has an empty star (it turns by 0): classified without
