@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,6 +53,12 @@ int main(int argc, char** argv) {
     const double F = s.mesh().num_faces();
     std::string off = "/tmp/systole-bench-" + std::to_string(getpid()) + ".off";
     io::write_mesh(off, io::mesh_output(md, in.soup));
+    // The children inherit what the parent holds: only the surface, as in
+    // `systole distance` (the file's data and the freed heap returned to the
+    // system, so the peaks below are the job's own plus the surface).
+    md = {};
+    in = {};
+    malloc_trim(0);
     auto ours = [&](geodesic::Mode mode) {
       geodesic::Options o;
       o.mode = mode;
