@@ -442,6 +442,50 @@ TEST(Geometry, RandomFansClassifiedAsTheirCertifiedAngleSums) {
   EXPECT_GT(saddle, 20);
 }
 
+// Squared edge lengths of an embedded surface, computed over one common
+// denominator, equal the rational squared distances exactly: on a shared
+// mesh (decimal coordinates, 128-bit integers), at 2^70 times its scale
+// (GMP integers), and on a strip whose vertices have 60 distinct prime
+// denominators (their common one exceeds 256 bits: rational arithmetic).
+TEST(Geometry, EmbeddedSquaredLengthsAreExact) {
+  SYSTOLE_REQUIRE_SHARED("elephant.off");
+  auto check = [](const Surface& s, const char* what) {
+    const auto& m = s.mesh();
+    for (Index e = 0; e < m.num_edges(); ++e) {
+      const Index h = mesh::HalfedgeMesh::halfedge(e);
+      const Rational want = geometry::squared_distance(s.positions()[static_cast<size_t>(m.origin(h))],
+                                                       s.positions()[static_cast<size_t>(m.tip(h))]);
+      ASSERT_TRUE(s.squared_length(e).is_rational()) << what << " " << e;
+      ASSERT_EQ(s.squared_length(e).rational(), want) << what << " " << e;
+    }
+  };
+  Surface el = io::load_surface(test::shared_mesh("elephant.off"));
+  check(el, "elephant");
+  std::vector<geometry::Point3> big = el.positions();
+  for (auto& p : big)
+    for (auto& c : p) c *= Rational(mpz_class(1) << 70, 3);
+  check(Surface(mesh::HalfedgeMesh(el.mesh()), big), "elephant scaled");
+  std::vector<geometry::Point3> X;
+  std::vector<std::array<Index, 3>> F;
+  long prime = 1;
+  auto next_prime = [&] {
+    for (++prime;; ++prime) {
+      bool ok = prime > 1;
+      for (long d = 2; d * d <= prime && ok; ++d) ok = prime % d != 0;
+      if (ok) return prime;
+    }
+  };
+  for (Index i = 0; i < 30; ++i) {
+    X.push_back({Rational(i), Rational(1, next_prime()), Rational(0)});
+    X.push_back({Rational(i), Rational(next_prime() + 1, next_prime()), Rational(1, 7)});
+  }
+  for (Index i = 0; i + 1 < 30; ++i) {
+    F.push_back({2 * i, 2 * i + 2, 2 * i + 1});
+    F.push_back({2 * i + 1, 2 * i + 2, 2 * i + 3});
+  }
+  check(Surface(mesh::HalfedgeMesh::from_triangles(60, F), X), "prime denominators");
+}
+
 // An isolated vertex has an empty star (it turns by 0): classified without
 // touching the mesh around it (regression: classify_vertices read out of
 // bounds there, found by AddressSanitizer).

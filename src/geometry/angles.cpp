@@ -182,7 +182,7 @@ class ScaledStar {
       vs.push_back(only);
       for (Index h : s.mesh().outgoing(only)) vs.push_back(s.mesh().tip(h));
     }
-    detail::ScaledCoordinates sc = detail::scale_to_integers(s.positions(), only == mesh::kNone ? nullptr : &vs);
+    detail::ScaledCoordinates sc = *detail::scale_to_integers(s.positions(), only == mesh::kNone ? nullptr : &vs);
     auto fill = [&](auto& g, auto& z) {
       if (only == mesh::kNone) {
         g.z = std::move(z);

@@ -6,7 +6,8 @@ namespace systole::geometry::detail {
 
 __extension__ typedef unsigned __int128 UInt128;
 
-ScaledCoordinates scale_to_integers(const std::vector<Point3>& positions, const std::vector<Index>* which) {
+std::optional<ScaledCoordinates> scale_to_integers(const std::vector<Point3>& positions, const std::vector<Index>* which,
+                                                   std::size_t max_denominator_bits) {
   const size_t n = which ? which->size() : positions.size();
   auto at = [&](size_t i) -> const Point3& { return positions[which ? static_cast<size_t>((*which)[i]) : i]; };
   ScaledCoordinates sc;
@@ -30,8 +31,12 @@ ScaledCoordinates scale_to_integers(const std::vector<Point3>& positions, const 
     // few distinct denominators (decimal files: 10^k, halved by midpoints)
     for (size_t i = 0; i < n; ++i)
       for (const Rational& c : at(i))
-        if (!mpz_divisible_p(d.get_mpz_t(), c.get_den_mpz_t())) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), c.get_den_mpz_t());
+        if (!mpz_divisible_p(d.get_mpz_t(), c.get_den_mpz_t())) {
+          mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), c.get_den_mpz_t());
+          if (mpz_sizeinbase(d.get_mpz_t(), 2) > max_denominator_bits) return std::nullopt;
+        }
   }
+  if (mpz_sizeinbase(d.get_mpz_t(), 2) > max_denominator_bits) return std::nullopt;
   // q·D for each coordinate q: a shift, or a product with D / den(q), kept
   // for each denominator that fits a machine word (a division per
   // coordinate was half the conversion's time).

@@ -8,6 +8,7 @@
 // embedded surface.
 #pragma once
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "systole/geometry/surface.hpp"
@@ -27,8 +28,11 @@ struct ScaledCoordinates {
 };
 
 /// The positions of `which` (all of them when null), in that order, over
-/// their least common denominator.
-ScaledCoordinates scale_to_integers(const std::vector<Point3>& positions, const std::vector<Index>* which = nullptr);
+/// their least common denominator. With max_denominator_bits, nullopt when
+/// that denominator is longer (positions with many unrelated denominators:
+/// the lcm grows with their number, file coordinates are decimals).
+std::optional<ScaledCoordinates> scale_to_integers(const std::vector<Point3>& positions, const std::vector<Index>* which = nullptr,
+                                                   std::size_t max_denominator_bits = static_cast<std::size_t>(-1));
 
 /// x as a GMP integer.
 void set_mpz(mpz_class& out, Int128 x);

@@ -24,14 +24,24 @@ Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions)
   // Over one common denominator D, |p - q|² = S / D² with S an integer sum
   // of squares and one gcd per edge; rational arithmetic paid a gcd per
   // operation (3.4G instructions for the 312K edges of a 208K-face mesh).
-  const detail::ScaledCoordinates sc = detail::scale_to_integers(positions_);
-  const mpz_class d2 = sc.denominator * sc.denominator;
+  // Positions whose denominators share little (D past 256 bits) keep the
+  // rational arithmetic, whose cost does not grow with their number.
   sq_len_.reserve(static_cast<size_t>(mesh_.num_edges()));
+  const std::optional<detail::ScaledCoordinates> sc = detail::scale_to_integers(positions_, nullptr, 256);
+  if (!sc) {
+    for (Index e = 0; e < mesh_.num_edges(); ++e) {
+      Index h = mesh::HalfedgeMesh::halfedge(e);
+      sq_len_.emplace_back(squared_distance(positions_[static_cast<size_t>(mesh_.origin(h))],
+                                            positions_[static_cast<size_t>(mesh_.tip(h))]));
+    }
+    return;
+  }
+  const mpz_class d2 = sc->denominator * sc->denominator;
   Rational q;
   for (Index e = 0; e < mesh_.num_edges(); ++e) {
     Index h = mesh::HalfedgeMesh::halfedge(e);
     mpz_class& num = q.get_num();
-    detail::squared_distance_scaled(sc, static_cast<size_t>(mesh_.origin(h)), static_cast<size_t>(mesh_.tip(h)), num);
+    detail::squared_distance_scaled(*sc, static_cast<size_t>(mesh_.origin(h)), static_cast<size_t>(mesh_.tip(h)), num);
     q.get_den() = d2;
     q.canonicalize();
     sq_len_.emplace_back(q);
