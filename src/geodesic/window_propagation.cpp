@@ -742,6 +742,7 @@ class Engine {
   // dropped and what a later replay needs is made again.
   static constexpr size_t kMemoLimit = 1 << 13;
   void bound_replay_memos() {
+    if constexpr (!std::is_same_v<T, Interval>) return;  // only the filtered engine replays
     if (exact_images_.size() + exact_windows_.size() + exact_drs_.size() + ball_images_.size() + ball_windows_.size() +
             ball_drs_.size() <= kMemoLimit)
       return;

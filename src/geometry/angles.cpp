@@ -281,15 +281,29 @@ enum class Quick { kPositive, kNegative, kNear, kUnknown };
 struct SquaredLengthBounds {
   std::vector<double> lo, hi;  // by edge; empty: read the expressions
 };
-Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bounds, bool boundary) {
-  using I = CGAL::Interval_nt<false>;
+using UpInterval = CGAL::Interval_nt<false>;  // for stretches run with the rounding upward
+// The corner vector (x, y) = (b + a − c, √(4ab − x²)) at the corner where h
+// starts, from double intervals of its squared side lengths, with the
+// rounding upward; false when y cannot be bounded away from 0 (a face too
+// flat for the intervals) or a bound is not finite.
+bool corner_vector_bounds(const Surface& s, Index h, const SquaredLengthBounds& bounds, UpInterval& x, UpInterval& y) {
   const auto& m = s.mesh();
-  auto sq = [&](Index h) {
-    const size_t e = static_cast<size_t>(m.edge(h));
-    if (!bounds.lo.empty()) return I(bounds.lo[e], bounds.hi[e]);
-    const Expr& x = s.squared_length(m.edge(h));
-    return I(x.lo(), x.hi());
+  auto sq = [&](Index g) {
+    const size_t e = static_cast<size_t>(m.edge(g));
+    if (!bounds.lo.empty()) return UpInterval(bounds.lo[e], bounds.hi[e]);
+    const Expr& v = s.squared_length(m.edge(g));
+    return UpInterval(v.lo(), v.hi());
   };
+  const UpInterval b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
+  x = b + a - c;
+  const UpInterval h16 = 4 * a * b - x * x;
+  if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup())) return false;
+  y = CGAL::sqrt(h16);
+  return true;
+}
+Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bounds, bool boundary) {
+  using I = UpInterval;
+  const auto& m = s.mesh();
   CGAL::Protect_FPU_rounding<true> upward;
   I re(1), im(0), prev_re(1);
   bool below = false;  // z_k strictly below the real axis
@@ -300,12 +314,8 @@ Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bou
   do {
     if (!m.is_boundary(h)) {
       if (++corners > m.num_halfedges()) return Quick::kUnknown;
-      I b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
-      I x = b + a - c;
-      I h16 = 4 * a * b - x * x;
-      if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup()))
-        return Quick::kUnknown;
-      I y = CGAL::sqrt(h16);
+      I x, y;
+      if (!corner_vector_bounds(s, h, bounds, x, y)) return Quick::kUnknown;
       I r = re * x - im * y, i = re * y + im * x;
       // Rescale by a power of two (exact): the argument is unchanged and the
       // product never overflows.
@@ -432,24 +442,16 @@ std::vector<AngleEnclosure> corner_angles(const Surface& s) {
   for (Index h0 = 0; h0 < H; h0 += kBlock) {
     const Index h1 = (std::min)(H, h0 + kBlock);
     {
-      using I = CGAL::Interval_nt<false>;
       CGAL::Protect_FPU_rounding<true> upward;
-      auto sq = [&](Index g) {
-        const size_t e = static_cast<size_t>(m.edge(g));
-        return I(bounds.lo[e], bounds.hi[e]);
-      };
       for (Index h = h0; h < h1; ++h) {
         auto& bx = box[static_cast<size_t>(h - h0)];
         bx = {0, 0, 0, 0};
         if (m.is_boundary(h)) continue;
-        I b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
-        I x = b + a - c;
-        I h16 = 4 * a * b - x * x;
-        if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup())) {
+        UpInterval x, y;
+        if (!corner_vector_bounds(s, h, bounds, x, y)) {
           exact_ones.push_back(h);
           continue;
         }
-        I y = CGAL::sqrt(h16);
         bx = {y.inf(), y.sup(), x.inf(), x.sup()};
       }
     }
