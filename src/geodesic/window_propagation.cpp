@@ -1583,36 +1583,40 @@ class Engine {
     // Trimming (as in Surazhsky et al. 2005, but only at the other window's
     // end, so no new kind of number appears): where b covers one end of a
     // and beats it up to its own end, a starts (or stops) there.
+    // try_trim(i, j, at_start): j covers i's start and i begins again at j's
+    // end (else mirrored), when the intervals certify the shape and beats().
+    auto try_trim = [&](size_t i, size_t j, bool at_start) {
+      W& v = batch_[i].w.v;
+      const W& o = batch_[j].w.v;
+      const T& v_s = at_start ? v.p0 : v.p1;
+      const T& o_s = at_start ? o.p0 : o.p1;
+      const T& o_e = at_start ? o.p1 : o.p0;
+      const T& v_e = at_start ? v.p1 : v.p0;
+      auto along = [&](const T& x, const T& y) { return N::sure(at_start ? x - y : y - x); };  // sign of dir·(x − y)
+      if (!at_least_zero(along(v_s, o_s)) || along(v_e, o_e) != 1 || along(o_e, v_s) != 1) return;
+      if (!(at_start ? beats(h, batch_[j], batch_[i], v.p0, o.p1) : beats(h, batch_[j], batch_[i], o.p0, v.p1))) return;
+      (at_start ? v.p0 : v.p1) = o_e;
+      batch_[i].w.hist = new_trim({batch_[i].w.hist, h, static_cast<std::int8_t>(at_start ? 0 : 1), kTrim, kZero, kOne},
+                                  batch_[j].w.hist);
+      const double oe = at_start ? approx_[j].p1 : approx_[j].p0;
+      (at_start ? approx_[i].p0 : approx_[i].p1) = oe;
+      (at_start ? approx_[i].d0 : approx_[i].d1) = at(approx_[i], oe);
+      ++st_.windows_trimmed;
+    };
     for (size_t i = 0; i < n; ++i) {
       if (dead_[i]) continue;
       overlapping(i, true, [&](size_t j) {
-        const Approx& ai = approx_[i];
+        Approx& ai = approx_[i];
         const Approx& aj = approx_[j];
-        W& v = batch_[i].w.v;
-        const W& o = batch_[j].w.v;
-        // at_start: o covers v's start and v begins again at o's end; else mirrored.
-        auto try_trim = [&](bool at_start) {
-          const double vs = at_start ? ai.p0 : ai.p1, os = at_start ? aj.p0 : aj.p1, oe = at_start ? aj.p1 : aj.p0,
-                       ve = at_start ? ai.p1 : ai.p0;
-          const double dir = at_start ? 1 : -1;  // along the edge from v's covered end
-          if (!(dir * (vs - os) >= 0 && dir * (oe - vs) > 0 && dir * (ve - oe) > 0 && (at_start ? ai.d0 : ai.d1) > at(aj, vs)))
-            return false;
-          const T& v_s = at_start ? v.p0 : v.p1;
-          const T& o_s = at_start ? o.p0 : o.p1;
-          const T& o_e = at_start ? o.p1 : o.p0;
-          const T& v_e = at_start ? v.p1 : v.p0;
-          auto along = [&](const T& x, const T& y) { return N::sure(at_start ? x - y : y - x); };  // sign of dir·(x − y)
-          if (!at_least_zero(along(v_s, o_s)) || along(v_e, o_e) != 1 || along(o_e, v_s) != 1) return false;
-          if (!(at_start ? beats(h, batch_[j], batch_[i], v.p0, o.p1) : beats(h, batch_[j], batch_[i], o.p0, v.p1))) return false;
-          (at_start ? v.p0 : v.p1) = o_e;
-          batch_[i].w.hist = new_trim({batch_[i].w.hist, h, static_cast<std::int8_t>(at_start ? 0 : 1), kTrim, kZero, kOne},
-                                      batch_[j].w.hist);
-          (at_start ? approx_[i].p0 : approx_[i].p1) = oe;
-          (at_start ? approx_[i].d0 : approx_[i].d1) = at(approx_[i], oe);
-          ++st_.windows_trimmed;
-          return true;
-        };
-        if (!try_trim(true)) try_trim(false);
+        // The approximate shape first (inline: most overlapping pairs fail
+        // it): o covers v's start and ends inside v, or covers v's end and
+        // starts inside v; and o is shorter at that end. The two cases
+        // exclude each other (o's start is at most, or past, v's).
+        if (aj.p0 <= ai.p0) {
+          if (ai.p0 < aj.p1 && aj.p1 < ai.p1 && ai.d0 > at(aj, ai.p0)) try_trim(i, j, true);
+        } else if (aj.p0 < ai.p1 && aj.p1 >= ai.p1 && ai.d1 > at(aj, ai.p1)) {
+          try_trim(i, j, false);
+        }
         return false;
       });
     }
