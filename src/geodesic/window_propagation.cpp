@@ -1610,11 +1610,12 @@ class Engine {
         const Approx& aj = approx_[j];
         // The approximate shape first (inline: most overlapping pairs fail
         // it): o covers v's start and ends inside v, or covers v's end and
-        // starts inside v; and o is shorter at that end. The two cases
-        // exclude each other (o's start is at most, or past, v's).
+        // starts inside v; and o is shorter at both ends of the overlap
+        // (beats() needs both). The two cases exclude each other (o's start
+        // is at most, or past, v's).
         if (aj.p0 <= ai.p0) {
-          if (ai.p0 < aj.p1 && aj.p1 < ai.p1 && ai.d0 > at(aj, ai.p0)) try_trim(i, j, true);
-        } else if (aj.p0 < ai.p1 && aj.p1 >= ai.p1 && ai.d1 > at(aj, ai.p1)) {
+          if (ai.p0 < aj.p1 && aj.p1 < ai.p1 && ai.d0 > at(aj, ai.p0) && at(ai, aj.p1) > aj.d1) try_trim(i, j, true);
+        } else if (aj.p0 < ai.p1 && aj.p1 >= ai.p1 && ai.d1 > at(aj, ai.p1) && at(ai, aj.p0) > aj.d0) {
           try_trim(i, j, false);
         }
         return false;
