@@ -549,13 +549,18 @@ class Engine {
     enum Kind : std::uint8_t { kNone, kSource, kFromVertex, kFromPoint, kWindow } kind = kNone;
     std::int32_t a = -1;  // kFromVertex: the vertex; kFromPoint: source index; kWindow: history record
   };
+  // 16 bytes (the heap moves them on every push and pop).
   struct Event {
     double key;
-    Index id;  // halfedge of a window list, or vertex when is_vertex
-    bool is_vertex;
+    std::uint32_t tagged;  // 2·id + is_vertex; id: halfedge of a window list, or vertex
     std::uint32_t version;
+    Event(double k, Index id, bool is_vertex, std::uint32_t ver)
+        : key(k), tagged(2 * static_cast<std::uint32_t>(id) + (is_vertex ? 1 : 0)), version(ver) {}
+    Index id() const { return static_cast<Index>(tagged >> 1); }
+    bool is_vertex() const { return tagged & 1; }
     bool operator<(const Event& o) const { return key > o.key; }  // min-heap
   };
+  static_assert(sizeof(Event) == 16);
   struct Query {
     std::size_t index;
     Index f;
@@ -711,8 +716,8 @@ class Engine {
       Event ev = queue_.top();
       queue_.pop();
       if (ev.key > opt.radius) break;
-      if (ev.is_vertex) {
-        Index v = ev.id;
+      if (ev.is_vertex()) {
+        Index v = ev.id();
         if (ev.version != version_[static_cast<size_t>(v)]) continue;  // stale
         if (!settled_[static_cast<size_t>(v)]) {
           settled_[static_cast<size_t>(v)] = 1;
@@ -725,10 +730,10 @@ class Engine {
         if (pseudo_[static_cast<size_t>(v)] || is_source_[static_cast<size_t>(v)]) spawn(v);
         continue;
       }
-      if (ev.version != list_version_[static_cast<size_t>(ev.id)]) continue;  // stale
+      if (ev.version != list_version_[static_cast<size_t>(ev.id())]) continue;  // stale
       bound_replay_memos();
       const std::size_t before = st_.windows_processed;
-      propagate_list(ev.id);
+      propagate_list(ev.id());
       if (opt.progress && (before >> 16) != (st_.windows_processed >> 16)) {
         ToNearest n;
         opt.progress(st_.windows_processed, settled_count);
@@ -1190,7 +1195,7 @@ class Engine {
     ++version_[static_cast<size_t>(v)];
     settled_[static_cast<size_t>(v)] = 0;
     sep_h_[static_cast<size_t>(v)] = mesh::kNone;  // the caller sets it for straight apex offers
-    queue_.push({a, v, true, version_[static_cast<size_t>(v)]});
+    queue_.push(Event(a, v, true, version_[static_cast<size_t>(v)]));
     return true;
   }
   void offer_query(size_t i, const T& d, int src, Prov how, std::int32_t dr) {
@@ -1406,7 +1411,7 @@ class Engine {
                          " windows (the window limit): shortest paths cross the surface's edges that many times");
     if (key < list_key_[static_cast<size_t>(g)]) {
       list_key_[static_cast<size_t>(g)] = key;
-      queue_.push({key, g, false, ++list_version_[static_cast<size_t>(g)]});
+      queue_.push(Event(key, g, false, ++list_version_[static_cast<size_t>(g)]));
     }
     ++st_.windows_created;
   }
