@@ -355,6 +355,37 @@ TEST(Geometry, PlanarStarsWindingTwiceAreSaddles) {
   }
 }
 
+// Stars a hair from flat, whose exact star tests run in GMP integers: the
+// coordinates (2^50) fit the 128-bit scaled positions, but the differences
+// within the star pass the 2^40 bound of the 128-bit star tests, so those
+// are redone in GMP. Eight neighbours on a square of half-side R, the centre
+// lifted by 1 (convex: cone angle 2π − O(R^-2), about 1e-30 at R = 2^50, far
+// below what the double intervals resolve) or the neighbours alternately at
+// height ±1 (a saddle by as little). Neither star is coplanar nor a crease:
+// a fall-back that wrongly called either flat fails here. R = 2^30 runs the
+// same stars through the 128-bit tests.
+TEST(Geometry, NearlyFlatStarsWithLongEdgesAreNotFlat) {
+  for (int bits : {30, 50}) {
+    const Rational R(mpz_class(1) << bits);
+    const int dx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, dy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+    auto star = [&](bool saddle) {
+      std::vector<geometry::Point3> X = {{Rational(0), Rational(0), Rational(saddle ? 0 : 1)}};
+      for (int k = 0; k < 8; ++k) X.push_back({dx[k] * R, dy[k] * R, Rational(saddle ? (k % 2 ? -1 : 1) : 0)});
+      std::vector<std::array<Index, 3>> F;
+      for (Index i = 1; i <= 8; ++i) F.push_back({0, i, i % 8 + 1});
+      return Surface(mesh::HalfedgeMesh::from_triangles(9, F), X);
+    };
+    for (bool saddle : {false, true}) {
+      const Surface s = star(saddle);
+      const auto want = saddle ? geometry::Curvature::kNegative : geometry::Curvature::kPositive;
+      geometry::AngleEnclosure e = geometry::cone_angle(s, 0);
+      EXPECT_TRUE(e.lo <= 2 * M_PI + 1e-12 && e.hi >= 2 * M_PI - 1e-12) << bits << " " << saddle;
+      EXPECT_EQ(geometry::classify_vertex(s, 0), want) << bits << " " << saddle;
+      EXPECT_EQ(geometry::classify_vertices(s)[0], want) << bits << " " << saddle;
+    }
+  }
+}
+
 // The whole-surface corner and cone angles (double intervals, as `systole
 // info` reports them) contain the exact enclosures and are at most 2.1e-12
 // wide per corner; boundary halfedges are {0, 0}; a zero-area
