@@ -9,6 +9,7 @@ add_library(systole
   exact/expr_modular.cpp
   exact/expr_multiquadratic.cpp
   exact/expr_nested.cpp
+  exact/radical_field.cpp
   exact/expr_text.cpp
   exact/real_functions.cpp
   exact/ball.cpp

@@ -247,3 +247,42 @@ TEST(Predicates, DigitsAgreeWithMpfr) {
   EXPECT_EQ(Expr(Rational(1, 4)).decimal(5).substr(0, 4), "0.25");
   EXPECT_EQ((sqrt(Expr(2)) - sqrt(Expr(2)) * Expr(1)).decimal(10), "0");
 }
+
+// The small multiquadratic field of the engine's direct tie proofs: it must
+// prove the zeros its arithmetic produces and never call a nonzero value zero.
+#include "../src/exact/radical_field.hpp"
+TEST(RadicalField, ProvesZerosAndNeverCallsANonzeroZero) {
+  using F = detail::RadicalField;
+  F field(4);
+  const F::Elem r2 = *field.sqrt(Rational(2)), r3 = *field.sqrt(Rational(3));
+  EXPECT_EQ(field.generators().size(), 2u);
+  // √8 = 2√2 and √(1/2) = √2/2 share √2's generator; √(9/4) is rational
+  const F::Elem r8 = *field.sqrt(Rational(8)), half = *field.sqrt(Rational(1, 2)), q = *field.sqrt(Rational(9, 4));
+  EXPECT_EQ(field.generators().size(), 2u);
+  EXPECT_TRUE(F::sub(r8, F::scale(r2, Rational(2))).is_zero());
+  EXPECT_TRUE(F::sub(half, F::scale(r2, Rational(1, 2))).is_zero());
+  EXPECT_TRUE(F::sub(q, F::rational(Rational(3, 2))).is_zero());
+  // √2·√2 = 2; (√2 + √3)² = 5 + 2√6 with √6 = √2·√3
+  EXPECT_TRUE(F::sub(field.mul(r2, r2), F::rational(Rational(2))).is_zero());
+  const F::Elem s = F::add(r2, r3);
+  const F::Elem five_plus = F::add(F::rational(Rational(5)), F::scale(field.mul(r2, r3), Rational(2)));
+  EXPECT_TRUE(F::sub(field.mul(s, s), five_plus).is_zero());
+  // (√2 + √3)(√3 − √2) = 1
+  EXPECT_TRUE(F::sub(field.mul(s, F::sub(r3, r2)), F::rational(Rational(1))).is_zero());
+  // nonzero values stay nonzero: a 2^-200 perturbation, √2 + √3 − √5 (tiny
+  // but not zero), and x − x·(1 + 2^-100)
+  const Rational tiny(mpz_class(1), mpz_class(1) << 200);
+  EXPECT_FALSE(F::sub(field.mul(s, s), F::add(five_plus, F::rational(tiny))).is_zero());
+  const F::Elem r5 = *field.sqrt(Rational(5));
+  EXPECT_FALSE(F::sub(s, r5).is_zero());
+  EXPECT_FALSE(F::sub(s, F::scale(s, 1 + Rational(mpz_class(1), mpz_class(1) << 100))).is_zero());
+  // √6 as a generator of its own is formally independent of √2·√3: its
+  // zero is not shown (the caller then asks the general test), not faked
+  const F::Elem r6 = *field.sqrt(Rational(6));
+  EXPECT_EQ(field.generators().size(), 4u);
+  EXPECT_FALSE(F::sub(r6, field.mul(r2, r3)).is_zero());
+  // past the limit of 4 generators, and for negative radicands: no element
+  EXPECT_FALSE(field.sqrt(Rational(7)).has_value());
+  EXPECT_FALSE(field.sqrt(Rational(-2)).has_value());
+  EXPECT_TRUE(field.sqrt(Rational(0))->is_zero());
+}

@@ -398,6 +398,87 @@ TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
   }
 }
 
+// Orientation ties of vertex windows (a boundary ray meeting the next apex
+// exactly: subdivided meshes have them by the hundred) are proven zero in
+// the field of the crossed faces' roots, without an expression graph. The
+// run must be the same as with the general tie test: the same windows, the
+// same replays and bit-identical certified bounds at every vertex, with most
+// ties proven directly. A cube and the genus-2 eight.off, subdivided.
+TEST(Geodesic, DirectOrientationTiesAgreeWithTheGeneralTest) {
+  auto check = [](const geometry::Surface& s, size_t at_least, const char* what) {
+    geodesic::GeodesicSolver solver(s);
+    geodesic::Options on, off;
+    on.exact_values = off.exact_values = false;
+    off.direct_ties = false;
+    exact::reset_decision_counters();
+    const auto a = solver.solve({SurfacePoint::vertex(0)}, on);
+    const auto general_a = exact::decision_counters().total();
+    exact::reset_decision_counters();
+    const auto b = solver.solve({SurfacePoint::vertex(0)}, off);
+    const auto general_b = exact::decision_counters().total();
+    EXPECT_GE(a.stats.direct_ties, at_least) << what;
+    EXPECT_EQ(b.stats.direct_ties, 0u) << what;
+    EXPECT_EQ(a.stats.replays, b.stats.replays) << what;
+    EXPECT_EQ(general_a + a.stats.direct_ties, general_b) << what;  // each direct tie spares one general decision
+    EXPECT_EQ(a.stats.windows_created, b.stats.windows_created) << what;
+    EXPECT_EQ(a.stats.undecided + b.stats.undecided, 0u) << what;
+    for (size_t v = 0; v < a.value.size(); ++v) {
+      EXPECT_EQ(a.lower[v], b.lower[v]) << what << " " << v;
+      EXPECT_EQ(a.upper[v], b.upper[v]) << what << " " << v;
+    }
+  };
+  {
+    std::vector<geometry::Point3> X;
+    for (int i = 0; i < 8; ++i) X.push_back({Rational(i & 1), Rational(i >> 1 & 1), Rational(i >> 2 & 1)});
+    std::vector<std::array<Index, 3>> T = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                           {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    test::midpoint_subdivide(X, T);
+    test::midpoint_subdivide(X, T);
+    check(geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X), 10, "cube");
+  }
+  {
+    // A near-tie the direct proof must not take for one: a planar grid
+    // whose vertex (2, 0) is moved to (2, 2^-70), a hair off the ray from
+    // the source (0, 0) through (1, 0) (the interval cannot settle it; the
+    // general test finds it nonzero).
+    std::vector<geometry::Point3> X;
+    for (int j = -1; j <= 1; ++j)
+      for (int i = 0; i <= 4; ++i) X.push_back({Rational(i), Rational(j), Rational(0)});
+    X[7][1] = Rational(mpz_class(1), mpz_class(1) << 70);  // (2, 0)
+    std::swap(X[0], X[5]);                                  // the source (0, 0) is vertex 0
+    auto id = [](int i, int j) {
+      const Index k = (j + 1) * 5 + i;
+      return k == 5 ? 0 : k == 0 ? 5 : k;
+    };
+    std::vector<std::array<Index, 3>> T;
+    for (int j = -1; j < 1; ++j)
+      for (int i = 0; i < 4; ++i) {
+        T.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        T.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    const geometry::Surface s(mesh::HalfedgeMesh::from_triangles(15, T), X);
+    geodesic::GeodesicSolver solver(s);
+    geodesic::Options on, off;
+    off.direct_ties = false;
+    const auto a = solver.solve({SurfacePoint::vertex(0)}, on);
+    const auto b = solver.solve({SurfacePoint::vertex(0)}, off);
+    EXPECT_GT(b.stats.replays, 0u);
+    EXPECT_EQ(a.stats.replays, b.stats.replays);
+    EXPECT_EQ(a.stats.windows_created, b.stats.windows_created);
+    for (size_t v = 0; v < a.value.size(); ++v) EXPECT_EQ(exact::decide_compare(*a.exact[v], *b.exact[v]).sign, 0) << v;
+  }
+  SYSTOLE_REQUIRE_SHARED("eight.off");
+  io::MeshData md = io::read_mesh(test::shared_mesh("eight.off"));
+  std::vector<geometry::Point3> X = md.positions;
+  std::vector<std::array<Index, 3>> T;
+  for (const auto& p : md.polygons) {
+    ASSERT_EQ(p.size(), 3u);
+    T.push_back({p[0], p[1], p[2]});
+  }
+  test::midpoint_subdivide(X, T);
+  check(geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X), 150, "eight+sub");
+}
+
 // Ties between geodesic distances on an embedded mesh are √A = √B with A, B
 // in the field of the face roots: a source on an edge of the icosphere lying
 // in its mirror plane x = 0 (the double-rounded coordinates keep that

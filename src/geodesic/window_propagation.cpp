@@ -25,6 +25,7 @@
 #include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/geometry/angles.hpp"
+#include "../exact/radical_field.hpp"
 #include "chunked_vector.hpp"
 #include "engine_interval.hpp"
 
@@ -35,6 +36,7 @@ using mesh::HalfedgeMesh;
 using detail::Interval;
 using detail::sqrt_up;
 using detail::ToNearest;
+using exact::Rational;
 // Squares and quotients by squared lengths (> 0), for any number type; the
 // engine's intervals use the sign-aware inline versions (engine_interval.hpp).
 template <class U>
@@ -1455,8 +1457,8 @@ class Engine {
       if (!face_queries_[static_cast<size_t>(m_.face(h))].empty()) offer_queries(h, it.w);
       T p0x = v.p0 * L2, p1x = v.p1 * L2;
       T or0 = geo_.orient(v.sx, v.sy, p0x, cx, cy), or1 = geo_.orient(v.sx, v.sy, p1x, cx, cy);
-      it.o0 = static_cast<std::int8_t>(N::decide(or0, [&] { return orient_exact(h, it.w.hist, true, v.p0, nullptr); }, st_));
-      it.o1 = static_cast<std::int8_t>(N::decide(or1, [&] { return orient_exact(h, it.w.hist, false, v.p1, nullptr); }, st_));
+      it.o0 = static_cast<std::int8_t>(orientation(h, or0, it.w.hist, true, v.p0));
+      it.o1 = static_cast<std::int8_t>(orientation(h, or1, it.w.hist, false, v.p1));
       const bool split = it.o0 <= 0 && it.o1 >= 0;
       if (!split) {
         // Fast mode only: a vertex within rounding of a boundary ray.
@@ -1755,6 +1757,120 @@ class Engine {
     return (ex - e.x) * (qy - e.y) - (ey - e.y) * (qx - e.x);  // cross(X − S, Q − S)
   }
 
+  // The sign of orient(S, end, C) for window record hist on h (first: the
+  // end p0), computed as o: settled by the interval, else shown zero in the
+  // field of the crossed faces' roots (exact mode, direct_ties_), else
+  // replayed as an expression.
+  int orientation(Index h, const T& o, std::int32_t hist, bool first, const T& p) {
+    if constexpr (std::is_same_v<T, Interval>) {
+      if (direct_ties_ && N::sure(o) == 2 && orientation_is_zero(h, hist, first, p)) {
+        ++st_.replays;
+        ++st_.direct_ties;
+        return 0;
+      }
+    }
+    return N::decide(o, [&] { return orient_exact(h, hist, first, p, nullptr); }, st_);
+  }
+
+  // Whether orient(S, end, C) — orient_exact's value — is exactly zero,
+  // computed in exact::detail::RadicalField from the rational squared
+  // lengths, for a window of a vertex pseudo-source whose image crossed at
+  // most kDirectTieFrames frames: the same steps as exact_anchor,
+  // replay_image and orient_exact, without building an expression. false
+  // when not shown (not zero, not rational, or out of reach): the caller
+  // replays. On subdivided meshes a window's boundary ray through a vertex
+  // often meets the next apex exactly: on the 208K subdivided armadillo all
+  // 8255 orientation ties were of windows two frames from their vertex.
+  static constexpr size_t kDirectTieFrames = 4;
+  bool orientation_is_zero(Index h, std::int32_t hist, bool first, const T& p) {
+    if (s_.roots_supplied()) return false;
+    ToNearest n;
+    using F = exact::detail::RadicalField;
+    using E = F::Elem;
+    struct P {
+      E x, y;
+    };
+    F field(2 * kDirectTieFrames);
+    bool ok = true;
+    auto sq = [&](Index g) -> Rational {
+      const Expr& x = s_.squared_length(m_.edge(g));
+      if (!x.is_rational()) {
+        ok = false;
+        return Rational(1);
+      }
+      return x.rational();
+    };
+    auto half_root = [&](Index f) -> E {  // √h_f / 2
+      const Expr hf = s_.heron16(f);
+      std::optional<E> r = hf.is_rational() ? field.sqrt(hf.rational()) : std::nullopt;
+      if (!r) {
+        ok = false;
+        return {};
+      }
+      return F::scale(*r, Rational(1, 2));
+    };
+    // Geo::apex_of, right_apex and map_image in the field
+    auto apex = [&](Index g) { return P{F::rational((sq(g) + sq(m_.prev(g)) - sq(m_.next(g))) / 2), half_root(m_.face(g))}; };
+    auto map = [&](Index g, Side side, const P& z) {
+      const P c = apex(g);
+      const Rational cx = c.x.is_zero() ? Rational(0) : c.x.t[0].second;  // rational: one term at ∅
+      const Rational inv = 1 / sq(g);
+      if (side == kLeft)  // (x cx + y cy, y cx − x cy)/L2
+        return P{F::scale(F::add(F::scale(z.x, cx), field.mul(z.y, c.y)), inv),
+                 F::scale(F::sub(F::scale(z.y, cx), field.mul(z.x, c.y)), inv)};
+      const Rational ux = sq(g) - cx;  // (dx ux − dy cy, dx cy + dy ux)/L2
+      const E dx = F::sub(z.x, c.x), dy = F::sub(z.y, c.y);
+      return P{F::scale(F::sub(F::scale(dx, ux), field.mul(dy, c.y)), inv),
+               F::scale(F::add(field.mul(dx, c.y), F::scale(dy, ux)), inv)};
+    };
+    // The source image: the vertex on the right of the root's edge, mapped
+    // down the records that change the frame.
+    std::vector<std::int32_t> chain;  // leaf first
+    for (std::int32_t k = hist; k >= 0; k = hist_[static_cast<size_t>(k)].parent)
+      if (hist_[static_cast<size_t>(k)].side != kTrim) {
+        chain.push_back(k);
+        if (chain.size() > kDirectTieFrames) return false;
+      }
+    const std::int32_t root = chain.back();
+    if (root_rec(root).origin < 0) return false;  // a point source: its weights, not handled here
+    P S;
+    {
+      const Index g = hist_[static_cast<size_t>(root)].h, t = HalfedgeMesh::twin(g);
+      S = {F::rational((sq(g) + sq(m_.next(t)) - sq(m_.prev(t))) / 2), F::scale(half_root(m_.face(t)), Rational(-1))};
+    }
+    for (size_t i = chain.size() - 1; i-- > 0;) {
+      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
+      S = map(parent_h(hr), hr.side, S);
+    }
+    // The end itself when it is a single double (exact_end), else its
+    // anchor (exact_anchor).
+    std::vector<std::int32_t> frames;
+    P X;
+    if (is_point(p)) X = {F::rational(exact::rational_from_double(N::approx(p)) * sq(h)), {}};
+    for (std::int32_t k = hist; !is_point(p);) {
+      const Hist& hr = hist_[static_cast<size_t>(k)];
+      if (hr.side == kTrim) {
+        if ((hr.k == 0) == first) return false;
+        k = hr.parent;
+        continue;
+      }
+      const End e = first ? hr.e0 : hr.e1;
+      if (hr.parent < 0 || e == kZero || e == kOne) {
+        X = {F::rational(first ? Rational(0) : sq(hr.h)), {}};
+        break;
+      }
+      frames.push_back(k);
+      k = hr.parent;
+    }
+    for (size_t i = frames.size(); i-- > 0;) {
+      const Hist& hr = hist_[static_cast<size_t>(frames[i])];
+      X = map(parent_h(hr), hr.side, X);
+    }
+    const P C = apex(h);
+    const E o = F::sub(field.mul(F::sub(X.x, S.x), F::sub(C.y, S.y)), field.mul(F::sub(X.y, S.y), F::sub(C.x, S.x)));
+    return ok && o.is_zero();
+  }
+
   // Query points in the face of h inside the window's cone.
   void offer_queries(Index h, const Window& w) {
     const W& v = w.v;
@@ -1972,6 +2088,7 @@ class Engine {
 
  public:
   std::size_t max_windows_ = 0;
+  bool direct_ties_ = true;  // Options::direct_ties
 
  private:
   const Surface& s_;
@@ -2042,6 +2159,7 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.prune);
   e.max_windows_ = opt.max_windows;
+  e.direct_ties_ = opt.direct_ties;
   [[maybe_unused]] RoundingFor<N> mode;  // until the end: every use of the intervals (steps that leave them go to nearest)
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);

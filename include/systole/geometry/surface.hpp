@@ -50,6 +50,8 @@ class Surface {
   /// Supplies √h_f for every face. Throws std::logic_error if one is not
   /// compatible with heron16(f) (certified enclosures of both disagree).
   void set_sqrt_heron16(std::vector<Expr> roots);
+  /// Whether the roots were supplied (set_sqrt_heron16).
+  bool roots_supplied() const { return !sqrt_h16_.empty(); }
   /// Area of face f: √h_f / 4.
   Expr area(Index f) const;
   /// Total area (exact expression).
