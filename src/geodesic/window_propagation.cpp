@@ -1787,45 +1787,9 @@ class Engine {
     ToNearest n;
     using F = exact::detail::RadicalField;
     using E = F::Elem;
-    struct P {
-      E x, y;
-    };
-    F field(2 * kDirectTieFrames);
-    bool ok = true;
-    auto sq = [&](Index g) -> Rational {
-      const Expr& x = s_.squared_length(m_.edge(g));
-      if (!x.is_rational()) {
-        ok = false;
-        return Rational(1);
-      }
-      return x.rational();
-    };
-    auto half_root = [&](Index f) -> E {  // √h_f / 2
-      const Expr hf = s_.heron16(f);
-      std::optional<E> r = hf.is_rational() ? field.sqrt(hf.rational()) : std::nullopt;
-      if (!r) {
-        ok = false;
-        return {};
-      }
-      return F::scale(*r, Rational(1, 2));
-    };
-    // Geo::apex_of, right_apex and map_image in the field
-    auto apex = [&](Index g) { return P{F::rational((sq(g) + sq(m_.prev(g)) - sq(m_.next(g))) / 2), half_root(m_.face(g))}; };
-    auto map = [&](Index g, Side side, const P& z) {
-      const P c = apex(g);
-      const Rational cx = c.x.is_zero() ? Rational(0) : c.x.t[0].second;  // rational: one term at ∅
-      const Rational inv = 1 / sq(g);
-      if (side == kLeft)  // (x cx + y cy, y cx − x cy)/L2
-        return P{F::scale(F::add(F::scale(z.x, cx), field.mul(z.y, c.y)), inv),
-                 F::scale(F::sub(F::scale(z.y, cx), field.mul(z.x, c.y)), inv)};
-      const Rational ux = sq(g) - cx;  // (dx ux − dy cy, dx cy + dy ux)/L2
-      const E dx = F::sub(z.x, c.x), dy = F::sub(z.y, c.y);
-      return P{F::scale(F::sub(F::scale(dx, ux), field.mul(dy, c.y)), inv),
-               F::scale(F::add(field.mul(dx, c.y), F::scale(dy, ux)), inv)};
-    };
-    // The source image: the vertex on the right of the root's edge, mapped
-    // down the records that change the frame.
-    std::vector<std::int32_t> chain;  // leaf first
+    // The records: those that change the frame from the root down (leaf
+    // first), and the end's anchor (exact_anchor) with the frames below it.
+    std::vector<std::int32_t> chain;
     for (std::int32_t k = hist; k >= 0; k = hist_[static_cast<size_t>(k)].parent)
       if (hist_[static_cast<size_t>(k)].side != kTrim) {
         chain.push_back(k);
@@ -1833,20 +1797,8 @@ class Engine {
       }
     const std::int32_t root = chain.back();
     if (root_rec(root).origin < 0) return false;  // a point source: its weights, not handled here
-    P S;
-    {
-      const Index g = hist_[static_cast<size_t>(root)].h, t = HalfedgeMesh::twin(g);
-      S = {F::rational((sq(g) + sq(m_.next(t)) - sq(m_.prev(t))) / 2), F::scale(half_root(m_.face(t)), Rational(-1))};
-    }
-    for (size_t i = chain.size() - 1; i-- > 0;) {
-      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
-      S = map(parent_h(hr), hr.side, S);
-    }
-    // The end itself when it is a single double (exact_end), else its
-    // anchor (exact_anchor).
     std::vector<std::int32_t> frames;
-    P X;
-    if (is_point(p)) X = {F::rational(exact::rational_from_double(N::approx(p)) * sq(h)), {}};
+    std::int32_t anchor = -1;  // the record whose edge's endpoint the end's ray comes through
     for (std::int32_t k = hist; !is_point(p);) {
       const Hist& hr = hist_[static_cast<size_t>(k)];
       if (hr.side == kTrim) {
@@ -1856,18 +1808,84 @@ class Engine {
       }
       const End e = first ? hr.e0 : hr.e1;
       if (hr.parent < 0 || e == kZero || e == kOne) {
-        X = {F::rational(first ? Rational(0) : sq(hr.h)), {}};
+        anchor = k;
         break;
       }
       frames.push_back(k);
       k = hr.parent;
     }
-    for (size_t i = frames.size(); i-- > 0;) {
-      const Hist& hr = hist_[static_cast<size_t>(frames[i])];
-      X = map(parent_h(hr), hr.side, X);
+    // Every length comes from the faces crossed: the source's, those whose
+    // apex maps a frame, and h's. Scaling the squared lengths by the common
+    // denominator D scales every frame coordinate below by D and the
+    // orientation by D², so its zero is kept and the values are integers.
+    std::vector<Index> faces = {m_.face(HalfedgeMesh::twin(hist_[static_cast<size_t>(root)].h)), m_.face(h)};
+    for (size_t i = 0; i + 1 < chain.size(); ++i) faces.push_back(m_.face(parent_h(hist_[static_cast<size_t>(chain[i])])));
+    for (std::int32_t k : frames) faces.push_back(m_.face(parent_h(hist_[static_cast<size_t>(k)])));
+    mpz_class D = 1;
+    for (Index f : faces)
+      for (Index g : {m_.face_halfedge(f), m_.next(m_.face_halfedge(f)), m_.prev(m_.face_halfedge(f))}) {
+        const Expr& x = s_.squared_length(m_.edge(g));
+        if (!x.is_rational()) return false;
+        mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), x.rational().get_den_mpz_t());
+      }
+    auto sq = [&](Index g) -> mpz_class {  // D·|g|², an integer
+      const Rational& x = s_.squared_length(m_.edge(g)).rational();
+      return x.get_num() * (D / x.get_den());
+    };
+    F field(2 * kDirectTieFrames);
+    bool ok = true;
+    auto root_of = [&](Index g) -> E {  // √(D²·h_f) for f = face(g), from 4xy − (x + y − z)²
+      const mpz_class x = sq(g), y = sq(m_.prev(g)), z = sq(m_.next(g));
+      const mpz_class t = x + y - z;
+      std::optional<E> r = field.sqrt(Rational(4 * x * y - t * t));
+      if (!r) ok = false;
+      return r ? *r : E{};
+    };
+    // Points (x, y)/s with integer-coefficient elements and an integer s > 0
+    // (no division anywhere); apexes doubled: 2C = (2cx, √h) in frame(g).
+    struct P {
+      E x, y;
+      mpz_class s;
+    };
+    auto times = [](const E& e, const mpz_class& k) { return F::scale(e, Rational(k)); };
+    auto map = [&](Index g, Side side, const P& z) {  // Geo::map_left / map_right
+      const mpz_class L2 = sq(g), cx2 = L2 + sq(m_.prev(g)) - sq(m_.next(g));
+      const E cy2 = root_of(g);
+      if (side == kLeft)  // (x cx + y cy, y cx − x cy)/L2 with C = (cx2, cy2)/2
+        return P{F::add(times(z.x, cx2), field.mul(z.y, cy2)), F::sub(times(z.y, cx2), field.mul(z.x, cy2)), 2 * z.s * L2};
+      // ((dx ux − dy cy), (dx cy + dy ux))/L2 with d = z − C, u = (L2 − cx, cy):
+      // over 4·s·L2, 2s·d = (2x − s·cx2, 2y − s·cy2) and 2u = (2L2 − cx2, cy2)
+      const E dx = F::sub(times(z.x, 2), F::rational(Rational(z.s * cx2))), dy = F::sub(times(z.y, 2), times(cy2, z.s));
+      const mpz_class ux = 2 * L2 - cx2;
+      return P{F::sub(times(dx, ux), field.mul(dy, cy2)), F::add(field.mul(dx, cy2), times(dy, ux)), 4 * z.s * L2};
+    };
+    // The source image: the vertex on the right of the root's edge (2·right_apex).
+    P S;
+    {
+      const Index g = hist_[static_cast<size_t>(root)].h, t = HalfedgeMesh::twin(g);
+      S = {F::rational(Rational(sq(g) + sq(m_.next(t)) - sq(m_.prev(t)))), F::scale(root_of(t), Rational(-1)), 2};
     }
-    const P C = apex(h);
-    const E o = F::sub(field.mul(F::sub(X.x, S.x), F::sub(C.y, S.y)), field.mul(F::sub(X.y, S.y), F::sub(C.x, S.x)));
+    for (size_t i = chain.size() - 1; i-- > 0;) {
+      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
+      S = map(parent_h(hr), hr.side, S);
+    }
+    // The end when it is a single double (exact_end), else its anchor.
+    P X;
+    if (is_point(p)) {
+      const Rational e = exact::rational_from_double(N::approx(p)) * Rational(sq(h));
+      X = {F::rational(Rational(e.get_num())), {}, e.get_den()};
+    } else {
+      X = {F::rational(Rational(first ? mpz_class(0) : sq(hist_[static_cast<size_t>(anchor)].h))), {}, 1};
+      for (size_t i = frames.size(); i-- > 0;) {
+        const Hist& hr = hist_[static_cast<size_t>(frames[i])];
+        X = map(parent_h(hr), hr.side, X);
+      }
+    }
+    const P C{F::rational(Rational(sq(h) + sq(m_.prev(h)) - sq(m_.next(h)))), root_of(h), 2};
+    // cross(X − S, C − S) = cross(X·sS − S·sX, C·sS − S·sC) / (sX·sS²·sC)
+    const E ax = F::sub(times(X.x, S.s), times(S.x, X.s)), ay = F::sub(times(X.y, S.s), times(S.y, X.s));
+    const E bx = F::sub(times(C.x, S.s), times(S.x, C.s)), by = F::sub(times(C.y, S.s), times(S.y, C.s));
+    const E o = F::sub(field.mul(ax, by), field.mul(ay, bx));
     return ok && o.is_zero();
   }
 
