@@ -253,36 +253,33 @@ TEST(Predicates, DigitsAgreeWithMpfr) {
 #include "../src/exact/radical_field.hpp"
 TEST(RadicalField, ProvesZerosAndNeverCallsANonzeroZero) {
   using F = detail::RadicalField;
-  F field(4);
-  const F::Elem r2 = *field.sqrt(Rational(2)), r3 = *field.sqrt(Rational(3));
-  EXPECT_EQ(field.generators().size(), 2u);
-  // √8 = 2√2 and √(1/2) = √2/2 share √2's generator; √(9/4) is rational
-  const F::Elem r8 = *field.sqrt(Rational(8)), half = *field.sqrt(Rational(1, 2)), q = *field.sqrt(Rational(9, 4));
-  EXPECT_EQ(field.generators().size(), 2u);
-  EXPECT_TRUE(F::sub(r8, F::scale(r2, Rational(2))).is_zero());
-  EXPECT_TRUE(F::sub(half, F::scale(r2, Rational(1, 2))).is_zero());
-  EXPECT_TRUE(F::sub(q, F::rational(Rational(3, 2))).is_zero());
-  // √2·√2 = 2; (√2 + √3)² = 5 + 2√6 with √6 = √2·√3
-  EXPECT_TRUE(F::sub(field.mul(r2, r2), F::rational(Rational(2))).is_zero());
+  using Z = mpz_class;
+  // radicands 2, 3, 8 = 2²·2, 18 = 3²·2, 9 (a square), 5, 6 (its own class)
+  const std::optional<F> field = F::of({Z(8), Z(3), Z(18), Z(9), Z(2), Z(5), Z(6)}, 4);
+  ASSERT_TRUE(field.has_value());
+  EXPECT_EQ(field->generators().size(), 4u);  // 2 (the gcd of 8, 18, 2), 3, 5, 6
+  const F::Elem &r8 = field->root(0), &r3 = field->root(1), &r18 = field->root(2), &r9 = field->root(3), &r2 = field->root(4),
+                &r5 = field->root(5), &r6 = field->root(6);
+  EXPECT_TRUE(F::sub(r8, F::scale(r2, 2)).is_zero());   // √8 = 2√2
+  EXPECT_TRUE(F::sub(r18, F::scale(r2, 3)).is_zero());  // √18 = 3√2
+  EXPECT_TRUE(F::sub(r9, F::integer(3)).is_zero());
+  // √2·√2 = 2; (√2 + √3)² = 5 + 2√2·√3; (√2 + √3)(√3 − √2) = 1
+  EXPECT_TRUE(F::sub(field->mul(r2, r2), F::integer(2)).is_zero());
   const F::Elem s = F::add(r2, r3);
-  const F::Elem five_plus = F::add(F::rational(Rational(5)), F::scale(field.mul(r2, r3), Rational(2)));
-  EXPECT_TRUE(F::sub(field.mul(s, s), five_plus).is_zero());
-  // (√2 + √3)(√3 − √2) = 1
-  EXPECT_TRUE(F::sub(field.mul(s, F::sub(r3, r2)), F::rational(Rational(1))).is_zero());
-  // nonzero values stay nonzero: a 2^-200 perturbation, √2 + √3 − √5 (tiny
-  // but not zero), and x − x·(1 + 2^-100)
-  const Rational tiny(mpz_class(1), mpz_class(1) << 200);
-  EXPECT_FALSE(F::sub(field.mul(s, s), F::add(five_plus, F::rational(tiny))).is_zero());
-  const F::Elem r5 = *field.sqrt(Rational(5));
+  const F::Elem five_plus = F::add(F::integer(5), F::scale(field->mul(r2, r3), 2));
+  EXPECT_TRUE(F::sub(field->mul(s, s), five_plus).is_zero());
+  EXPECT_TRUE(F::sub(field->mul(s, F::sub(r3, r2)), F::integer(1)).is_zero());
+  // nonzero values stay nonzero: off by 1 at the scale 2^200, √2 + √3 − √5
+  // (tiny but not zero), x·2^100 − x·(2^100 + 1)
+  const Z big = Z(1) << 200, k = Z(1) << 100;
+  EXPECT_FALSE(F::sub(F::scale(field->mul(s, s), big), F::add(F::scale(five_plus, big), F::integer(1))).is_zero());
   EXPECT_FALSE(F::sub(s, r5).is_zero());
-  EXPECT_FALSE(F::sub(s, F::scale(s, 1 + Rational(mpz_class(1), mpz_class(1) << 100))).is_zero());
-  // √6 as a generator of its own is formally independent of √2·√3: its
+  EXPECT_FALSE(F::sub(F::scale(s, k), F::scale(s, k + 1)).is_zero());
+  // √6, a generator of its own, is formally independent of √2·√3: its
   // zero is not shown (the caller then asks the general test), not faked
-  const F::Elem r6 = *field.sqrt(Rational(6));
-  EXPECT_EQ(field.generators().size(), 4u);
-  EXPECT_FALSE(F::sub(r6, field.mul(r2, r3)).is_zero());
-  // past the limit of 4 generators, and for negative radicands: no element
-  EXPECT_FALSE(field.sqrt(Rational(7)).has_value());
-  EXPECT_FALSE(field.sqrt(Rational(-2)).has_value());
-  EXPECT_TRUE(field.sqrt(Rational(0))->is_zero());
+  EXPECT_FALSE(F::sub(r6, field->mul(r2, r3)).is_zero());
+  // more generators than allowed, or a radicand that is not positive: none
+  EXPECT_FALSE(F::of({Z(2), Z(3), Z(5)}, 2).has_value());
+  EXPECT_FALSE(F::of({Z(2), Z(-3)}).has_value());
+  EXPECT_FALSE(F::of({Z(0)}).has_value());
 }

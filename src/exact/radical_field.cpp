@@ -12,36 +12,52 @@ bool perfect_square(const mpz_class& x, mpz_class* root) {
 }
 }  // namespace
 
-RadicalField::Elem RadicalField::rational(const Rational& q) {
+std::optional<RadicalField> RadicalField::of(const std::vector<mpz_class>& radicands, std::size_t max_generators) {
+  RadicalField F;
+  // class[i]: the generator of radicand i (-1: a perfect square)
+  std::vector<int> cls(radicands.size(), -1);
+  mpz_class root;
+  for (std::size_t i = 0; i < radicands.size(); ++i) {
+    const mpz_class& r = radicands[i];
+    if (sgn(r) <= 0) return std::nullopt;
+    if (perfect_square(r, &root)) continue;
+    for (std::size_t j = 0; j < F.gens_.size() && cls[i] < 0; ++j)
+      if (r == F.gens_[j] || perfect_square(r * F.gens_[j], &root)) {
+        // one square class: its generator becomes the gcd of its members
+        mpz_gcd(F.gens_[j].get_mpz_t(), F.gens_[j].get_mpz_t(), r.get_mpz_t());
+        cls[i] = static_cast<int>(j);
+      }
+    if (cls[i] < 0) {
+      if (F.gens_.size() >= max_generators || F.gens_.size() >= 31) return std::nullopt;
+      F.gens_.push_back(r);
+      cls[i] = static_cast<int>(F.gens_.size() - 1);
+    }
+  }
+  for (std::size_t i = 0; i < radicands.size(); ++i) {
+    if (cls[i] < 0) {
+      perfect_square(radicands[i], &root);
+      F.roots_.push_back(integer(root));
+      continue;
+    }
+    // r = c²·g: r/g is a perfect square (r = q·a², g = q·gcd(a's)²)
+    const mpz_class& g = F.gens_[static_cast<std::size_t>(cls[i])];
+    const mpz_class quotient = radicands[i] / g;
+    if (quotient * g != radicands[i] || !perfect_square(quotient, &root)) return std::nullopt;  // not expected
+    F.roots_.push_back(Elem{{{Mask(1) << cls[i], root}}});
+  }
+  return F;
+}
+
+RadicalField::Elem RadicalField::integer(const mpz_class& c) {
   Elem r;
-  if (sgn(q) != 0) r.t.push_back({0, q});
+  if (sgn(c) != 0) r.t.push_back({0, c});
   return r;
 }
 
-std::optional<RadicalField::Elem> RadicalField::sqrt(const Rational& q) {
-  if (sgn(q) < 0) return std::nullopt;
-  if (sgn(q) == 0) return Elem{};
-  // √(n/d) = √(n·d) / d (q canonical: d > 0)
-  const mpz_class key = q.get_num() * q.get_den();
-  const Rational over_d(mpz_class(1), q.get_den());
-  mpz_class root;
-  if (perfect_square(key, &root)) return rational(Rational(root) * over_d);
-  for (std::size_t j = 0; j < gens_.size(); ++j) {
-    if (key == gens_[j]) return Elem{{{Mask(1) << j, over_d}}};
-    // key·g_j = s²: √key = s / √g_j = (s / g_j)·√g_j
-    if (perfect_square(key * gens_[j], &root)) {
-      Rational c(root, gens_[j]);
-      c.canonicalize();
-      return Elem{{{Mask(1) << j, c * over_d}}};
-    }
-  }
-  if (gens_.size() >= max_ || gens_.size() >= 31) return std::nullopt;
-  gens_.push_back(key);
-  return Elem{{{Mask(1) << (gens_.size() - 1), over_d}}};
-}
-
-RadicalField::Elem RadicalField::add(const Elem& a, const Elem& b) {
-  Elem r;
+namespace {
+// a + sign·b, terms merged by subset
+RadicalField::Elem combine(const RadicalField::Elem& a, const RadicalField::Elem& b, bool negate_b) {
+  RadicalField::Elem r;
   r.t.reserve(a.t.size() + b.t.size());
   std::size_t i = 0, j = 0;
   while (i < a.t.size() || j < b.t.size()) {
@@ -49,30 +65,35 @@ RadicalField::Elem RadicalField::add(const Elem& a, const Elem& b) {
       r.t.push_back(a.t[i++]);
     } else if (i == a.t.size() || b.t[j].first < a.t[i].first) {
       r.t.push_back(b.t[j++]);
+      if (negate_b) mpz_neg(r.t.back().second.get_mpz_t(), r.t.back().second.get_mpz_t());
     } else {
-      Rational c = a.t[i].second + b.t[j].second;
+      mpz_class c = a.t[i].second;
+      if (negate_b) c -= b.t[j].second;
+      else c += b.t[j].second;
       if (sgn(c) != 0) r.t.push_back({a.t[i].first, std::move(c)});
       ++i, ++j;
     }
   }
   return r;
 }
+}  // namespace
 
-RadicalField::Elem RadicalField::sub(const Elem& a, const Elem& b) { return add(a, scale(b, Rational(-1))); }
+RadicalField::Elem RadicalField::add(const Elem& a, const Elem& b) { return combine(a, b, false); }
+RadicalField::Elem RadicalField::sub(const Elem& a, const Elem& b) { return combine(a, b, true); }
 
-RadicalField::Elem RadicalField::scale(const Elem& a, const Rational& q) {
-  if (sgn(q) == 0) return {};
+RadicalField::Elem RadicalField::scale(const Elem& a, const mpz_class& k) {
+  if (sgn(k) == 0) return {};
   Elem r = a;
-  for (auto& term : r.t) term.second *= q;
+  for (auto& term : r.t) term.second *= k;
   return r;
 }
 
 RadicalField::Elem RadicalField::mul(const Elem& a, const Elem& b) const {
-  std::vector<std::pair<Mask, Rational>> all;
+  std::vector<std::pair<Mask, mpz_class>> all;
   all.reserve(a.t.size() * b.t.size());
   for (const auto& [ma, ca] : a.t)
     for (const auto& [mb, cb] : b.t) {
-      Rational c = ca * cb;
+      mpz_class c = ca * cb;
       // √g_S·√g_T = (Π_{S∩T} g_j)·√g_{S△T}
       for (Mask both = ma & mb; both; both &= both - 1) c *= gens_[static_cast<std::size_t>(__builtin_ctz(both))];
       all.push_back({ma ^ mb, std::move(c)});

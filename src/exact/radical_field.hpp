@@ -1,29 +1,32 @@
-// Formal arithmetic in Q(√g_1, ..., √g_k) for a few positive integers g_j:
-// an element is Σ_S c_S·√g_S over subsets S (√g_S = Π_{j∈S} √g_j, the
-// positive roots), c_S rational, and products reduce √g_j² = g_j. Every
-// operation is an identity of real numbers, so an element whose
-// coefficients all cancel is exactly zero — whether or not the √g_S are
-// linearly independent. (They are when no product of generators is a
-// square; the coprime base of expr_multiquadratic.cpp makes sure of it, at a
-// cost this class avoids: it proves zeros only, and a caller treats "not
-// shown zero" as "ask the general test".) Radicands are registered as they
-// come: equal ones, and ones whose product with a generator is a square,
-// share that generator, so the subdivided faces of one flat triangle (equal
-// areas) give one √.
+// Formal arithmetic in Q(√r_1, ..., √r_n) for a few positive integer
+// radicands given up front, with integer coefficients only: an element is
+// Σ_S c_S·√g_S over subsets S of generators g_j (√g_S = Π_{j∈S} √g_j, the
+// positive roots), and products reduce √g_j² = g_j. Every operation is an
+// identity of real numbers, so an element whose coefficients all cancel is
+// exactly zero — whether or not the √g_S are linearly independent. (They
+// are when no product of generators is a square; the coprime base of
+// expr_multiquadratic.cpp makes sure of it, at a cost this class avoids: it
+// proves zeros only, and a caller treats "not shown zero" as "ask the
+// general test".)
+//
+// Radicands of one square class (r_i·r_k a square: the subdivided faces of
+// one flat triangle have equal areas) share one generator, their gcd g, and
+// each is c²·g with an integer c, so √r_i = c·√g stays integral; perfect
+// squares are integers.
 //
 // The geodesic engine's orientation ties (a window's boundary ray through a
 // vertex meeting the next apex exactly, on subdivided meshes) are elements
 // of Q(√h_f) for the two or three faces their unfolding crosses: proving them
-// here costs a few dozen rational operations instead of an expression graph
-// and the general field test (280K instructions a tie on the 208K subdivided
-// armadillo, a fifth of the exact mode's work).
+// here costs a few dozen integer operations instead of an expression graph
+// and the general field test (about 200K instructions a tie on the 208K
+// subdivided armadillo, where they were a fifth of the exact mode's work).
 #pragma once
+#include <gmpxx.h>
+
 #include <cstdint>
 #include <optional>
 #include <utility>
 #include <vector>
-
-#include "systole/exact/rational.hpp"
 
 namespace systole::exact::detail {
 
@@ -32,27 +35,27 @@ class RadicalField {
   using Mask = std::uint32_t;
   // Terms sorted by subset, no zero coefficient.
   struct Elem {
-    std::vector<std::pair<Mask, Rational>> t;
+    std::vector<std::pair<Mask, mpz_class>> t;
     bool is_zero() const { return t.empty(); }
   };
 
-  explicit RadicalField(std::size_t max_generators = 8) : max_(max_generators) {}
+  /// The field of the square roots of these positive integers; nullopt if
+  /// one is not positive or they need more than max_generators generators.
+  static std::optional<RadicalField> of(const std::vector<mpz_class>& radicands, std::size_t max_generators = 8);
 
-  static Elem rational(const Rational& q);
-  /// √q for a rational q ≥ 0; nullopt when q < 0 or a new generator would
-  /// exceed the limit.
-  std::optional<Elem> sqrt(const Rational& q);
-
-  static Elem add(const Elem& a, const Elem& b);
-  static Elem sub(const Elem& a, const Elem& b);
-  static Elem scale(const Elem& a, const Rational& q);
-  Elem mul(const Elem& a, const Elem& b) const;
-
+  /// √r_i of the i-th radicand given.
+  const Elem& root(std::size_t i) const { return roots_[i]; }
   const std::vector<mpz_class>& generators() const { return gens_; }
 
+  static Elem integer(const mpz_class& c);
+  static Elem add(const Elem& a, const Elem& b);
+  static Elem sub(const Elem& a, const Elem& b);
+  static Elem scale(const Elem& a, const mpz_class& k);
+  Elem mul(const Elem& a, const Elem& b) const;
+
  private:
-  std::size_t max_;
   std::vector<mpz_class> gens_;
+  std::vector<Elem> roots_;
 };
 
 }  // namespace systole::exact::detail

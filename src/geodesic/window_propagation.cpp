@@ -1832,14 +1832,19 @@ class Engine {
       const Rational& x = s_.squared_length(m_.edge(g)).rational();
       return x.get_num() * (D / x.get_den());
     };
-    F field(2 * kDirectTieFrames);
-    bool ok = true;
-    auto root_of = [&](Index g) -> E {  // √(D²·h_f) for f = face(g), from 4xy − (x + y − z)²
-      const mpz_class x = sq(g), y = sq(m_.prev(g)), z = sq(m_.next(g));
-      const mpz_class t = x + y - z;
-      std::optional<E> r = field.sqrt(Rational(4 * x * y - t * t));
-      if (!r) ok = false;
-      return r ? *r : E{};
+    // √(D²·h_f) of each face, from 4xy − (x + y − z)² (Surface::heron16)
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    std::vector<mpz_class> radicands;
+    for (Index f : faces) {
+      const Index g = m_.face_halfedge(f);
+      const mpz_class x = sq(g), y = sq(m_.prev(g)), z = sq(m_.next(g)), t = x + y - z;
+      radicands.push_back(4 * x * y - t * t);
+    }
+    const std::optional<F> field = F::of(radicands, faces.size());
+    if (!field) return false;
+    auto root_of = [&](Index g) -> const E& {
+      return field->root(static_cast<size_t>(std::lower_bound(faces.begin(), faces.end(), m_.face(g)) - faces.begin()));
     };
     // Points (x, y)/s with integer-coefficient elements and an integer s > 0
     // (no division anywhere); apexes doubled: 2C = (2cx, √h) in frame(g).
@@ -1847,23 +1852,23 @@ class Engine {
       E x, y;
       mpz_class s;
     };
-    auto times = [](const E& e, const mpz_class& k) { return F::scale(e, Rational(k)); };
     auto map = [&](Index g, Side side, const P& z) {  // Geo::map_left / map_right
       const mpz_class L2 = sq(g), cx2 = L2 + sq(m_.prev(g)) - sq(m_.next(g));
-      const E cy2 = root_of(g);
+      const E& cy2 = root_of(g);
       if (side == kLeft)  // (x cx + y cy, y cx − x cy)/L2 with C = (cx2, cy2)/2
-        return P{F::add(times(z.x, cx2), field.mul(z.y, cy2)), F::sub(times(z.y, cx2), field.mul(z.x, cy2)), 2 * z.s * L2};
+        return P{F::add(F::scale(z.x, cx2), field->mul(z.y, cy2)), F::sub(F::scale(z.y, cx2), field->mul(z.x, cy2)),
+                 2 * z.s * L2};
       // ((dx ux − dy cy), (dx cy + dy ux))/L2 with d = z − C, u = (L2 − cx, cy):
       // over 4·s·L2, 2s·d = (2x − s·cx2, 2y − s·cy2) and 2u = (2L2 − cx2, cy2)
-      const E dx = F::sub(times(z.x, 2), F::rational(Rational(z.s * cx2))), dy = F::sub(times(z.y, 2), times(cy2, z.s));
+      const E dx = F::sub(F::scale(z.x, 2), F::integer(z.s * cx2)), dy = F::sub(F::scale(z.y, 2), F::scale(cy2, z.s));
       const mpz_class ux = 2 * L2 - cx2;
-      return P{F::sub(times(dx, ux), field.mul(dy, cy2)), F::add(field.mul(dx, cy2), times(dy, ux)), 4 * z.s * L2};
+      return P{F::sub(F::scale(dx, ux), field->mul(dy, cy2)), F::add(field->mul(dx, cy2), F::scale(dy, ux)), 4 * z.s * L2};
     };
     // The source image: the vertex on the right of the root's edge (2·right_apex).
     P S;
     {
       const Index g = hist_[static_cast<size_t>(root)].h, t = HalfedgeMesh::twin(g);
-      S = {F::rational(Rational(sq(g) + sq(m_.next(t)) - sq(m_.prev(t)))), F::scale(root_of(t), Rational(-1)), 2};
+      S = {F::integer(sq(g) + sq(m_.next(t)) - sq(m_.prev(t))), F::scale(root_of(t), -1), 2};
     }
     for (size_t i = chain.size() - 1; i-- > 0;) {
       const Hist& hr = hist_[static_cast<size_t>(chain[i])];
@@ -1873,20 +1878,19 @@ class Engine {
     P X;
     if (is_point(p)) {
       const Rational e = exact::rational_from_double(N::approx(p)) * Rational(sq(h));
-      X = {F::rational(Rational(e.get_num())), {}, e.get_den()};
+      X = {F::integer(e.get_num()), {}, e.get_den()};
     } else {
-      X = {F::rational(Rational(first ? mpz_class(0) : sq(hist_[static_cast<size_t>(anchor)].h))), {}, 1};
+      X = {F::integer(first ? mpz_class(0) : sq(hist_[static_cast<size_t>(anchor)].h)), {}, 1};
       for (size_t i = frames.size(); i-- > 0;) {
         const Hist& hr = hist_[static_cast<size_t>(frames[i])];
         X = map(parent_h(hr), hr.side, X);
       }
     }
-    const P C{F::rational(Rational(sq(h) + sq(m_.prev(h)) - sq(m_.next(h)))), root_of(h), 2};
+    const P C{F::integer(sq(h) + sq(m_.prev(h)) - sq(m_.next(h))), root_of(h), 2};
     // cross(X − S, C − S) = cross(X·sS − S·sX, C·sS − S·sC) / (sX·sS²·sC)
-    const E ax = F::sub(times(X.x, S.s), times(S.x, X.s)), ay = F::sub(times(X.y, S.s), times(S.y, X.s));
-    const E bx = F::sub(times(C.x, S.s), times(S.x, C.s)), by = F::sub(times(C.y, S.s), times(S.y, C.s));
-    const E o = F::sub(field.mul(ax, by), field.mul(ay, bx));
-    return ok && o.is_zero();
+    const E ax = F::sub(F::scale(X.x, S.s), F::scale(S.x, X.s)), ay = F::sub(F::scale(X.y, S.s), F::scale(S.y, X.s));
+    const E bx = F::sub(F::scale(C.x, S.s), F::scale(S.x, C.s)), by = F::sub(F::scale(C.y, S.s), F::scale(S.y, C.s));
+    return F::sub(field->mul(ax, by), field->mul(ay, bx)).is_zero();
   }
 
   // Query points in the face of h inside the window's cone.
