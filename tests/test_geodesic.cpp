@@ -398,13 +398,16 @@ TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
   }
 }
 
-// Orientation ties of vertex windows (a boundary ray meeting the next apex
-// exactly: subdivided meshes have them by the hundred) are proven zero in
-// the field of the crossed faces' roots, without an expression graph. The
-// run must be the same as with the general tie test: the same windows, the
-// same replays and bit-identical certified bounds at every vertex, with most
-// ties proven directly. A cube and the genus-2 eight.off, subdivided.
-TEST(Geodesic, DirectOrientationTiesAgreeWithTheGeneralTest) {
+// The ties of subdivided meshes — a vertex window's boundary ray meeting the
+// next apex exactly, and two windows of one pseudo-source reaching a vertex
+// equally far — are proven zero in the field of the crossed faces' roots,
+// without an expression graph (Options::direct_ties). The run must be the
+// same as with the general tie test: the same windows, the same replays and
+// bit-identical certified bounds at every vertex, with most ties proven
+// directly. A cube and the genus-2 eight.off, subdivided; a near-tie grid,
+// the cube with its midpoints moved, and eight.off with its midpoints lifted,
+// where a direct proof must not find zeros.
+TEST(Geodesic, DirectTiesAgreeWithTheGeneralTest) {
   auto check = [](const geometry::Surface& s, size_t at_least, const char* what) {
     geodesic::GeodesicSolver solver(s);
     geodesic::Options on, off;
@@ -435,6 +438,18 @@ TEST(Geodesic, DirectOrientationTiesAgreeWithTheGeneralTest) {
     test::midpoint_subdivide(X, T);
     test::midpoint_subdivide(X, T);
     check(geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X), 10, "cube");
+    // Near ties instead: every midpoint moved by its own v·2^-60 along its
+    // face or edge of the cube (the surface stays the cube, its vertices
+    // flat), so the subdivision's ties become differences far below what the
+    // intervals resolve. A direct proof that took an orientation near tie
+    // for a zero would change the run (checked: one that always says zero
+    // fails here).
+    for (size_t v = 8; v < X.size(); ++v) {
+      size_t c = 0;
+      while (X[v][c] == 0 || X[v][c] == 1) ++c;  // a coordinate inside (0, 1): along the face or edge
+      X[v][c] += Rational(mpz_class(v), mpz_class(1) << 60);
+    }
+    check(geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X), 0, "cube, moved");
   }
   {
     // A near-tie the direct proof must not take for one: a planar grid
@@ -477,6 +492,13 @@ TEST(Geodesic, DirectOrientationTiesAgreeWithTheGeneralTest) {
   }
   test::midpoint_subdivide(X, T);
   check(geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X), 150, "eight+sub");
+  // Near ties of both kinds: every midpoint lifted by its own k·2^-90
+  // (k = 1, 2, ...), which changes the metric (the moved cube above keeps
+  // it, so its distance ties stay ties). A proof that always says zero for
+  // an offer tie fails here (checked).
+  const size_t original = md.positions.size();
+  for (size_t v = original; v < X.size(); ++v) X[v][2] += Rational(mpz_class(v - original + 1), mpz_class(1) << 90);
+  check(geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X), 0, "eight+sub, lifted");
 }
 
 // Ties between geodesic distances on an embedded mesh are √A = √B with A, B

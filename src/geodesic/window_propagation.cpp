@@ -1183,6 +1183,13 @@ class Engine {
     if (cur) {
       T diff = d - *cur;
       const std::int32_t cur_dr = dr_[static_cast<size_t>(v)];
+      if constexpr (std::is_same_v<T, Interval>) {
+        if (direct_ties_ && N::sure(diff) == 2 && offer_tie_is_zero(dr, cur_dr)) {
+          ++st_.replays;
+          ++st_.direct_ties;
+          return false;  // a tie: the way it has is kept
+        }
+      }
       int s = decide(
           diff, [&] { return ball_difference(dr, exact::Ball(0), cur_dr, exact::Ball(0)); },
           [&] { return exact_difference(dr, Expr(0), cur_dr, Expr(0)); });
@@ -1772,33 +1779,120 @@ class Engine {
     return N::decide(o, [&] { return orient_exact(h, hist, first, p, nullptr); }, st_);
   }
 
-  // Whether orient(S, end, C) — orient_exact's value — is exactly zero,
-  // computed in exact::detail::RadicalField from the rational squared
-  // lengths, for a window of a vertex pseudo-source whose image crossed at
-  // most kDirectTieFrames frames: the same steps as exact_anchor,
-  // replay_image and orient_exact, without building an expression. false
-  // when not shown (not zero, not rational, or out of reach): the caller
-  // replays. On subdivided meshes a window's boundary ray through a vertex
-  // often meets the next apex exactly: on the 208K subdivided armadillo all
-  // 8255 orientation ties were of windows two frames from their vertex.
+  // ---- ties proven directly (exact mode, Options::direct_ties) ------------
+  // On subdivided meshes window rays run exactly through vertices, so two
+  // kinds of tie come by the thousand (all 9114 of the 208K subdivided
+  // armadillo's replays): a window's boundary ray through a vertex meeting
+  // the next apex (8255 orientation ties), and two windows of one pseudo-
+  // source reaching a vertex equally far (859 offer ties). Both are values of
+  // the field of the crossed faces' roots, a few unfoldings deep: they are
+  // computed there directly (exact::detail::RadicalField, integers only) by
+  // the steps of replay_image, exact_anchor, orient_exact and local_exact,
+  // without building an expression. A formal zero is a proof; anything else
+  // ("not shown") goes to the general test as before.
   static constexpr size_t kDirectTieFrames = 4;
-  bool orientation_is_zero(Index h, std::int32_t hist, bool first, const T& p) {
-    if (s_.roots_supplied()) return false;
-    ToNearest n;
-    using F = exact::detail::RadicalField;
-    using E = F::Elem;
-    // The records: those that change the frame from the root down (leaf
-    // first), and the end's anchor (exact_anchor) with the frames below it.
-    std::vector<std::int32_t> chain;
-    for (std::int32_t k = hist; k >= 0; k = hist_[static_cast<size_t>(k)].parent)
+  using RF = exact::detail::RadicalField;
+  using RE = RF::Elem;
+  struct RP {  // the point (x, y)/s of a frame, s > 0
+    RE x, y;
+    mpz_class s;
+  };
+  // The records of window record r that change the frame, leaf first, when
+  // r is a vertex's window at most kDirectTieFrames deep.
+  bool direct_chain(std::int32_t r, std::vector<std::int32_t>& chain) const {
+    chain.clear();
+    for (std::int32_t k = r; k >= 0; k = hist_[static_cast<size_t>(k)].parent)
       if (hist_[static_cast<size_t>(k)].side != kTrim) {
         chain.push_back(k);
         if (chain.size() > kDirectTieFrames) return false;
       }
-    const std::int32_t root = chain.back();
-    if (root_rec(root).origin < 0) return false;  // a point source: its weights, not handled here
+    return root_rec(chain.back()).origin >= 0;  // a point source's window: its weights, not handled here
+  }
+  // The frames' arithmetic over the given faces. Scaling every squared
+  // length by their common denominator D scales each frame coordinate by D
+  // (and orientations by D², squared distances by D), which keeps the zeros
+  // and makes every value an integer; apexes are doubled, 2C = (2cx, √h).
+  class Unfolding {
+   public:
+    Unfolding(const Engine& e, std::vector<Index> faces) : e_(e), faces_(std::move(faces)) {
+      const auto& m = e_.m_;
+      std::sort(faces_.begin(), faces_.end());
+      faces_.erase(std::unique(faces_.begin(), faces_.end()), faces_.end());
+      for (Index f : faces_)
+        for (Index g : {m.face_halfedge(f), m.next(m.face_halfedge(f)), m.prev(m.face_halfedge(f))}) {
+          const Expr& x = e_.s_.squared_length(m.edge(g));
+          if (!x.is_rational()) return;
+          mpz_lcm(D_.get_mpz_t(), D_.get_mpz_t(), x.rational().get_den_mpz_t());
+        }
+      std::vector<mpz_class> radicands;  // D²·h_f = 4xy − (x + y − z)² (Surface::heron16)
+      for (Index f : faces_) {
+        const Index g = m.face_halfedge(f);
+        const mpz_class x = sq(g), y = sq(m.prev(g)), z = sq(m.next(g)), t = x + y - z;
+        radicands.push_back(4 * x * y - t * t);
+      }
+      field_ = RF::of(radicands, faces_.size());
+    }
+    bool ok() const { return field_.has_value(); }
+    const RF& field() const { return *field_; }
+    mpz_class sq(Index g) const {  // D·|g|², an integer
+      const Rational& x = e_.s_.squared_length(e_.m_.edge(g)).rational();
+      return x.get_num() * (D_ / x.get_den());
+    }
+    const RE& root(Index g) const {  // √(D²·h) of face(g)
+      const auto at = std::lower_bound(faces_.begin(), faces_.end(), e_.m_.face(g));
+      return field_->root(static_cast<size_t>(at - faces_.begin()));
+    }
+    RP apex(Index g) const {  // Geo::apex_of
+      return {RF::integer(sq(g) + sq(e_.m_.prev(g)) - sq(e_.m_.next(g))), root(g), 2};
+    }
+    RP map(Index g, Side side, const RP& z) const {  // Geo::map_left / map_right
+      const mpz_class L2 = sq(g), cx2 = L2 + sq(e_.m_.prev(g)) - sq(e_.m_.next(g));
+      const RE& cy2 = root(g);
+      if (side == kLeft)  // (x cx + y cy, y cx − x cy)/L2 with C = (cx2, cy2)/2
+        return {RF::add(RF::scale(z.x, cx2), field_->mul(z.y, cy2)), RF::sub(RF::scale(z.y, cx2), field_->mul(z.x, cy2)),
+                2 * z.s * L2};
+      // (dx ux − dy cy, dx cy + dy ux)/L2 with d = z − C, u = (L2 − cx, cy):
+      // over 4·s·L2, 2s·d = (2x − s·cx2, 2y − s·cy2) and 2u = (2L2 − cx2, cy2)
+      const RE dx = RF::sub(RF::scale(z.x, 2), RF::integer(z.s * cx2)), dy = RF::sub(RF::scale(z.y, 2), RF::scale(cy2, z.s));
+      const mpz_class ux = 2 * L2 - cx2;
+      return {RF::sub(RF::scale(dx, ux), field_->mul(dy, cy2)), RF::add(field_->mul(dx, cy2), RF::scale(dy, ux)), 4 * z.s * L2};
+    }
+    // The source image of a vertex's window in its record's frame
+    // (replay_image): the vertex on the right of the root's edge
+    // (right_apex), mapped down the chain.
+    RP image(const std::vector<std::int32_t>& chain) const {
+      const auto& m = e_.m_;
+      const Index g = e_.hist_[static_cast<size_t>(chain.back())].h, t = HalfedgeMesh::twin(g);
+      RP S{RF::integer(sq(g) + sq(m.next(t)) - sq(m.prev(t))), RF::scale(root(t), -1), 2};
+      for (size_t i = chain.size() - 1; i-- > 0;) {
+        const Hist& hr = e_.hist_[static_cast<size_t>(chain[i])];
+        S = map(e_.parent_h(hr), hr.side, S);
+      }
+      return S;
+    }
+    // The faces image() and map() read for a chain.
+    static void faces_of(const Engine& e, const std::vector<std::int32_t>& chain, std::vector<Index>& faces) {
+      faces.push_back(e.m_.face(HalfedgeMesh::twin(e.hist_[static_cast<size_t>(chain.back())].h)));
+      for (size_t i = 0; i + 1 < chain.size(); ++i) faces.push_back(e.m_.face(e.parent_h(e.hist_[static_cast<size_t>(chain[i])])));
+    }
+
+   private:
+    const Engine& e_;
+    std::vector<Index> faces_;
+    mpz_class D_ = 1;
+    std::optional<RF> field_;
+  };
+
+  // Whether orient(S, end, C) — orient_exact's value for window record
+  // hist on h — is shown exactly zero.
+  bool orientation_is_zero(Index h, std::int32_t hist, bool first, const T& p) {
+    if (s_.roots_supplied()) return false;
+    ToNearest n;
+    std::vector<std::int32_t> chain;
+    if (!direct_chain(hist, chain)) return false;
+    // The end's anchor (exact_anchor) and the frames below it.
     std::vector<std::int32_t> frames;
-    std::int32_t anchor = -1;  // the record whose edge's endpoint the end's ray comes through
+    std::int32_t anchor = -1;
     for (std::int32_t k = hist; !is_point(p);) {
       const Hist& hr = hist_[static_cast<size_t>(k)];
       if (hr.side == kTrim) {
@@ -1814,83 +1908,58 @@ class Engine {
       frames.push_back(k);
       k = hr.parent;
     }
-    // Every length comes from the faces crossed: the source's, those whose
-    // apex maps a frame, and h's. Scaling the squared lengths by the common
-    // denominator D scales every frame coordinate below by D and the
-    // orientation by D², so its zero is kept and the values are integers.
-    std::vector<Index> faces = {m_.face(HalfedgeMesh::twin(hist_[static_cast<size_t>(root)].h)), m_.face(h)};
-    for (size_t i = 0; i + 1 < chain.size(); ++i) faces.push_back(m_.face(parent_h(hist_[static_cast<size_t>(chain[i])])));
-    for (std::int32_t k : frames) faces.push_back(m_.face(parent_h(hist_[static_cast<size_t>(k)])));
-    mpz_class D = 1;
-    for (Index f : faces)
-      for (Index g : {m_.face_halfedge(f), m_.next(m_.face_halfedge(f)), m_.prev(m_.face_halfedge(f))}) {
-        const Expr& x = s_.squared_length(m_.edge(g));
-        if (!x.is_rational()) return false;
-        mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), x.rational().get_den_mpz_t());
-      }
-    auto sq = [&](Index g) -> mpz_class {  // D·|g|², an integer
-      const Rational& x = s_.squared_length(m_.edge(g)).rational();
-      return x.get_num() * (D / x.get_den());
-    };
-    // √(D²·h_f) of each face, from 4xy − (x + y − z)² (Surface::heron16)
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    std::vector<mpz_class> radicands;
-    for (Index f : faces) {
-      const Index g = m_.face_halfedge(f);
-      const mpz_class x = sq(g), y = sq(m_.prev(g)), z = sq(m_.next(g)), t = x + y - z;
-      radicands.push_back(4 * x * y - t * t);
-    }
-    const std::optional<F> field = F::of(radicands, faces.size());
-    if (!field) return false;
-    auto root_of = [&](Index g) -> const E& {
-      return field->root(static_cast<size_t>(std::lower_bound(faces.begin(), faces.end(), m_.face(g)) - faces.begin()));
-    };
-    // Points (x, y)/s with integer-coefficient elements and an integer s > 0
-    // (no division anywhere); apexes doubled: 2C = (2cx, √h) in frame(g).
-    struct P {
-      E x, y;
-      mpz_class s;
-    };
-    auto map = [&](Index g, Side side, const P& z) {  // Geo::map_left / map_right
-      const mpz_class L2 = sq(g), cx2 = L2 + sq(m_.prev(g)) - sq(m_.next(g));
-      const E& cy2 = root_of(g);
-      if (side == kLeft)  // (x cx + y cy, y cx − x cy)/L2 with C = (cx2, cy2)/2
-        return P{F::add(F::scale(z.x, cx2), field->mul(z.y, cy2)), F::sub(F::scale(z.y, cx2), field->mul(z.x, cy2)),
-                 2 * z.s * L2};
-      // ((dx ux − dy cy), (dx cy + dy ux))/L2 with d = z − C, u = (L2 − cx, cy):
-      // over 4·s·L2, 2s·d = (2x − s·cx2, 2y − s·cy2) and 2u = (2L2 − cx2, cy2)
-      const E dx = F::sub(F::scale(z.x, 2), F::integer(z.s * cx2)), dy = F::sub(F::scale(z.y, 2), F::scale(cy2, z.s));
-      const mpz_class ux = 2 * L2 - cx2;
-      return P{F::sub(F::scale(dx, ux), field->mul(dy, cy2)), F::add(field->mul(dx, cy2), F::scale(dy, ux)), 4 * z.s * L2};
-    };
-    // The source image: the vertex on the right of the root's edge (2·right_apex).
-    P S;
-    {
-      const Index g = hist_[static_cast<size_t>(root)].h, t = HalfedgeMesh::twin(g);
-      S = {F::integer(sq(g) + sq(m_.next(t)) - sq(m_.prev(t))), F::scale(root_of(t), -1), 2};
-    }
-    for (size_t i = chain.size() - 1; i-- > 0;) {
-      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
-      S = map(parent_h(hr), hr.side, S);
-    }
+    std::vector<Index> faces = {m_.face(h)};  // frames ⊂ chain: their faces are the chain's
+    Unfolding::faces_of(*this, chain, faces);
+    const Unfolding u(*this, faces);
+    if (!u.ok()) return false;
+    const RP S = u.image(chain);
     // The end when it is a single double (exact_end), else its anchor.
-    P X;
+    RP X;
     if (is_point(p)) {
-      const Rational e = exact::rational_from_double(N::approx(p)) * Rational(sq(h));
-      X = {F::integer(e.get_num()), {}, e.get_den()};
+      const Rational e = exact::rational_from_double(N::approx(p)) * Rational(u.sq(h));
+      X = {RF::integer(e.get_num()), {}, e.get_den()};
     } else {
-      X = {F::integer(first ? mpz_class(0) : sq(hist_[static_cast<size_t>(anchor)].h)), {}, 1};
+      X = {RF::integer(first ? mpz_class(0) : u.sq(hist_[static_cast<size_t>(anchor)].h)), {}, 1};
       for (size_t i = frames.size(); i-- > 0;) {
         const Hist& hr = hist_[static_cast<size_t>(frames[i])];
-        X = map(parent_h(hr), hr.side, X);
+        X = u.map(parent_h(hr), hr.side, X);
       }
     }
-    const P C{F::integer(sq(h) + sq(m_.prev(h)) - sq(m_.next(h))), root_of(h), 2};
+    const RP C = u.apex(h);
     // cross(X − S, C − S) = cross(X·sS − S·sX, C·sS − S·sC) / (sX·sS²·sC)
-    const E ax = F::sub(F::scale(X.x, S.s), F::scale(S.x, X.s)), ay = F::sub(F::scale(X.y, S.s), F::scale(S.y, X.s));
-    const E bx = F::sub(F::scale(C.x, S.s), F::scale(S.x, C.s)), by = F::sub(F::scale(C.y, S.s), F::scale(S.y, C.s));
-    return F::sub(field->mul(ax, by), field->mul(ay, bx)).is_zero();
+    const RE ax = RF::sub(RF::scale(X.x, S.s), RF::scale(S.x, X.s)), ay = RF::sub(RF::scale(X.y, S.s), RF::scale(S.y, X.s));
+    const RE bx = RF::sub(RF::scale(C.x, S.s), RF::scale(S.x, C.s)), by = RF::sub(RF::scale(C.y, S.s), RF::scale(S.y, C.s));
+    return RF::sub(u.field().mul(ax, by), u.field().mul(ay, bx)).is_zero();
+  }
+
+  // Whether distance records a and b (of one vertex) are shown equal: both
+  // straight ways to the apex through a window (DR::kApex) extending one
+  // record, whose lengths |C − S| are then equal exactly when their squares
+  // (dx² + dy²)/L2 are.
+  bool offer_tie_is_zero(std::int32_t a, std::int32_t b) {
+    if (s_.roots_supplied() || a < 0 || b < 0) return false;
+    const DR &ra = drs_[static_cast<size_t>(a)], &rb = drs_[static_cast<size_t>(b)];
+    if (ra.kind != DR::kApex || rb.kind != DR::kApex || parent_dr(a) != parent_dr(b)) return false;
+    ToNearest n;
+    std::vector<std::int32_t> ca, cb;
+    if (!direct_chain(ra.a, ca) || !direct_chain(rb.a, cb)) return false;
+    const Index ha = hist_[static_cast<size_t>(ra.a)].h, hb = hist_[static_cast<size_t>(rb.a)].h;
+    std::vector<Index> faces = {m_.face(ha), m_.face(hb)};
+    Unfolding::faces_of(*this, ca, faces);
+    Unfolding::faces_of(*this, cb, faces);
+    const Unfolding u(*this, faces);
+    if (!u.ok()) return false;
+    // |C − S|² = N / (4·s²·L2) (frames are scaled by √L2) with N the squared
+    // norm of 2s·(C − S) = (cx2·s − 2x, cy2·s − 2y)
+    auto numerator = [&](const RP& S, Index h) {
+      const RP C = u.apex(h);
+      const RE dx = RF::sub(RF::scale(C.x, S.s), RF::scale(S.x, C.s)), dy = RF::sub(RF::scale(C.y, S.s), RF::scale(S.y, C.s));
+      return RF::add(u.field().mul(dx, dx), u.field().mul(dy, dy));
+    };
+    const RP Sa = u.image(ca), Sb = u.image(cb);
+    // N_a / (4 sa² L2a) = N_b / (4 sb² L2b)  ⇔  N_a·sb²·L2b − N_b·sa²·L2a = 0
+    const mpz_class fa = Sb.s * Sb.s * u.sq(hb), fb = Sa.s * Sa.s * u.sq(ha);
+    return RF::sub(RF::scale(numerator(Sa, ha), fa), RF::scale(numerator(Sb, hb), fb)).is_zero();
   }
 
   // Query points in the face of h inside the window's cone.
