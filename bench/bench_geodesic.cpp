@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
       for (double v : d.value) sum += v;
       if (mode == geodesic::Mode::kExact) {
         auto& c = exact::decision_counters();
-        std::fprintf(stderr, "  %s exact: %zu windows, %zu interval-undecided comparisons replayed exactly, %zu windows re-tightened; exact decisions: %llu (%llu beyond doubles, %llu probabilistic), %zu undecided ties\n",
-                     name.c_str(), d.stats.windows_created, d.stats.replays, d.stats.refreshes, (unsigned long long)c.total(),
+        std::fprintf(stderr, "  %s exact: %zu windows, %zu interval-undecided comparisons decided exactly (%zu ties proven directly), %zu windows re-tightened; general exact decisions: %llu (%llu beyond doubles, %llu probabilistic), %zu undecided ties\n",
+                     name.c_str(), d.stats.windows_created, d.stats.replays, d.stats.direct_ties, d.stats.refreshes, (unsigned long long)c.total(),
                      (unsigned long long)c.escalated(), (unsigned long long)c.probabilistic(), d.stats.undecided);
         return sum + 1e-300 * double(c.escalated()) / double(c.total() + 1);
       }

@@ -97,6 +97,8 @@ nlohmann::ordered_json stats_json(const geodesic::Stats& st) {
           {"saddle_vertices", st.saddle_vertices},
           {"boundary_vertices", st.boundary_vertices},
           {"undecided_ties", st.undecided},
+          {"replays", st.replays},
+          {"direct_ties", st.direct_ties},
           {"decisions", c.total()},
           {"escalated", c.escalated()},
           {"probabilistic", c.probabilistic()}};
