@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <queue>
+#include <stdexcept>
 #include <tuple>
 #include <unordered_map>
 
@@ -1790,7 +1791,10 @@ class Engine {
   // the steps of replay_image, exact_anchor, orient_exact and local_exact,
   // without building an expression. A formal zero is a proof; anything else
   // ("not shown") goes to the general test as before.
-  static constexpr size_t kDirectTieFrames = 4;
+  static constexpr size_t kDirectTieFrames = 16;
+  // At 832K faces a fifth of the ties were 5 to 16 frames deep; the faces
+  // of a subdivided triangle share one generator, so the field stays small.
+  static constexpr size_t kMaxGenerators = 10;  // 2^10 terms at most
   using RF = exact::detail::RadicalField;
   using RE = RF::Elem;
   struct RP {  // the point (x, y)/s of a frame, s > 0
@@ -1830,16 +1834,20 @@ class Engine {
         const mpz_class x = sq(g), y = sq(m.prev(g)), z = sq(m.next(g)), t = x + y - z;
         radicands.push_back(4 * x * y - t * t);
       }
-      field_ = RF::of(radicands, faces_.size());
+      field_ = RF::of(radicands, kMaxGenerators);
     }
     bool ok() const { return field_.has_value(); }
     const RF& field() const { return *field_; }
+    // Only lengths of the given faces are read (checked: a length D does
+    // not make an integer would be a wrong value, not a missed proof).
     mpz_class sq(Index g) const {  // D·|g|², an integer
       const Rational& x = e_.s_.squared_length(e_.m_.edge(g)).rational();
+      if (!mpz_divisible_p(D_.get_mpz_t(), x.get_den_mpz_t())) throw std::logic_error("Unfolding: an edge of no given face");
       return x.get_num() * (D_ / x.get_den());
     }
     const RE& root(Index g) const {  // √(D²·h) of face(g)
       const auto at = std::lower_bound(faces_.begin(), faces_.end(), e_.m_.face(g));
+      if (at == faces_.end() || *at != e_.m_.face(g)) throw std::logic_error("Unfolding: a face not given");
       return field_->root(static_cast<size_t>(at - faces_.begin()));
     }
     RP apex(Index g) const {  // Geo::apex_of
