@@ -1724,21 +1724,9 @@ class Engine {
   // a trim moved it to a point of another window (then false).
   bool exact_anchor(std::int32_t r, bool first, Image<Expr>& out) {
     std::vector<std::int32_t> frames;  // records below the anchor's that change the frame, leaf first
-    for (std::int32_t k = r;;) {
-      const Hist& hr = hist_[static_cast<size_t>(k)];
-      if (hr.side == kTrim) {
-        if ((hr.k == 0) == first) return false;
-        k = hr.parent;
-        continue;
-      }
-      const End e = first ? hr.e0 : hr.e1;
-      if (hr.parent < 0 || e == kZero || e == kOne) {
-        out = {first ? Expr(0) : sqE(hr.h), Expr(0)};  // origin or tip of the record's edge
-        break;
-      }
-      frames.push_back(k);
-      k = hr.parent;
-    }
+    const std::int32_t k = anchor_record(r, first, frames);
+    if (k < 0) return false;
+    out = {first ? Expr(0) : sqE(hist_[static_cast<size_t>(k)].h), Expr(0)};  // origin or tip of the record's edge
     for (size_t i = frames.size(); i-- > 0;) {
       const Hist& hr = hist_[static_cast<size_t>(frames[i])];
       Image<Expr> next;
@@ -1746,6 +1734,24 @@ class Engine {
       out = std::move(next);
     }
     return true;
+  }
+  // The record whose edge's origin (first) or tip the ray bounding record r
+  // at that end comes through, with the records below it that change the
+  // frame (leaf first); -1 when a trim moved the end.
+  std::int32_t anchor_record(std::int32_t r, bool first, std::vector<std::int32_t>& frames) const {
+    frames.clear();
+    for (std::int32_t k = r;;) {
+      const Hist& hr = hist_[static_cast<size_t>(k)];
+      if (hr.side == kTrim) {
+        if ((hr.k == 0) == first) return -1;
+        k = hr.parent;
+        continue;
+      }
+      const End e = first ? hr.e0 : hr.e1;
+      if (hr.parent < 0 || e == kZero || e == kOne) return k;
+      frames.push_back(k);
+      k = hr.parent;
+    }
   }
   // orient(S, end, Q) exactly for window record hist on h, whose end in the
   // engine is p; Q is the apex, or the query point of weights qw. The end
@@ -1900,22 +1906,8 @@ class Engine {
     if (!direct_chain(hist, chain)) return false;
     // The end's anchor (exact_anchor) and the frames below it.
     std::vector<std::int32_t> frames;
-    std::int32_t anchor = -1;
-    for (std::int32_t k = hist; !is_point(p);) {
-      const Hist& hr = hist_[static_cast<size_t>(k)];
-      if (hr.side == kTrim) {
-        if ((hr.k == 0) == first) return false;
-        k = hr.parent;
-        continue;
-      }
-      const End e = first ? hr.e0 : hr.e1;
-      if (hr.parent < 0 || e == kZero || e == kOne) {
-        anchor = k;
-        break;
-      }
-      frames.push_back(k);
-      k = hr.parent;
-    }
+    const std::int32_t anchor = is_point(p) ? -1 : anchor_record(hist, first, frames);
+    if (!is_point(p) && anchor < 0) return false;
     std::vector<Index> faces = {m_.face(h)};  // frames ⊂ chain: their faces are the chain's
     Unfolding::faces_of(*this, chain, faces);
     const Unfolding u(*this, faces);
