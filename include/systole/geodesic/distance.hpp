@@ -67,10 +67,11 @@ struct Options {
   /// The list rules (pairwise domination, trimming, one angle one split).
   /// They never change a distance; off only to cross-check that they don't.
   bool prune = true;
-  /// Exact mode: an orientation tie of a vertex's window (its boundary ray
-  /// meeting the next apex exactly, common on subdivided meshes) is proven
-  /// zero in the field of the crossed faces' roots, without an expression
-  /// graph. Off only to cross-check against the general tie test.
+  /// Exact mode: the ties of a vertex's windows that subdivided meshes make
+  /// by the thousand — a boundary ray meeting the next apex exactly, two
+  /// windows reaching a vertex equally far — are proven zero in the field of
+  /// the crossed faces' roots, without an expression graph. Off only to
+  /// cross-check against the general tie test.
   bool direct_ties = true;
   /// Stop with NumericLimit once more windows than this have been made
   /// (0: no limit). Skinny triangles make shortest paths cross an edge many
@@ -112,7 +113,7 @@ struct Stats {
   std::size_t undecided = 0;  // comparisons the exact filter could not settle (treated as ties)
   std::size_t ball_decisions = 0;  // exact mode: decisions settled by 192-bit balls after the double intervals
   std::size_t replays = 0;    // exact mode: decisions replayed as exact expressions (intervals and balls could not settle)
-  std::size_t direct_ties = 0;  // of those, orientation ties proven zero directly (Options::direct_ties)
+  std::size_t direct_ties = 0;  // of those, ties proven zero directly (Options::direct_ties)
   std::size_t refreshes = 0;        // exact mode: windows whose loose intervals were re-tightened (balls replayed)
   std::size_t exact_refreshes = 0;  // of those, re-tightened from exact values (balls too loose)
   std::size_t saddle_vertices = 0, boundary_vertices = 0;
