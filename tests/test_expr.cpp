@@ -278,6 +278,12 @@ TEST(RadicalField, ProvesZerosAndNeverCallsANonzeroZero) {
   // √6, a generator of its own, is formally independent of √2·√3: its
   // zero is not shown (the caller then asks the general test), not faked
   EXPECT_FALSE(F::sub(r6, field->mul(r2, r3)).is_zero());
+  // a product past kMaxProducts term products gives up, and says so
+  F::Elem wide;
+  for (F::Mask m = 0; m < 128; ++m) wide.t.push_back({m, Z(1)});
+  EXPECT_FALSE(field->overflowed());
+  EXPECT_TRUE(field->mul(wide, wide).is_zero());
+  EXPECT_TRUE(field->overflowed());
   // more generators than allowed, or a radicand that is not positive: none
   EXPECT_FALSE(F::of({Z(2), Z(3), Z(5)}, 2).has_value());
   EXPECT_FALSE(F::of({Z(2), Z(-3)}).has_value());

@@ -518,12 +518,24 @@ TEST(Geodesic, MirrorTiesFromAnEdgePointAreProvenExactly) {
   ASSERT_GE(e, 0);
   const SurfacePoint src = SurfacePoint::on_edge(e, Rational(1, 4));
   geodesic::GeodesicSolver solver(s);
+  // the general tie test (the direct proofs take some of these ties: below)
+  geodesic::Options general;
+  general.direct_ties = false;
   exact::reset_decision_counters();
-  auto d = solver.solve({src}, geodesic::Options{});
+  auto d = solver.solve({src}, general);
   const auto counted = exact::decision_counters();
   EXPECT_EQ(counted.probabilistic(), 0u);
   EXPECT_GT(counted.by_method[static_cast<int>(exact::Method::kTower)], 0u);
   EXPECT_EQ(d.stats.undecided, 0u);
+  // With the direct proofs (windows of a point source), the same run.
+  exact::reset_decision_counters();
+  auto dd = solver.solve({src}, geodesic::Options{});
+  EXPECT_GT(dd.stats.direct_ties, 0u);
+  EXPECT_EQ(dd.stats.replays, d.stats.replays);
+  EXPECT_EQ(dd.stats.windows_created, d.stats.windows_created);
+  EXPECT_EQ(exact::decision_counters().probabilistic(), 0u);
+  for (Index v = 0; v < m.num_vertices(); ++v)
+    EXPECT_EQ(exact::decide_compare(*d.exact[static_cast<size_t>(v)], *dd.exact[static_cast<size_t>(v)]).sign, 0) << v;
   geodesic::Options fast;
   fast.mode = Mode::kFast;
   auto f = solver.solve({src}, fast);

@@ -89,6 +89,10 @@ RadicalField::Elem RadicalField::scale(const Elem& a, const mpz_class& k) {
 }
 
 RadicalField::Elem RadicalField::mul(const Elem& a, const Elem& b) const {
+  if (overflow_ || a.t.size() * b.t.size() > kMaxProducts) {
+    overflow_ = true;
+    return {};
+  }
   std::vector<std::pair<Mask, mpz_class>> all;
   all.reserve(a.t.size() * b.t.size());
   for (const auto& [ma, ca] : a.t)

@@ -51,11 +51,17 @@ class RadicalField {
   static Elem add(const Elem& a, const Elem& b);
   static Elem sub(const Elem& a, const Elem& b);
   static Elem scale(const Elem& a, const mpz_class& k);
+  /// a·b; past max_products term products (elements of hundreds of terms:
+  /// deep unfoldings over many generators) it gives up: the result is
+  /// empty and overflowed() is set, after which no zero may be claimed.
   Elem mul(const Elem& a, const Elem& b) const;
+  bool overflowed() const { return overflow_; }
+  static constexpr std::size_t kMaxProducts = 4096;
 
  private:
   std::vector<mpz_class> gens_;
   std::vector<Elem> roots_;
+  mutable bool overflow_ = false;
 };
 
 }  // namespace systole::exact::detail

@@ -1808,7 +1808,7 @@ class Engine {
     mpz_class s;
   };
   // The records of window record r that change the frame, leaf first, when
-  // r is a vertex's window at most kDirectTieFrames deep.
+  // r is at most kDirectTieFrames deep.
   bool direct_chain(std::int32_t r, std::vector<std::int32_t>& chain) const {
     chain.clear();
     for (std::int32_t k = r; k >= 0; k = hist_[static_cast<size_t>(k)].parent)
@@ -1816,7 +1816,23 @@ class Engine {
         chain.push_back(k);
         if (chain.size() > kDirectTieFrames) return false;
       }
-    return root_rec(chain.back()).origin >= 0;  // a point source's window: its weights, not handled here
+    return true;
+  }
+  // The weights of a point source's root on (origin(hs[k]), tip(hs[k]),
+  // apex) of its face (face_weights, rotated as in face_source), rational.
+  std::array<Rational, 3> root_weights(std::int32_t root) const {
+    const RootRec& rr = root_rec(root);
+    const SurfacePoint& sp = sources_[static_cast<size_t>(-1 - rr.origin)];
+    std::array<Rational, 3> w;
+    if (sp.kind == SurfacePoint::Kind::kFace) {
+      w = {sp.bary[0], sp.bary[1], sp.bary[2]};
+    } else {  // an edge point: the weights of the side the root's face is on
+      const Index h = HalfedgeMesh::halfedge(sp.element);
+      const Rational u = 1 - sp.t;
+      w = rr.h0 == h ? std::array<Rational, 3>{u, sp.t, Rational(0)} : std::array<Rational, 3>{sp.t, u, Rational(0)};
+    }
+    const size_t k = static_cast<size_t>(hist_[static_cast<size_t>(root)].k);
+    return {w[k], w[(k + 1) % 3], w[(k + 2) % 3]};
   }
   // The frames' arithmetic over the given faces. Scaling every squared
   // length by their common denominator D scales each frame coordinate by D
@@ -1871,13 +1887,23 @@ class Engine {
       const mpz_class ux = 2 * L2 - cx2;
       return {RF::sub(RF::scale(dx, ux), field_->mul(dy, cy2)), RF::add(field_->mul(dx, cy2), RF::scale(dy, ux)), 4 * z.s * L2};
     }
-    // The source image of a vertex's window in its record's frame
-    // (replay_image): the vertex on the right of the root's edge
-    // (right_apex), mapped down the chain.
+    // The source image of a window in its record's frame (replay_image):
+    // the root's — a vertex's: the vertex on the right of the root's edge
+    // (right_apex); a point source's: point_image of its weights (a0, ·, a2)/W
+    // over their common denominator W — mapped down the chain.
     RP image(const std::vector<std::int32_t>& chain) const {
       const auto& m = e_.m_;
-      const Index g = e_.hist_[static_cast<size_t>(chain.back())].h, t = HalfedgeMesh::twin(g);
-      RP S{RF::integer(sq(g) + sq(m.next(t)) - sq(m.prev(t))), RF::scale(root(t), -1), 2};
+      const std::int32_t r0 = chain.back();
+      const Index g = e_.hist_[static_cast<size_t>(r0)].h, t = HalfedgeMesh::twin(g);
+      const mpz_class ax2 = sq(g) + sq(m.next(t)) - sq(m.prev(t));  // 2·right_apex: (ax2, −√h)
+      RP S{RF::integer(ax2), RF::scale(root(t), -1), 2};
+      if (e_.root_rec(r0).origin < 0) {  // (w0·L2 + w2·ax, w2·ay) = (2a0·L2 + a2·ax2, −a2·√h)/(2W)
+        const std::array<Rational, 3> w = e_.root_weights(r0);
+        mpz_class W;
+        mpz_lcm(W.get_mpz_t(), w[0].get_den_mpz_t(), w[2].get_den_mpz_t());
+        const mpz_class a0 = w[0].get_num() * (W / w[0].get_den()), a2 = w[2].get_num() * (W / w[2].get_den());
+        S = RP{RF::integer(2 * a0 * sq(g) + a2 * ax2), RF::scale(root(t), -a2), 2 * W};
+      }
       for (size_t i = chain.size() - 1; i-- > 0;) {
         const Hist& hr = e_.hist_[static_cast<size_t>(chain[i])];
         S = map(e_.parent_h(hr), hr.side, S);
@@ -1929,17 +1955,22 @@ class Engine {
     // cross(X − S, C − S) = cross(X·sS − S·sX, C·sS − S·sC) / (sX·sS²·sC)
     const RE ax = RF::sub(RF::scale(X.x, S.s), RF::scale(S.x, X.s)), ay = RF::sub(RF::scale(X.y, S.s), RF::scale(S.y, X.s));
     const RE bx = RF::sub(RF::scale(C.x, S.s), RF::scale(S.x, C.s)), by = RF::sub(RF::scale(C.y, S.s), RF::scale(S.y, C.s));
-    return RF::sub(u.field().mul(ax, by), u.field().mul(ay, bx)).is_zero();
+    const bool zero = RF::sub(u.field().mul(ax, by), u.field().mul(ay, bx)).is_zero();
+    return zero && !u.field().overflowed();
   }
 
   // Whether distance records a and b (of one vertex) are shown equal: both
   // straight ways to the apex through a window (DR::kApex) extending one
-  // record, whose lengths |C − S| are then equal exactly when their squares
-  // (dx² + dy²)/L2 are.
+  // record (or both from a zero: a point source's roots), whose lengths
+  // |C − S| are then equal exactly when their squares (dx² + dy²)/L2 are.
   bool offer_tie_is_zero(std::int32_t a, std::int32_t b) {
     if (s_.roots_supplied() || a < 0 || b < 0) return false;
     const DR &ra = drs_[static_cast<size_t>(a)], &rb = drs_[static_cast<size_t>(b)];
-    if (ra.kind != DR::kApex || rb.kind != DR::kApex || parent_dr(a) != parent_dr(b)) return false;
+    if (ra.kind != DR::kApex || rb.kind != DR::kApex) return false;
+    // one record extended, or two zeros (the roots of a point source)
+    const std::int32_t pa = parent_dr(a), pb = parent_dr(b);
+    auto is_zero_record = [&](std::int32_t r) { return r >= 0 && drs_[static_cast<size_t>(r)].kind == DR::kZero; };
+    if (pa != pb && !(is_zero_record(pa) && is_zero_record(pb))) return false;
     ToNearest n;
     std::vector<std::int32_t> ca, cb;
     if (!direct_chain(ra.a, ca) || !direct_chain(rb.a, cb)) return false;
@@ -1959,7 +1990,8 @@ class Engine {
     const RP Sa = u.image(ca), Sb = u.image(cb);
     // N_a / (4 sa² L2a) = N_b / (4 sb² L2b)  ⇔  N_a·sb²·L2b − N_b·sa²·L2a = 0
     const mpz_class fa = Sb.s * Sb.s * u.sq(hb), fb = Sa.s * Sa.s * u.sq(ha);
-    return RF::sub(RF::scale(numerator(Sa, ha), fa), RF::scale(numerator(Sb, hb), fb)).is_zero();
+    const bool zero = RF::sub(RF::scale(numerator(Sa, ha), fa), RF::scale(numerator(Sb, hb), fb)).is_zero();
+    return zero && !u.field().overflowed();
   }
 
   // Query points in the face of h inside the window's cone.
