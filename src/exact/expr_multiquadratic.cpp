@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include "expr_arb.hpp"
+#include "radical_field.hpp"
 
 namespace systole::exact::detail {
 
@@ -125,24 +126,9 @@ struct Field {
       overflow = true;
       return {};
     }
-    std::vector<std::pair<Mask, mpz_class>> all;
-    all.reserve(a.t.size() * b.t.size());
-    for (const auto& [ma, na] : a.t)
-      for (const auto& [mb, nb] : b.t) {
-        mpz_class c = na * nb;
-        Mask both = ma & mb;
-        for (std::size_t j = 0; both; ++j, both >>= 1)
-          if (both & 1) c *= base[j];
-        all.push_back({ma ^ mb, std::move(c)});
-      }
-    std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     Elem r;
     r.den = a.den * b.den;
-    r.t.reserve(all.size());
-    for (auto& x : all) {
-      if (!r.t.empty() && r.t.back().first == x.first) r.t.back().second += x.second;
-      else r.t.push_back(std::move(x));
-    }
+    r.t = multiply_terms(a.t, b.t, base);
     normalize(r);
     return r;
   }

@@ -88,28 +88,33 @@ RadicalField::Elem RadicalField::scale(const Elem& a, const mpz_class& k) {
   return r;
 }
 
+Terms multiply_terms(const Terms& a, const Terms& b, const std::vector<mpz_class>& base) {
+  Terms all;
+  all.reserve(a.size() * b.size());
+  for (const auto& [ma, ca] : a)
+    for (const auto& [mb, cb] : b) {
+      mpz_class c = ca * cb;
+      // √b_S·√b_T = (Π_{S∩T} b_j)·√b_{S△T}
+      for (std::uint32_t both = ma & mb; both; both &= both - 1) c *= base[static_cast<std::size_t>(__builtin_ctz(both))];
+      all.push_back({ma ^ mb, std::move(c)});
+    }
+  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  Terms r;
+  r.reserve(all.size());
+  for (auto& x : all) {
+    if (!r.empty() && r.back().first == x.first) r.back().second += x.second;
+    else r.push_back(std::move(x));
+  }
+  r.erase(std::remove_if(r.begin(), r.end(), [](const auto& x) { return sgn(x.second) == 0; }), r.end());
+  return r;
+}
+
 RadicalField::Elem RadicalField::mul(const Elem& a, const Elem& b) const {
   if (overflow_ || a.t.size() * b.t.size() > kMaxProducts) {
     overflow_ = true;
     return {};
   }
-  std::vector<std::pair<Mask, mpz_class>> all;
-  all.reserve(a.t.size() * b.t.size());
-  for (const auto& [ma, ca] : a.t)
-    for (const auto& [mb, cb] : b.t) {
-      mpz_class c = ca * cb;
-      // √g_S·√g_T = (Π_{S∩T} g_j)·√g_{S△T}
-      for (Mask both = ma & mb; both; both &= both - 1) c *= gens_[static_cast<std::size_t>(__builtin_ctz(both))];
-      all.push_back({ma ^ mb, std::move(c)});
-    }
-  std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  Elem r;
-  for (auto& x : all) {
-    if (!r.t.empty() && r.t.back().first == x.first) r.t.back().second += x.second;
-    else r.t.push_back(std::move(x));
-  }
-  r.t.erase(std::remove_if(r.t.begin(), r.t.end(), [](const auto& x) { return sgn(x.second) == 0; }), r.t.end());
-  return r;
+  return Elem{multiply_terms(a.t, b.t, gens_)};
 }
 
 }  // namespace systole::exact::detail

@@ -30,12 +30,19 @@
 
 namespace systole::exact::detail {
 
+/// Formal multiquadratic terms Σ c_S·√b_S, sorted by subset S (a bit mask).
+using Terms = std::vector<std::pair<std::uint32_t, mpz_class>>;
+/// Their product over the base b: every pair of terms multiplied, √b_j²
+/// reduced to b_j, equal subsets combined, zero coefficients dropped.
+/// Shared by RadicalField and the general field test (expr_multiquadratic.cpp).
+Terms multiply_terms(const Terms& a, const Terms& b, const std::vector<mpz_class>& base);
+
 class RadicalField {
  public:
   using Mask = std::uint32_t;
   // Terms sorted by subset, no zero coefficient.
   struct Elem {
-    std::vector<std::pair<Mask, mpz_class>> t;
+    Terms t;
     bool is_zero() const { return t.empty(); }
   };
 
