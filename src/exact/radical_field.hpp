@@ -14,12 +14,13 @@
 // each is c²·g with an integer c, so √r_i = c·√g stays integral; perfect
 // squares are integers.
 //
-// The geodesic engine's orientation ties (a window's boundary ray through a
-// vertex meeting the next apex exactly, on subdivided meshes) are elements
-// of Q(√h_f) for the two or three faces their unfolding crosses: proving them
-// here costs a few dozen integer operations instead of an expression graph
-// and the general field test (about 200K instructions a tie on the 208K
-// subdivided armadillo, where they were a fifth of the exact mode's work).
+// The geodesic engine's ties on subdivided meshes (a window's boundary ray
+// through a vertex meeting the next apex exactly; two windows reaching a
+// vertex equally far) are elements of Q(√h_f) for the few faces their
+// unfoldings cross: proving them here costs a few dozen integer operations
+// instead of an expression graph and the general field test (about 280K
+// instructions a tie on the 208K subdivided armadillo, where they were a
+// fifth of the exact mode's work).
 #pragma once
 #include <gmpxx.h>
 

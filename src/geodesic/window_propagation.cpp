@@ -1184,13 +1184,7 @@ class Engine {
     if (cur) {
       T diff = d - *cur;
       const std::int32_t cur_dr = dr_[static_cast<size_t>(v)];
-      if constexpr (std::is_same_v<T, Interval>) {
-        if (direct_ties_ && N::sure(diff) == 2 && offer_tie_is_zero(dr, cur_dr)) {
-          ++st_.replays;
-          ++st_.direct_ties;
-          return false;  // a tie: the way it has is kept
-        }
-      }
+      if (direct_tie(diff, [&] { return offer_tie_is_zero(dr, cur_dr); })) return false;  // a tie: the way it has is kept
       int s = decide(
           diff, [&] { return ball_difference(dr, exact::Ball(0), cur_dr, exact::Ball(0)); },
           [&] { return exact_difference(dr, Expr(0), cur_dr, Expr(0)); });
@@ -1776,14 +1770,21 @@ class Engine {
   // field of the crossed faces' roots (exact mode, direct_ties_), else
   // replayed as an expression.
   int orientation(Index h, const T& o, std::int32_t hist, bool first, const T& p) {
+    if (direct_tie(o, [&] { return orientation_is_zero(h, hist, first, p); })) return 0;
+    return N::decide(o, [&] { return orient_exact(h, hist, first, p, nullptr); }, st_);
+  }
+  // Exact mode: x is a value its interval cannot settle and `proof` shows
+  // it exactly zero (the ties below) — a replay decided directly.
+  template <class Proof>
+  bool direct_tie(const T& x, Proof&& proof) {
     if constexpr (std::is_same_v<T, Interval>) {
-      if (direct_ties_ && N::sure(o) == 2 && orientation_is_zero(h, hist, first, p)) {
+      if (direct_ties_ && N::sure(x) == 2 && proof()) {
         ++st_.replays;
         ++st_.direct_ties;
-        return 0;
+        return true;
       }
     }
-    return N::decide(o, [&] { return orient_exact(h, hist, first, p, nullptr); }, st_);
+    return false;
   }
 
   // ---- ties proven directly (exact mode, Options::direct_ties) ------------
