@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "systole/builtin/surfaces.hpp"
 #include "systole/errors.hpp"
@@ -111,6 +112,113 @@ TEST(Geodesic, UnitCubeCornerDistances) {
   EXPECT_EQ(d.stats.undecided, 0u);
 }
 
+namespace {
+// Query point i's exact distance (exact mode) must equal want, with the
+// decision certified (not probabilistic).
+void expect_exact_length(const geodesic::DistanceField& d, size_t i, const Expr& want, const std::string& what) {
+  ASSERT_LT(i, d.query_paths.size()) << what;
+  ASSERT_TRUE(d.query_paths[i].reachable()) << what;
+  exact::Decision dec = exact::decide_compare(d.query_paths[i].length, want);
+  EXPECT_EQ(dec.sign, 0) << what;
+  EXPECT_FALSE(dec.probabilistic()) << what;
+}
+void expect_exact_vertex(const geodesic::DistanceField& d, Index v, const Expr& want, const std::string& what) {
+  ASSERT_TRUE(d.exact[static_cast<size_t>(v)].has_value()) << what;
+  exact::Decision dec = exact::decide_compare(*d.exact[static_cast<size_t>(v)], want);
+  EXPECT_EQ(dec.sign, 0) << what << ": vertex " << v;
+  EXPECT_FALSE(dec.probabilistic()) << what;
+}
+// The edge of m joining vertices a and b (-1 if none).
+Index edge_between(const mesh::HalfedgeMesh& m, Index a, Index b) {
+  for (Index e = 0; e < m.num_edges(); ++e) {
+    Index x = m.origin(2 * e), y = m.tip(2 * e);
+    if ((x == a && y == b) || (x == b && y == a)) return e;
+  }
+  return -1;
+}
+}  // namespace
+
+TEST(Geodesic, UnitCubeFacePointDistances) {
+  // Face centres of the unit cube, as the midpoints of the diagonals its
+  // squares were split along. Closed forms by unfolding: the bottom centre is
+  // √2/2 from the bottom corners, √10/2 from the top ones (one side face
+  // unfolded: (3/2, 1/2)), 1 from a side centre and 2 from the top centre.
+  auto m = io::read_off(
+      "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n",
+      "cube.off");
+  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
+  auto centre = [&](std::array<Index, 4> q) {
+    Index e = edge_between(s.mesh(), q[0], q[2]);
+    if (e < 0) e = edge_between(s.mesh(), q[1], q[3]);
+    EXPECT_GE(e, 0) << "no diagonal in square " << q[0] << q[1] << q[2] << q[3];
+    return SurfacePoint::on_edge(e, Rational(1, 2));
+  };
+  const SurfacePoint bottom = centre({0, 3, 2, 1}), top = centre({4, 5, 6, 7}), front = centre({0, 1, 5, 4});
+  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+    geodesic::Options o;
+    o.mode = mode;
+    o.query_points = {top, front};
+    auto d = geodesic::vertex_distances(s, {bottom}, o);
+    const Expr half_root2 = exact::sqrt(Expr(2)) / Expr(2), root10_2 = exact::sqrt(Expr(10)) / Expr(2);
+    if (mode == Mode::kExact) {
+      for (Index v : {0, 1, 2, 3}) expect_exact_vertex(d, v, half_root2, "bottom corner");
+      for (Index v : {4, 5, 6, 7}) expect_exact_vertex(d, v, root10_2, "top corner");
+      expect_exact_length(d, 0, Expr(2), "top centre");
+      expect_exact_length(d, 1, Expr(1), "front centre");
+      EXPECT_EQ(d.stats.undecided, 0u);
+    } else {
+      for (Index v : {0, 1, 2, 3}) EXPECT_NEAR(d.value[static_cast<size_t>(v)], std::sqrt(0.5), 1e-15);
+      for (Index v : {4, 5, 6, 7}) EXPECT_NEAR(d.value[static_cast<size_t>(v)], std::sqrt(2.5), 1e-15);
+      EXPECT_NEAR(d.query_paths[0].length_value, 2.0, 1e-15);
+      EXPECT_NEAR(d.query_paths[1].length_value, 1.0, 1e-15);
+    }
+  }
+}
+
+TEST(Geodesic, RegularTetrahedronDistances) {
+  // Edge a = 2√2 (corners of a cube of side 2). Unfolding two faces into a
+  // rhombus: a corner is a·2√3/3 = 4√6/3 from the opposite face's centroid,
+  // two face centroids are a·√3/3 = 2√6/3 apart (as a centroid and the
+  // corners of its face), and midpoints of opposite edges are a apart.
+  auto m = io::read_off("OFF\n4 4 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n", "tetra.off");
+  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
+  const Expr r6 = exact::sqrt(Expr(6));
+  const std::array<Rational, 3> third{Rational(1, 3), Rational(1, 3), Rational(1, 3)};
+  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+    geodesic::Options o;
+    o.mode = mode;
+    // from corner 0 to the centroid of the opposite face (face 3 = 1 3 2)
+    o.query_points = {SurfacePoint::in_face(3, third)};
+    auto dv = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
+    // from the centroid of face 0 (0 1 2): the other centroids and the corners
+    o.query_points = {SurfacePoint::in_face(1, third), SurfacePoint::in_face(2, third), SurfacePoint::in_face(3, third)};
+    auto df = geodesic::vertex_distances(s, {SurfacePoint::in_face(0, third)}, o);
+    // from the midpoint of edge 0–1 to the midpoint of edge 2–3
+    const Index e01 = edge_between(s.mesh(), 0, 1), e23 = edge_between(s.mesh(), 2, 3);
+    ASSERT_GE(e01, 0);
+    ASSERT_GE(e23, 0);
+    o.query_points = {SurfacePoint::on_edge(e23, Rational(1, 2))};
+    auto de = geodesic::vertex_distances(s, {SurfacePoint::on_edge(e01, Rational(1, 2))}, o);
+    if (mode == Mode::kExact) {
+      expect_exact_length(dv, 0, Expr(4) * r6 / Expr(3), "corner to opposite centroid");
+      for (size_t i = 0; i < 3; ++i) expect_exact_length(df, i, Expr(2) * r6 / Expr(3), "centroid to centroid");
+      for (Index v : {0, 1, 2}) expect_exact_vertex(df, v, Expr(2) * r6 / Expr(3), "centroid to its corners");
+      expect_exact_vertex(df, 3, Expr(4) * r6 / Expr(3), "centroid to the opposite corner");
+      expect_exact_length(de, 0, Expr(2) * exact::sqrt(Expr(2)), "opposite edge midpoints");
+      for (Index v : {0, 1}) expect_exact_vertex(de, v, exact::sqrt(Expr(2)), "edge midpoint to its ends");
+      // to 2 (or 3): the height of a face, a·√3/2 = √6
+      for (Index v : {2, 3}) expect_exact_vertex(de, v, r6, "edge midpoint to the other corners");
+    } else {
+      const double root6 = std::sqrt(6.0);
+      EXPECT_NEAR(dv.query_paths[0].length_value, 4 * root6 / 3, 1e-14);
+      for (size_t i = 0; i < 3; ++i) EXPECT_NEAR(df.query_paths[i].length_value, 2 * root6 / 3, 1e-14);
+      EXPECT_NEAR(df.value[3], 4 * root6 / 3, 1e-14);
+      EXPECT_NEAR(de.query_paths[0].length_value, 2 * std::sqrt(2.0), 1e-14);
+    }
+  }
+}
+
 TEST(Geodesic, FlatTorusGridNearestImage) {
   const int n = 5;
   geometry::Surface s = torus_grid(n);
@@ -146,6 +254,65 @@ TEST(Geodesic, OtherComponentIsUnreachable) {
       EXPECT_EQ(d.nearest_source[static_cast<size_t>(v)], -1);
       EXPECT_EQ(d.digits(v, 5), "inf");
     }
+  }
+}
+
+TEST(Geodesic, TwoMeshesSideBySide) {
+  // A torus of revolution and, 10 units away, a genus-1 torus of cubes: one
+  // surface with two components. From a source on the first, the second is
+  // unreachable (+inf, no label, no path), and the first's distances are
+  // those of the torus alone; with a source on each, each labels its own.
+  const io::MeshData a = builtin::torus_of_revolution(2, 1, 16, 8), b = builtin::multi_torus(1);
+  io::MeshData both = a;
+  const Index na = static_cast<Index>(a.positions.size());
+  for (geometry::Point3 p : b.positions) {
+    p[0] += Rational(10);
+    both.positions.push_back(p);
+  }
+  for (std::vector<Index> f : b.polygons) {
+    for (Index& v : f) v += na;
+    both.polygons.push_back(f);
+    both.polygon_lines.push_back(0);
+  }
+  const geometry::Surface sa = io::to_surface(io::input_from_mesh(a)), s2 = io::to_surface(io::input_from_mesh(both));
+  ASSERT_EQ(s2.mesh().num_vertices(), na + static_cast<Index>(b.positions.size()));
+  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+    geodesic::Options o;
+    o.mode = mode;
+    o.query_points = {SurfacePoint::in_face(s2.mesh().num_faces() - 1, {Rational(1, 3), Rational(1, 3), Rational(1, 3)})};
+    o.targets = {na + 1};
+    auto alone = geodesic::vertex_distances(sa, {SurfacePoint::vertex(0)});
+    auto d = geodesic::vertex_distances(s2, {SurfacePoint::vertex(0)}, o);
+    if (mode == Mode::kFast) {
+      geodesic::Options f;
+      f.mode = Mode::kFast;
+      alone = geodesic::vertex_distances(sa, {SurfacePoint::vertex(0)}, f);
+    }
+    for (Index v = 0; v < na; ++v) {
+      EXPECT_EQ(d.value[static_cast<size_t>(v)], alone.value[static_cast<size_t>(v)]) << v;
+      EXPECT_EQ(d.nearest_source[static_cast<size_t>(v)], 0);
+      if (mode == Mode::kExact && v % 16 == 3)
+        EXPECT_EQ(exact::compare(*d.exact[static_cast<size_t>(v)], *alone.exact[static_cast<size_t>(v)]), 0) << v;
+    }
+    for (Index v = na; v < s2.mesh().num_vertices(); ++v) {
+      EXPECT_TRUE(std::isinf(d.value[static_cast<size_t>(v)])) << v;
+      EXPECT_EQ(d.nearest_source[static_cast<size_t>(v)], -1);
+      EXPECT_EQ(d.digits(v, 10), "inf");
+      if (mode == Mode::kExact) EXPECT_FALSE(d.exact[static_cast<size_t>(v)].has_value());
+    }
+    ASSERT_EQ(d.query_paths.size(), 1u);
+    EXPECT_FALSE(d.query_paths[0].reachable());
+    EXPECT_TRUE(std::isinf(d.query_paths[0].length_value));
+    ASSERT_EQ(d.target_paths.size(), 1u);
+    EXPECT_FALSE(d.target_paths[0].reachable());
+    // a source on each component: every vertex labelled by its own component's
+    auto d2 = geodesic::vertex_distances(s2, {SurfacePoint::vertex(0), SurfacePoint::vertex(na)}, o);
+    for (Index v = 0; v < s2.mesh().num_vertices(); ++v) {
+      EXPECT_EQ(d2.nearest_source[static_cast<size_t>(v)], v < na ? 0 : 1) << v;
+      EXPECT_TRUE(std::isfinite(d2.value[static_cast<size_t>(v)])) << v;
+    }
+    EXPECT_TRUE(d2.query_paths[0].reachable());
+    EXPECT_EQ(d2.query_paths[0].source, 1);
   }
 }
 
@@ -195,28 +362,49 @@ std::array<double, 2> torus_point(const SurfacePoint& p, double ux, double uy, d
   if (p.element == 0) return {b1 * ux + b2 * (ux + vx), b1 * uy + b2 * (uy + vy)};
   return {b1 * (ux + vx) + b2 * vx, b1 * (uy + vy) + b2 * vy};
 }
-double nearest_image(std::array<double, 2> p, std::array<double, 2> q, double ux, double uy, double vx, double vy) {
+double nearest_image(std::array<double, 2> p, std::array<double, 2> q, double ux, double uy, double vx, double vy,
+                     int* bi = nullptr, int* bj = nullptr) {
   double best = 1e300;
   for (int i = -4; i <= 4; ++i)
     for (int j = -4; j <= 4; ++j) {
       double dx = q[0] - p[0] + i * ux + j * vx, dy = q[1] - p[1] + i * uy + j * vy;
-      best = std::min(best, std::sqrt(dx * dx + dy * dy));
+      const double len = std::sqrt(dx * dx + dy * dy);
+      if (len < best) {
+        best = len;
+        if (bi) *bi = i, *bj = j;
+      }
     }
   return best;
 }
 }  // namespace
 
 TEST(Geodesic, FlatToriFromLatticesNearestImage) {
+  // Exact mode: the exact length equals the distance to the nearest lattice
+  // image, as an exact expression (the image is chosen in doubles, then
+  // compared exactly); fast mode to 1e-12.
   struct Lat {
     std::string basis;
     double ux, uy, vx, vy;
-  } lats[] = {{"1,0;0,1", 1, 0, 0, 1}, {"1,0;1/2,sqrt(3)/2", 1, 0, 0.5, std::sqrt(3.0) / 2}, {"3,1;1,1", 3, 1, 1, 1}};
+    Expr eux, euy, evx, evy;
+  } lats[] = {{"1,0;0,1", 1, 0, 0, 1, Expr(1), Expr(0), Expr(0), Expr(1)},
+              {"1,0;1/2,sqrt(3)/2", 1, 0, 0.5, std::sqrt(3.0) / 2, Expr(1), Expr(0), Expr(Rational(1, 2)),
+               exact::sqrt(Expr(3)) / Expr(2)},
+              {"3,1;1,1", 3, 1, 1, 1, Expr(3), Expr(1), Expr(1), Expr(1)}};
   for (const auto& L : lats) {
     geometry::Surface s = surf("flat-torus", {{"basis", L.basis}});
     SurfacePoint p = SurfacePoint::in_face(0, {Rational(1, 2), Rational(1, 4), Rational(1, 4)});
     std::vector<SurfacePoint> qs = {SurfacePoint::in_face(1, {Rational(1, 3), Rational(1, 3), Rational(1, 3)}),
                                     SurfacePoint::in_face(0, {Rational(1, 10), Rational(8, 10), Rational(1, 10)}),
                                     SurfacePoint::on_edge(0, Rational(1, 2)), SurfacePoint::vertex(0)};
+    // planar points as exact weights (w1, w2) on the face's corners u, u+v
+    // (face 0) or u+v, v (face 1); see torus_point
+    auto exact_point = [&](const SurfacePoint& q) -> std::array<Expr, 2> {
+      if (q.kind == SurfacePoint::Kind::kEdge) return {L.eux / Expr(2), L.euy / Expr(2)};  // edge 0 is u
+      if (q.kind == SurfacePoint::Kind::kVertex) return {Expr(0), Expr(0)};
+      const Expr b1(q.bary[1]), b2(q.bary[2]);
+      if (q.element == 0) return {b1 * L.eux + b2 * (L.eux + L.evx), b1 * L.euy + b2 * (L.euy + L.evy)};
+      return {b1 * (L.eux + L.evx) + b2 * L.evx, b1 * (L.euy + L.evy) + b2 * L.evy};
+    };
     for (Mode mode : {Mode::kExact, Mode::kFast}) {
       geodesic::Options o;
       o.mode = mode;
@@ -229,28 +417,75 @@ TEST(Geodesic, FlatToriFromLatticesNearestImage) {
         else if (qs[i].kind == SurfacePoint::Kind::kEdge) Q = {L.ux / 2, L.uy / 2};  // edge 0 is u
         else Q = {0, 0};
         ASSERT_TRUE(d.query_paths[i].reachable()) << L.basis << " " << i;
-        EXPECT_NEAR(d.query_paths[i].length_value, nearest_image(P, Q, L.ux, L.uy, L.vx, L.vy), 1e-12) << L.basis << " query " << i;
+        int bi = 0, bj = 0;
+        const double want = nearest_image(P, Q, L.ux, L.uy, L.vx, L.vy, &bi, &bj);
+        EXPECT_NEAR(d.query_paths[i].length_value, want, 1e-12) << L.basis << " query " << i;
+        if (mode == Mode::kExact) {
+          auto EP = exact_point(p), EQ = exact_point(qs[i]);
+          Expr dx = EQ[0] - EP[0] + Expr(bi) * L.eux + Expr(bj) * L.evx;
+          Expr dy = EQ[1] - EP[1] + Expr(bi) * L.euy + Expr(bj) * L.evy;
+          expect_exact_length(d, i, exact::sqrt(dx * dx + dy * dy), L.basis + " query " + std::to_string(i));
+        }
       }
     }
   }
 }
 
 TEST(Geodesic, FibonacciTorusDistances) {
-  // T(n) is the unit square torus whatever n: a point's distance to the
-  // single vertex is its distance to the nearest lattice point of Z².
+  // T(n) is the unit square torus whatever n (its basis u = (F(n+1), F(n)),
+  // v = (F(n), F(n-1)) spans Z², by Cassini's identity), cut into two
+  // triangles that grow skinny with n (aspect ratio ~F(n)²): shortest paths
+  // cross the same edge up to ~F(n) times. The centroid P of face 0 and Q of
+  // face 1 lie in Z²/3, so the distances from P to the single vertex (Z²)
+  // and to Q are known exactly: the nearest lattice image, by integers.
+  // Fast mode's doubles lose digits there (measured: 7.6e-11 at n = 8,
+  // 2.4e-6 at n = 15); exact mode must be exact, its enclosures must hold.
+  const std::map<int, double> fast_tolerance{{3, 1e-12}, {8, 1e-9}, {15, 1e-5}};
   for (int n : {3, 8, 15}) {
     geometry::Surface s = surf("fibonacci-torus", {{"n", std::to_string(n)}});
-    auto d0 = builtin::fibonacci_torus(n);
-    SurfacePoint p = SurfacePoint::in_face(0, {Rational(1, 3), Rational(1, 3), Rational(1, 3)});
-    geodesic::Options o;
-    o.mode = Mode::kFast;
-    o.query_points = {SurfacePoint::vertex(0)};
-    auto d = geodesic::vertex_distances(s, {p}, o);
-    // planar position of p in the basis u = (F(n+1), F(n)), v = (F(n), F(n-1)), reduced mod Z²
-    double ux = d0.squared_lengths[0].to_double();  // |u|² (only for the sanity bound below)
-    EXPECT_GT(ux, 1.0);
-    EXPECT_LE(d.value[0], std::sqrt(0.5) + 1e-12) << n;  // no point of the unit torus is farther from Z²
-    EXPECT_GT(d.value[0], 0.0);
+    long f0 = 0, f1 = 1;
+    for (int k = 1; k < n; ++k) {
+      long t = f0 + f1;
+      f0 = f1;
+      f1 = t;
+    }
+    const long f2 = f0 + f1;
+    // builtin::flat_torus orders the basis counter-clockwise: a = u, b = v when
+    // det(u, v) = (-1)^n is positive
+    std::array<long, 2> a{f2, f1}, b{f1, f0};
+    if (n % 2) std::swap(a, b);
+    // 3P = 2a + b, 3Q = a + 2b (face 0 = (0, a, a+b), face 1 = (0, a+b, b))
+    auto nearest_sq = [](long X, long Y) {  // squared distance from (X, Y)/3 to Z², times 9
+      auto r = [](long t) {
+        long m = ((t % 3) + 3) % 3;
+        return m == 0 ? 0L : 1L;  // |t/3 − nearest integer|·3
+      };
+      return r(X) * r(X) + r(Y) * r(Y);
+    };
+    const long p9 = nearest_sq(2 * a[0] + b[0], 2 * a[1] + b[1]);
+    const long pq9 = nearest_sq(b[0] - a[0], b[1] - a[1]);
+    ASSERT_GT(p9, 0);
+    const SurfacePoint P = SurfacePoint::in_face(0, {Rational(1, 3), Rational(1, 3), Rational(1, 3)});
+    const SurfacePoint Q = SurfacePoint::in_face(1, {Rational(1, 3), Rational(1, 3), Rational(1, 3)});
+    for (Mode mode : {Mode::kExact, Mode::kFast}) {
+      geodesic::Options o;
+      o.mode = mode;
+      o.query_points = {Q};
+      auto d = geodesic::vertex_distances(s, {P}, o);
+      const std::string what = "T(" + std::to_string(n) + ")" + (mode == Mode::kExact ? " exact" : " fast");
+      const double tol = mode == Mode::kExact ? 1e-15 : fast_tolerance.at(n);
+      EXPECT_NEAR(d.value[0], std::sqrt(double(p9)) / 3, tol) << what;
+      EXPECT_NEAR(d.query_paths[0].length_value, std::sqrt(double(pq9)) / 3, tol) << what;
+      if (mode == Mode::kExact) {
+        const Expr want = exact::sqrt(Expr(Rational(p9, 9)));
+        expect_exact_vertex(d, 0, want, what);
+        expect_exact_length(d, 0, exact::sqrt(Expr(Rational(pq9, 9))), what + " centroid to centroid");
+        // the certified enclosure holds the exact value
+        EXPECT_LE(exact::compare(Expr(exact::rational_from_double(d.lower[0])), want), 0) << what;
+        EXPECT_GE(exact::compare(Expr(exact::rational_from_double(d.upper[0])), want), 0) << what;
+        EXPECT_EQ(d.stats.undecided, 0u);
+      }
+    }
   }
 }
 
