@@ -139,6 +139,49 @@ TEST(Cli, DistanceAndPath) {
   EXPECT_EQ(run("distance builtin:polygon --source v:0 --json").code, 0);
 }
 
+TEST(Cli, DistanceWithinARadius) {
+  // Only the vertices within the radius: (0,0) 0, (1,0) 1, (2,0) 2, (0,1) 1,
+  // (1,1) √2, (0,2) 2; (2,1) at √5 is beyond it (null), as is the rest.
+  CliRun r = run("distance builtin:grid:nx=6,ny=6 --source v:0 --radius 2 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["reached_vertices"], 6);
+  EXPECT_EQ(j["distance"][8].get<std::string>().substr(0, 8), "1.414213");
+  EXPECT_EQ(j["distance"][14].get<std::string>().substr(0, 4), "2.00");
+  EXPECT_TRUE(j["distance"][9].is_null());
+  EXPECT_TRUE(j["distance"][48].is_null());
+  CliRun f = run("distance builtin:grid:nx=6,ny=6 --source v:0 --radius 2 --fast --json");
+  ASSERT_EQ(f.code, 0) << f.out;
+  EXPECT_EQ(nlohmann::json::parse(f.out)["reached_vertices"], 6);
+  CliRun neg = run("distance builtin:grid --source v:0 --radius -1");
+  EXPECT_EQ(neg.code, 3);
+  EXPECT_NE(neg.out.find("radius -1"), std::string::npos) << neg.out;
+  EXPECT_EQ(run("distance builtin:grid --source v:0 --radius nan").code, 3);
+  EXPECT_EQ(run("distance builtin:grid --source v:0 --radius far").code, 2);  // not a number: usage
+}
+
+TEST(Cli, ProgressOnlyOnATerminal) {
+  // Long runs report progress on stderr when it is a terminal (here a
+  // pseudo-terminal made by script(1), from bsdutils, which Debian always
+  // has), and print nothing extra when it is not.
+  auto dir = systole::test::temp_dir("progress");
+  const std::string args = "distance builtin:icosphere:subdivisions=5 --source v:0 --fast -o " + (dir / "p.ply").string();
+  const std::string cmd = "script -qec '" + std::string(SYSTOLE_CLI) + " " + args + "' /dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  EXPECT_EQ(WEXITSTATUS(pclose(p)), 0) << out;
+  EXPECT_NE(out.find(" windows, "), std::string::npos) << out;
+  EXPECT_NE(out.find("vertices settled"), std::string::npos) << out;
+  CliRun quiet = run(args);
+  ASSERT_EQ(quiet.code, 0) << quiet.out;
+  EXPECT_EQ(quiet.out.find("vertices settled"), std::string::npos) << quiet.out;
+  EXPECT_EQ(quiet.out.find('\r'), std::string::npos) << quiet.out;
+}
+
 TEST(Cli, Trace) {
   CliRun t = run("trace builtin:flat-torus --from f:0:1/2,1/4,1/4 --direction 1,0 --length 3 --json");
   ASSERT_EQ(t.code, 0) << t.out;

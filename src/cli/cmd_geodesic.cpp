@@ -126,7 +126,7 @@ Runner add_distance(CLI::App& app) {
   auto radius = std::make_shared<double>(std::numeric_limits<double>::infinity());
   add_common(sub, *c);
   sub->add_option("--source", *sources, "source point: v:ID, e:ID:T or f:ID:B0,B1,B2 (repeatable)")->required();
-  sub->add_option("--radius", *radius, "only vertices within this distance are computed (others: inf)");
+  sub->add_option("--radius", *radius, "only vertices within this distance (>= 0) get their distance (others: null in JSON, inf in the PLY)");
   sub->add_option("-o,--output", c->out, "PLY with per-vertex properties distance and source");
   auto png = std::make_shared<std::string>();
   sub->add_option("--png", *png, "PNG picture of the distance field (blue near, red far)");

@@ -705,6 +705,7 @@ class Engine {
   }
 
   void run(const Options& opt) {
+    if (!(opt.radius >= 0)) throw InvalidInput("radius " + exact::double_text(opt.radius) + ": it must be a number >= 0");
     std::size_t targets_left = opt.targets.size();
     std::vector<char> is_target(static_cast<size_t>(m_.num_vertices()), 0);
     for (Index v : opt.targets) {
@@ -714,33 +715,140 @@ class Engine {
     }
     // Point queries need the whole propagation (their faces may be reached late).
     const bool stop_at_targets = !opt.targets.empty() && opt.query_points.empty();
+    bool targets_settled = false;
+    // Events are taken in the order of their approximate keys up to
+    // stop_key; an early stop (radius, targets) is then certified, or
+    // stop_key raised (finish_early).
+    double stop_key = opt.radius;
     std::size_t settled_count = 0;
-    while (!queue_.empty()) {
-      Event ev = queue_.top();
-      queue_.pop();
-      if (ev.key > opt.radius) break;
-      if (ev.is_vertex()) {
-        Index v = ev.id();
-        if (ev.version != version_[static_cast<size_t>(v)]) continue;  // stale
-        if (!settled_[static_cast<size_t>(v)]) {
-          settled_[static_cast<size_t>(v)] = 1;
-          ++settled_count;
-          if (is_target[static_cast<size_t>(v)]) {
-            is_target[static_cast<size_t>(v)] = 0;
-            if (--targets_left == 0 && stop_at_targets) break;
+    for (;;) {
+      while (!queue_.empty() && queue_.top().key <= stop_key) {
+        Event ev = queue_.top();
+        queue_.pop();
+        if (ev.is_vertex()) {
+          Index v = ev.id();
+          if (ev.version != version_[static_cast<size_t>(v)]) continue;  // stale
+          if (!settled_[static_cast<size_t>(v)]) {
+            settled_[static_cast<size_t>(v)] = 1;
+            ++settled_count;
+            if (is_target[static_cast<size_t>(v)]) {
+              is_target[static_cast<size_t>(v)] = 0;
+              if (--targets_left == 0 && stop_at_targets) targets_settled = true, stop_key = (std::min)(stop_key, ev.key);
+            }
           }
+          if (pseudo_[static_cast<size_t>(v)] || is_source_[static_cast<size_t>(v)]) spawn(v);
+          continue;
         }
-        if (pseudo_[static_cast<size_t>(v)] || is_source_[static_cast<size_t>(v)]) spawn(v);
-        continue;
+        if (ev.version != list_version_[static_cast<size_t>(ev.id())]) continue;  // stale
+        bound_replay_memos();
+        const std::size_t before = st_.windows_processed;
+        propagate_list(ev.id());
+        if (opt.progress && (before >> 16) != (st_.windows_processed >> 16)) {
+          ToNearest n;
+          opt.progress(st_.windows_processed, settled_count);
+        }
       }
-      if (ev.version != list_version_[static_cast<size_t>(ev.id())]) continue;  // stale
-      bound_replay_memos();
-      const std::size_t before = st_.windows_processed;
-      propagate_list(ev.id());
-      if (opt.progress && (before >> 16) != (st_.windows_processed >> 16)) {
-        ToNearest n;
-        opt.progress(st_.windows_processed, settled_count);
+      if (queue_.empty()) return;  // the whole front: every distance is final
+      double more;
+      if (finish_early(opt, targets_settled, more)) return;
+      stop_key = (std::max)(more, queue_.top().key);  // at least one more event
+    }
+  }
+
+  // An early stop (radius or targets), made certain. The keys only order
+  // the work (they are approximations), so the stop is checked with a
+  // certified lower bound L of every distance the work left can still give
+  // (remaining_lower_bound): a recorded distance whose upper bound is at most
+  // L is final (anything shorter would have to come from that work). The
+  // distances the stop is for — the targets, or every one that may be within
+  // the radius — must all be final; then the others that are not final, or
+  // surely beyond the radius, are forgotten (+inf). Else false, with the key
+  // to go on to.
+  bool finish_early(const Options& opt, bool by_targets, double& more) {
+    [[maybe_unused]] RoundingFor<N> mode;
+    const double L = remaining_lower_bound();
+    double need = -std::numeric_limits<double>::infinity();  // the largest upper bound that must be final
+    auto consider = [&](const std::optional<T>& d) {
+      if (d && (by_targets || lower_of(*d) <= opt.radius)) need = (std::max)(need, upper_of(*d));
+    };
+    if (by_targets) {
+      for (Index v : opt.targets) consider(dist_[static_cast<size_t>(v)]);
+    } else {
+      for (const auto& d : dist_) consider(d);
+      for (const auto& d : qdist_) consider(d);
+    }
+    if (!(need <= L)) {
+      // go on past the largest such bound by as much again as it exceeds L
+      // (the keys' error), and at least a relative 2^-30
+      const double step = (need - L) + 0x1p-30 * std::fabs(need) + std::numeric_limits<double>::min();
+      more = need + (std::isfinite(step) ? step : std::numeric_limits<double>::infinity());
+      return false;
+    }
+    auto keep = [&](const std::optional<T>& d) { return upper_of(*d) <= L && lower_of(*d) <= opt.radius; };
+    for (size_t v = 0; v < dist_.size(); ++v)
+      if (dist_[v] && !keep(dist_[v])) {
+        dist_[v].reset();
+        dist_approx_[v] = std::numeric_limits<double>::infinity();
+        label_[v] = -1;
       }
+    for (size_t i = 0; i < qdist_.size(); ++i)
+      if (qdist_[i] && !keep(qdist_[i])) {
+        qdist_[i].reset();
+        qlabel_[i] = -1;
+      }
+    return true;
+  }
+  // Certified ends of a value (fast mode: the double itself).
+  static double lower_of(const T& x) {
+    if constexpr (std::is_same_v<T, Interval>) return x.inf();
+    else if constexpr (std::is_same_v<T, double>) return x;
+    else return x.lo();
+  }
+  static double upper_of(const T& x) {
+    if constexpr (std::is_same_v<T, Interval>) return x.sup();
+    else if constexpr (std::is_same_v<T, double>) return x;
+    else return x.hi();
+  }
+  // A lower bound of every distance the work left can give: of each window
+  // still in a list (its σ plus the distance from its image to its
+  // interval; its descendants are no shorter), and of each vertex that is
+  // not settled (its spawn's windows and edges start from its final
+  // distance, which is its recorded one or comes from those windows).
+  // Certified in exact mode (intervals, the FPU rounding upward).
+  double remaining_lower_bound() {
+    double L = std::numeric_limits<double>::infinity();
+    for (size_t v = 0; v < dist_.size(); ++v)
+      if (dist_[v] && !settled_[v]) L = (std::min)(L, lower_of(*dist_[v]));
+    for (Index h = 0; h < static_cast<Index>(head_.size()); ++h)
+      for (std::int32_t id = head_[static_cast<size_t>(h)]; id >= 0; id = pool_[static_cast<size_t>(id)].next)
+        L = (std::min)(L, window_lower_bound(h, pool_[static_cast<size_t>(id)].v));
+    return L;
+  }
+  double window_lower_bound(Index h, const W& w) {
+    if constexpr (std::is_same_v<T, Interval>) {
+      const Interval& L2 = geo_.sq(h);
+      const Interval a = w.p0 * L2, b = w.p1 * L2;  // the interval's ends on the axis, enclosed
+      // the gaps from the image's box to the segment [a, b] × {0}, as lower bounds
+      double gx = 0;
+      if (w.sx.sup() < a.inf()) gx = (a - w.sx).inf();
+      else if (w.sx.inf() > b.sup()) gx = (w.sx - b).inf();
+      const double gy = w.sy.sup() < 0 ? -w.sy.sup() : w.sy.inf() > 0 ? w.sy.inf() : 0;
+      const Interval len = detail::length_over(Interval((std::max)(gx, 0.0)), Interval(gy), L2);
+      return (w.sigma + len).inf();
+    } else if constexpr (std::is_same_v<T, double>) {
+      const double L2 = geo_.sq(h), a = w.p0 * L2, b = w.p1 * L2;
+      const double gx = w.sx < a ? a - w.sx : w.sx > b ? w.sx - b : 0;
+      return w.sigma + frame_length(gx, w.sy, L2);
+    } else {
+      // the unfiltered exact mode: its values' enclosures, in intervals
+      detail::RoundUpward up;
+      auto iv = [](const Expr& x) { return Interval(x.lo(), x.hi()); };
+      const Interval L2 = iv(geo_.sq(h)), a = iv(w.p0) * L2, b = iv(w.p1) * L2, sx = iv(w.sx), sy = iv(w.sy);
+      double gx = 0;
+      if (sx.sup() < a.inf()) gx = (a - sx).inf();
+      else if (sx.inf() > b.sup()) gx = (sx - b).inf();
+      const double gy = sy.sup() < 0 ? -sy.sup() : sy.inf() > 0 ? sy.inf() : 0;
+      return (iv(w.sigma) + detail::length_over(Interval((std::max)(gx, 0.0)), Interval(gy), L2)).inf();
     }
   }
 

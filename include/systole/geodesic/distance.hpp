@@ -53,9 +53,17 @@ enum class Mode { kExact, kFast, kExactUnfiltered };
 
 struct Options {
   Mode mode = Mode::kExact;
-  /// Stop once every vertex within this distance is settled (others: +inf).
+  /// Stop once every vertex and query point within this distance (>= 0)
+  /// has its final distance. Only final distances are given: those farther
+  /// than the radius are +inf (unreachable), except that one within the
+  /// width of its enclosure of the radius may be given (its distance is
+  /// final). The stop is certified: the work left must be provably no
+  /// shorter than the distances given (a certified lower bound over the
+  /// windows and vertices left, in exact mode).
   double radius = std::numeric_limits<double>::infinity();
-  /// Stop as soon as these vertices are settled (empty: all).
+  /// Stop as soon as these vertices have their final distances (empty: all;
+  /// ignored with query points, which need the whole front). As with the
+  /// radius, the other vertices are given only when final (else +inf).
   std::vector<Index> targets;
   /// Called now and then with (windows processed, vertices settled).
   std::function<void(std::size_t, std::size_t)> progress;
