@@ -220,6 +220,41 @@ TEST(Geodesic, RegularTetrahedronDistances) {
   }
 }
 
+TEST(Geodesic, GluedOctagonOneVertexOfAngle6Pi) {
+  // The regular octagon of circumradius 1 with opposite sides glued: a
+  // genus-2 Δ-complex with one vertex, whose cone angle 6π makes it a saddle
+  // (a pseudo-source); every edge is a loop at that vertex.
+  // The octagon is a Dirichlet domain of its centre: the centre is 1 from the
+  // vertex and cos(π/8) = √(2+√2)/2 from each side midpoint; the vertex is
+  // half a side, sin(π/8) = √(2−√2)/2, from a side midpoint.
+  geometry::Surface s = surf("polygon", {{"sides", "8"}});
+  ASSERT_EQ(s.mesh().num_vertices(), 1);
+  const SurfacePoint centre = SurfacePoint::on_edge(6, Rational(1, 2));  // diagonal v0 → v4 (builtin::glued_polygon)
+  ASSERT_EQ(exact::compare(s.squared_length(6), Expr(4)), 0);
+  const Expr r2 = exact::sqrt(Expr(2));
+  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+    geodesic::Options o;
+    o.mode = mode;
+    o.query_points = {SurfacePoint::on_edge(0, Rational(1, 2)), SurfacePoint::on_edge(3, Rational(1, 2))};
+    auto dc = geodesic::vertex_distances(s, {centre}, o);
+    o.query_points = {centre, SurfacePoint::on_edge(1, Rational(1, 2))};
+    auto dv = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
+    EXPECT_EQ(dv.stats.saddle_vertices, 1u);
+    const Expr cos8 = exact::sqrt(Expr(2) + r2) / Expr(2), sin8 = exact::sqrt(Expr(2) - r2) / Expr(2);
+    if (mode == Mode::kExact) {
+      expect_exact_vertex(dc, 0, Expr(1), "centre to the vertex");
+      expect_exact_length(dc, 0, cos8, "centre to side 0's midpoint");
+      expect_exact_length(dc, 1, cos8, "centre to side 3's midpoint");
+      expect_exact_length(dv, 0, Expr(1), "vertex to the centre");
+      expect_exact_length(dv, 1, sin8, "vertex to side 1's midpoint");
+    } else {
+      EXPECT_NEAR(dc.value[0], 1.0, 1e-15);
+      EXPECT_NEAR(dc.query_paths[0].length_value, std::cos(M_PI / 8), 1e-15);
+      EXPECT_NEAR(dv.query_paths[1].length_value, std::sin(M_PI / 8), 1e-15);
+    }
+  }
+}
+
 TEST(Geodesic, FlatTorusGridNearestImage) {
   const int n = 5;
   geometry::Surface s = torus_grid(n);
