@@ -1669,33 +1669,33 @@ class Engine {
     start_.resize(n);
     for (size_t r = 0; r < n; ++r) start_[r] = approx_[order_[r]].p0;
     // visit(j) for the windows before i in the order that reach past i's
-    // start (they may cover it), then, when `after`, those after i that start
-    // before its end; until visit returns true.
-    auto overlapping = [&](size_t i, bool after, auto&& visit) {
+    // start (they may cover it), then those after i that start before its
+    // end.
+    auto overlapping = [&](size_t i, auto&& visit) {
       const double a = approx_[i].p0, b = approx_[i].p1;
-      for (size_t r = rank_[i]; r-- > 0 && reach_[r] > a;)
-        if (visit(order_[r])) return;
-      if (after)
-        for (size_t r = rank_[i] + 1; r < n && start_[r] < b; ++r)
-          if (visit(order_[r])) return;
+      for (size_t r = rank_[i]; r-- > 0 && reach_[r] > a;) visit(order_[r]);
+      for (size_t r = rank_[i] + 1; r < n && start_[r] < b; ++r) visit(order_[r]);
     };
     dead_.assign(n, 0);
     for (size_t i = 0; i < n; ++i) {
       const Approx& ai = approx_[i];
       // A window containing i's interval starts no later (ties in the order
-      // aside, which only cost a missed pruning).
-      overlapping(i, false, [&](size_t j) {
+      // aside, which only cost a missed pruning) and reaches its end: the
+      // scan back stops where no earlier window does (the overlap scan went
+      // on to the windows that reach its start only: 60% more visits at 208K
+      // faces, all refused).
+      for (size_t r = rank_[i]; r-- > 0 && reach_[r] >= ai.p1 && reach_[r] > ai.p0;) {
+        const size_t j = order_[r];
         const Approx& aj = approx_[j];
-        if (aj.p0 > ai.p0 || aj.p1 < ai.p1) return false;
-        if (!(ai.d0 > at(aj, ai.p0) && ai.d1 > at(aj, ai.p1))) return false;  // cheap prefilter
+        if (aj.p0 > ai.p0 || aj.p1 < ai.p1) continue;
+        if (!(ai.d0 > at(aj, ai.p0) && ai.d1 > at(aj, ai.p1))) continue;  // cheap prefilter
         const W& v = batch_[i].w.v;
         const W& o = batch_[j].w.v;
         if (at_least_zero(N::sure(v.p0 - o.p0)) && at_least_zero(N::sure(o.p1 - v.p1)) && beats(h, batch_[j], batch_[i], v.p0, v.p1)) {
           dead_[i] = 1;
-          return true;
+          break;
         }
-        return false;
-      });
+      }
     }
     // Trimming (as in Surazhsky et al. 2005, but only at the other window's
     // end, so no new kind of number appears): where b covers one end of a
@@ -1722,7 +1722,7 @@ class Engine {
     };
     for (size_t i = 0; i < n; ++i) {
       if (dead_[i]) continue;
-      overlapping(i, true, [&](size_t j) {
+      overlapping(i, [&](size_t j) {
         Approx& ai = approx_[i];
         const Approx& aj = approx_[j];
         // The approximate shape first (inline: most overlapping pairs fail
@@ -1735,7 +1735,6 @@ class Engine {
         } else if (aj.p0 < ai.p1 && aj.p1 >= ai.p1 && ai.d1 > at(aj, ai.p1) && at(ai, aj.p0) > aj.d0) {
           try_trim(i, j, false);
         }
-        return false;
       });
     }
     size_t k = 0;
