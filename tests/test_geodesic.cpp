@@ -433,6 +433,25 @@ TEST(Geodesic, RadiusAndTargetsStopWithFinalDistances) {
   }
 }
 
+TEST(Geodesic, RadiusStopInEveryMode) {
+  // The planar 6×6 grid from a corner, radius 2: exactly the six vertices
+  // (0,0), (1,0), (2,0), (0,1), (1,1), (0,2) in all three modes (the
+  // unfiltered exact mode bounds the work left from its expressions'
+  // enclosures).
+  geometry::Surface s = surf("grid", {{"nx", "6"}, {"ny", "6"}});
+  for (Mode mode : {Mode::kExact, Mode::kFast, Mode::kExactUnfiltered}) {
+    geodesic::Options o;
+    o.mode = mode;
+    o.radius = 2;
+    auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
+    std::vector<Index> given;
+    for (Index v = 0; v < s.mesh().num_vertices(); ++v)
+      if (std::isfinite(d.value[static_cast<size_t>(v)])) given.push_back(v);
+    EXPECT_EQ(given, (std::vector<Index>{0, 1, 2, 7, 8, 14})) << int(mode);
+    EXPECT_DOUBLE_EQ(d.value[8], std::sqrt(2.0));
+  }
+}
+
 TEST(Geodesic, ProgressIsReportedOnLongRuns) {
   // Options::progress: called every 65536 windows with the windows processed
   // and the vertices settled so far, both growing; a bad radius is refused.
