@@ -107,7 +107,7 @@ PathPoint edge_point(Index h, const Expr& t);
 struct Path {
   std::vector<PathPoint> points;
   std::vector<Index> edges_crossed;
-  std::vector<Index> vertices_passed;  // interior vertices (pseudo-sources) the path bends at
+  std::vector<Index> vertices_passed;  // interior vertices on the path: pseudo-sources it bends at, and vertices it runs straight through
   Expr length;
   double length_value = std::numeric_limits<double>::infinity();
   int source = -1;
