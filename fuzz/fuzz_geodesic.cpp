@@ -1,10 +1,13 @@
 // The geodesic engine on arbitrary intrinsic surfaces (Δ-complexes: one
 // vertex, self-glued faces, boundaries, saddles). Oracles: the list rules
 // change no distance (pruned against unpruned runs, fast mode, and exact mode
-// on small inputs through a certified enclosure of the difference); distances
+// on small inputs through a certified enclosure of the difference); a stop at
+// a radius gives the same distances within it and none beyond; distances
 // obey d(v) ≤ d(u) + |uv| along every edge; the source is at 0. Only
 // systole::Error may escape; a failed oracle aborts.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <cstdlib>
 
 #include "systole/errors.hpp"
@@ -37,6 +40,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           exact::Enclosure e = exact::enclose(*a.exact[static_cast<size_t>(v)] - *b.exact[static_cast<size_t>(v)], 80);
           if (std::fabs(e.lo) > 1e-20 || std::fabs(e.hi) > 1e-20) std::abort();
         }
+      }
+      // An early stop at a radius (the median distance) gives exactly the
+      // whole run's distances within it, and none beyond it.
+      std::vector<double> finite;
+      for (double x : a.value)
+        if (std::isfinite(x)) finite.push_back(x);
+      std::sort(finite.begin(), finite.end());
+      geodesic::Options ro = on;
+      ro.radius = finite[finite.size() / 2];
+      auto r = solver.solve({geometry::SurfacePoint::vertex(0)}, ro);
+      for (mesh::Index v = 0; v < m.num_vertices(); ++v) {
+        const double full = a.value[static_cast<size_t>(v)], got = r.value[static_cast<size_t>(v)];
+        if (std::isfinite(got) && std::fabs(got - full) > 1e-12 * (1 + full)) std::abort();  // a tentative value
+        if (full < ro.radius * (1 - 1e-9) && !std::isfinite(got)) std::abort();           // a vertex within, missing
+        if (full > ro.radius * (1 + 1e-9) + 1e-300 && std::isfinite(got)) std::abort();   // a vertex beyond, given
       }
       for (mesh::Index e = 0; e < m.num_edges(); ++e) {
         double len = std::sqrt(s.squared_length(e).to_double());

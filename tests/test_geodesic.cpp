@@ -47,6 +47,15 @@ geometry::Surface torus_grid(int n) {
     }
   return io::to_surface(io::input_from_intrinsic(d));
 }
+
+// The unit cube as a mesh of 6 squares (12 triangles after the split).
+geometry::Surface unit_cube() {
+  auto m = io::read_off(
+      "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n",
+      "cube.off");
+  return io::to_surface(io::input_from_mesh(m));
+}
 }  // namespace
 
 TEST(Geodesic, FlatGridIsEuclideanExactly) {
@@ -98,12 +107,7 @@ TEST(Geodesic, PathsBendAroundAReflexBoundaryVertex) {
 }
 
 TEST(Geodesic, UnitCubeCornerDistances) {
-  // The unit cube as a mesh built from 6 squares (12 triangles).
-  auto m = io::read_off(
-      "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n",
-      "cube.off");
-  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
+  geometry::Surface s = unit_cube();
   auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)});
   // adjacent corners 1, face diagonals √2, the opposite corner √5 (unfold two faces)
   EXPECT_EQ(exact::compare(*d.exact[1], Expr(1)), 0);
@@ -144,11 +148,7 @@ TEST(Geodesic, UnitCubeFacePointDistances) {
   // squares were split along. Closed forms by unfolding: the bottom centre is
   // √2/2 from the bottom corners, √10/2 from the top ones (one side face
   // unfolded: (3/2, 1/2)), 1 from a side centre and 2 from the top centre.
-  auto m = io::read_off(
-      "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n",
-      "cube.off");
-  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
+  geometry::Surface s = unit_cube();
   auto centre = [&](std::array<Index, 4> q) {
     Index e = edge_between(s.mesh(), q[0], q[2]);
     if (e < 0) e = edge_between(s.mesh(), q[1], q[3]);
@@ -650,11 +650,7 @@ TEST(Geodesic, FibonacciTorusDistances) {
 
 TEST(Geodesic, PathsAreTracedExactly) {
   // Unit cube: the shortest path between opposite corners crosses one edge at its midpoint.
-  auto m = io::read_off(
-      "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n",
-      "cube.off");
-  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
+  geometry::Surface s = unit_cube();
   geodesic::Options o;
   o.targets = {6};
   auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
