@@ -2,6 +2,7 @@
 #include <mpfr.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <random>
@@ -528,4 +529,39 @@ TEST(Geometry, IsolatedVertexIsClassifiedAsConvex) {
   EXPECT_EQ(c[3], geometry::Curvature::kPositive);
   EXPECT_EQ(geometry::classify_vertex(s, 3), geometry::Curvature::kPositive);
   for (Index v = 0; v < 3; ++v) EXPECT_EQ(c[static_cast<size_t>(v)], geometry::Curvature::kPositive);  // boundary corners < π
+}
+
+// Flatness decided exactly on a real CAD mesh: fandisk's planar regions
+// have vertices of angle sum exactly 2π, which a tolerance (a common MMP
+// implementation calls every vertex within 1e-5 of 2π a saddle) turns into
+// pseudo-sources. Every verdict of classify_vertices must agree with the
+// certified angle sums — the whole-surface enclosures, or where those cannot
+// tell, the single vertex's tighter one (an independent computation: Arb's
+// atan2 of the corners) — and a vertex neither can tell from 2π must be flat.
+TEST(Geometry, FandiskFlatVerticesAreFlatNotSaddles) {
+  SYSTOLE_REQUIRE_SHARED("fandisk.off");
+  Surface s = io::load_surface(test::shared_mesh("fandisk.off"));
+  const auto& m = s.mesh();
+  const auto cones = geometry::cone_angles(s, geometry::corner_angles(s));
+  const auto verdict = geometry::classify_vertices(s);
+  const double below = 2 * M_PI, above = std::nextafter(2 * M_PI, 10.0);  // 2π lies between these doubles
+  size_t saddles = 0, flat = 0, within_1e5 = 0, interior = 0;
+  for (Index v = 0; v < m.num_vertices(); ++v) {
+    if (m.is_boundary_vertex(v)) continue;
+    ++interior;
+    geometry::AngleEnclosure c = cones[static_cast<size_t>(v)];
+    if (!(c.lo > above || c.hi < below)) c = geometry::cone_angle(s, v);
+    const auto want = c.lo > above ? geometry::Curvature::kNegative
+                      : c.hi < below ? geometry::Curvature::kPositive
+                                     : geometry::Curvature::kFlat;
+    EXPECT_EQ(verdict[static_cast<size_t>(v)], want) << "vertex " << v << " [" << c.lo << ", " << c.hi << "]";
+    saddles += verdict[static_cast<size_t>(v)] == geometry::Curvature::kNegative;
+    flat += verdict[static_cast<size_t>(v)] == geometry::Curvature::kFlat;
+    within_1e5 += c.hi > 2 * M_PI - 1e-5;  // what the tolerance would call a saddle
+  }
+  std::printf("fandisk: %zu interior vertices, %zu saddles, %zu flat; a 1e-5 tolerance: %zu saddles\n", interior, saddles,
+              flat, within_1e5);
+  // the tolerance would make pseudo-sources of the flat vertices, about twice the true saddles
+  EXPECT_GT(flat, interior / 4);
+  EXPECT_GE(within_1e5, saddles + flat);
 }
