@@ -27,6 +27,7 @@ void agree(const std::string& name, geodesic::Mode mode) {
   ASSERT_EQ(static_cast<size_t>(s.mesh().num_vertices()), num_vertices(cm));
   geodesic::Options o;
   o.mode = mode;
+  o.exact_values = false;  // the certified enclosures' midpoints are compared; no expressions needed
   exact::reset_decision_counters();
   auto d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
   // Exact mode proves its ties (cheese's co-circular ones: 183 decisions
@@ -50,6 +51,7 @@ void agree(const std::string& name, geodesic::Mode mode) {
 TEST(GeodesicVsCgal, Fandisk) {
   SYSTOLE_REQUIRE_SHARED("fandisk.off");
   agree("fandisk.off", geodesic::Mode::kFast);
+  agree("fandisk.off", geodesic::Mode::kExact);
 }
 TEST(GeodesicVsCgal, Elephant) {
   SYSTOLE_REQUIRE_SHARED("elephant.off");
@@ -59,6 +61,7 @@ TEST(GeodesicVsCgal, Elephant) {
 TEST(GeodesicVsCgal, Camel) {
   SYSTOLE_REQUIRE_SHARED("camel.off");
   agree("camel.off", geodesic::Mode::kFast);
+  agree("camel.off", geodesic::Mode::kExact);
 }
 TEST(GeodesicVsCgal, Cheese) {
   SYSTOLE_REQUIRE_SHARED("cheese.off");
