@@ -317,13 +317,10 @@ TEST(Geodesic, TwoMeshesSideBySide) {
     o.mode = mode;
     o.query_points = {SurfacePoint::in_face(s2.mesh().num_faces() - 1, {Rational(1, 3), Rational(1, 3), Rational(1, 3)})};
     o.targets = {na + 1};
-    auto alone = geodesic::vertex_distances(sa, {SurfacePoint::vertex(0)});
-    auto d = geodesic::vertex_distances(s2, {SurfacePoint::vertex(0)}, o);
-    if (mode == Mode::kFast) {
-      geodesic::Options f;
-      f.mode = Mode::kFast;
-      alone = geodesic::vertex_distances(sa, {SurfacePoint::vertex(0)}, f);
-    }
+    geodesic::Options single;
+    single.mode = mode;
+    const auto alone = geodesic::vertex_distances(sa, {SurfacePoint::vertex(0)}, single);
+    const auto d = geodesic::vertex_distances(s2, {SurfacePoint::vertex(0)}, o);
     for (Index v = 0; v < na; ++v) {
       EXPECT_EQ(d.value[static_cast<size_t>(v)], alone.value[static_cast<size_t>(v)]) << v;
       EXPECT_EQ(d.nearest_source[static_cast<size_t>(v)], 0);
@@ -593,8 +590,9 @@ TEST(Geodesic, FlatToriFromLatticesNearestImage) {
 TEST(Geodesic, FibonacciTorusDistances) {
   // T(n) is the unit square torus whatever n (its basis u = (F(n+1), F(n)),
   // v = (F(n), F(n-1)) spans Z², by Cassini's identity), cut into two
-  // triangles that grow skinny with n (aspect ratio ~F(n)²): shortest paths
-  // cross the same edge up to ~F(n) times. The centroid P of face 0 and Q of
+  // triangles that grow skinny with n (aspect ratio ~F(n+2)², 3.5e6 at
+  // n = 15): shortest paths cross one edge many times (P to Q at n = 15: 407
+  // crossings, 203 of one edge). The centroid P of face 0 and Q of
   // face 1 lie in Z²/3, so the distances from P to the single vertex (Z²)
   // and to Q are known exactly: the nearest lattice image, by integers.
   // Fast mode's doubles lose digits there (measured: 7.6e-11 at n = 8,
