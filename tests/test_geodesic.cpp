@@ -324,14 +324,17 @@ TEST(Geodesic, TwoMeshesSideBySide) {
     for (Index v = 0; v < na; ++v) {
       EXPECT_EQ(d.value[static_cast<size_t>(v)], alone.value[static_cast<size_t>(v)]) << v;
       EXPECT_EQ(d.nearest_source[static_cast<size_t>(v)], 0);
-      if (mode == Mode::kExact && v % 16 == 3)
+      if (mode == Mode::kExact && v % 16 == 3) {
         EXPECT_EQ(exact::compare(*d.exact[static_cast<size_t>(v)], *alone.exact[static_cast<size_t>(v)]), 0) << v;
+      }
     }
     for (Index v = na; v < s2.mesh().num_vertices(); ++v) {
       EXPECT_TRUE(std::isinf(d.value[static_cast<size_t>(v)])) << v;
       EXPECT_EQ(d.nearest_source[static_cast<size_t>(v)], -1);
       EXPECT_EQ(d.digits(v, 10), "inf");
-      if (mode == Mode::kExact) EXPECT_FALSE(d.exact[static_cast<size_t>(v)].has_value());
+      if (mode == Mode::kExact) {
+        EXPECT_FALSE(d.exact[static_cast<size_t>(v)].has_value());
+      }
     }
     ASSERT_EQ(d.query_paths.size(), 1u);
     EXPECT_FALSE(d.query_paths[0].reachable());
@@ -388,7 +391,9 @@ TEST(Geodesic, RadiusAndTargetsStopWithFinalDistances) {
         }
         // beyond the radius by more than the engine's enclosures are wide (a
         // vertex those cannot tell from the radius is given: its value is final)
-        if (lo > r * (1 + 1e-9)) EXPECT_FALSE(given) << "vertex " << v << " beyond radius " << r;
+        if (lo > r * (1 + 1e-9)) {
+          EXPECT_FALSE(given) << "vertex " << v << " beyond radius " << r;
+        }
         if (given) {
           EXPECT_TRUE(same(d, v)) << "vertex " << v << " radius " << r;
           EXPECT_EQ(d.nearest_source[static_cast<size_t>(v)], 0);
