@@ -160,6 +160,29 @@ TEST(Cli, DistanceWithinARadius) {
   EXPECT_EQ(run("distance builtin:grid --source v:0 --radius far").code, 2);  // not a number: usage
 }
 
+TEST(Cli, FastModeNotesNeedles) {
+  // Fast mode names a corner below 0.01° (doubles lose digits there: the
+  // Fibonacci torus T(15), 2.6e-5°); exact mode, and fast mode on ordinary
+  // triangles, say nothing.
+  CliRun f = run("path builtin:fibonacci-torus:n=15 --from f:0:1/3,1/3,1/3 --to v:0 --fast --json");
+  ASSERT_EQ(f.code, 0) << f.out;
+  EXPECT_NE(f.out.find("systole: note: face 1 has a corner of 2.63e-05 degrees"), std::string::npos) << f.out;
+  auto j = nlohmann::json::parse(f.out.substr(0, f.out.rfind("systole: note")));
+  ASSERT_TRUE(j.contains("warnings"));
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("exact mode (the default) is unaffected"), std::string::npos);
+  CliRun d = run("distance builtin:fibonacci-torus:n=15 --source v:0 --fast --json");
+  ASSERT_EQ(d.code, 0) << d.out;
+  EXPECT_NE(d.out.find("systole: note:"), std::string::npos);
+  for (const char* quiet : {"distance builtin:fibonacci-torus:n=15 --source v:0 --json",
+                            "distance builtin:fibonacci-torus:n=8 --source v:0 --fast --json",
+                            "distance builtin:grid --source v:0 --fast --json"}) {
+    CliRun q = run(quiet);
+    ASSERT_EQ(q.code, 0) << q.out;
+    EXPECT_EQ(q.out.find("note:"), std::string::npos) << quiet;
+    EXPECT_FALSE(nlohmann::json::parse(q.out).contains("warnings")) << quiet;
+  }
+}
+
 TEST(Cli, ProgressOnlyOnATerminal) {
   // Long runs report progress on stderr when it is a terminal (here a
   // pseudo-terminal made by script(1), from bsdutils, which Debian always

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -11,6 +12,7 @@
 #include "systole/geodesic/distance.hpp"
 #include "systole/geodesic/intrinsic_delaunay.hpp"
 #include "systole/geodesic/trace.hpp"
+#include "systole/geometry/angles.hpp"
 #include "systole/io/render.hpp"
 #include "systole/io/writers.hpp"
 
@@ -82,6 +84,27 @@ geodesic::Options options_of(const Common& c) {
   return o;
 }
 
+// Fast mode on needles: doubles lose digits there (builtin:fibonacci-torus:n=15,
+// smallest corner angle 2.6e-5°: 5e-6 relative error; n=8, 0.022°: 1.6e-10;
+// every shared mesh is above 0.2° and agrees with CGAL to 1e-14). A note
+// names the smallest corner when it is below 0.01°; exact mode needs none.
+std::string needle_note(const geometry::Surface& s, geodesic::Mode mode) {
+  if (mode != geodesic::Mode::kFast) return "";
+  const std::vector<geometry::AngleEnclosure> corners = geometry::corner_angles(s);
+  const auto& m = s.mesh();
+  double least = INFINITY;
+  Index at = -1;
+  for (Index h = 0; h < m.num_halfedges(); ++h)
+    if (!m.is_boundary(h) && corners[static_cast<size_t>(h)].hi < least) least = corners[static_cast<size_t>(h)].hi, at = h;
+  const double degrees = least * 180 / M_PI;
+  if (!(degrees < 0.01)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", degrees);
+  return "face " + std::to_string(m.face(at)) + " has a corner of " + buf +
+         " degrees: fast mode's doubles can lose digits on such needles (measured: 5e-6 relative error at 2.6e-5 degrees, "
+         "builtin:fibonacci-torus:n=15); exact mode (the default) is unaffected";
+}
+
 std::string value_text(const geodesic::Path& p, geodesic::Mode mode, int digits) {
   if (!p.reachable()) return "inf";
   return mode == geodesic::Mode::kExact ? p.length.decimal(digits) : exact::double_text(p.length_value);
@@ -142,6 +165,8 @@ Runner add_distance(CLI::App& app) {
     Engine eng;
     geodesic::DistanceField d = eng.run(s, *c, src, o);
     if (isatty(2)) std::cerr << "\n";
+    const std::string note = needle_note(s, o.mode);
+    if (!note.empty()) std::cerr << "systole: note: " << note << "\n";
     if (!c->out.empty()) {
       if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no vertex positions to write; use --json");
       if (io::extension(c->out) != "ply") throw InvalidInput(c->out + ": distances are written as .ply (per-vertex properties)");
@@ -172,6 +197,7 @@ Runner add_distance(CLI::App& app) {
       j["distance"] = dist;
       j["nearest_source"] = d.nearest_source;
       j["reached_vertices"] = reached;
+      if (!note.empty()) j["warnings"] = {note};
       eng.report(j);
       j["stats"] = stats_json(d.stats);
       if (!c->out.empty()) j["output"] = c->out;
@@ -209,6 +235,8 @@ Runner add_path(CLI::App& app) {
     Engine eng;
     geodesic::DistanceField d = eng.run(s, *c, {a}, o);
     if (isatty(2)) std::cerr << "\n";
+    const std::string note = needle_note(s, o.mode);
+    if (!note.empty()) std::cerr << "systole: note: " << note << "\n";
     const geodesic::Path& p = d.query_paths[0];
     if (!c->out.empty()) {
       if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no positions for a polyline; use --json");
@@ -233,6 +261,7 @@ Runner add_path(CLI::App& app) {
       j["from"] = *from;
       j["to"] = *to;
       j["reachable"] = p.reachable();
+      if (!note.empty()) j["warnings"] = {note};
       j["length"] = value_text(p, o.mode, c->digits);
       if (p.reachable() && o.mode == geodesic::Mode::kExact) {
         std::string ex = p.length.to_string();
