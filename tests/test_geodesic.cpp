@@ -864,6 +864,7 @@ TEST(Geodesic, DirectTiesAgreeWithTheGeneralTest) {
     geodesic::GeodesicSolver solver(s);
     geodesic::Options on, off;
     on.exact_values = off.exact_values = false;
+    on.matched_ties = off.matched_ties = false;  // (their attempts make decisions of their own; tested apart)
     off.direct_ties = false;
     exact::reset_decision_counters();
     const auto a = solver.solve({SurfacePoint::vertex(0)}, on);
@@ -960,6 +961,71 @@ TEST(Geodesic, DirectTiesAgreeWithTheGeneralTest) {
 // They are proven exactly — nested roots eliminated by squaring — where,
 // without that stage, Calcium took 42 s on this solve and left four ties to
 // the probabilistic test.
+namespace {
+// An open prism over a polygon of n rational points of the unit circle
+// ((1−t², 2t)/(1+t²)), `rings` rings 1/2 apart along x, its rectangles split
+// in two: every rim vertex has angle exactly π (the rim is straight on the
+// surface), and the plane z = 0 is a plane of symmetry through vertex 0.
+// With `nudge`, vertex 1 (on the rim) moves by 2^-60 along x: its rim
+// angles are no longer π, and the ties there become near ties.
+geometry::Surface rational_prism(int n, int rings, bool nudge) {
+  std::vector<std::array<Rational, 2>> ring;
+  for (int j = 0; j < n; ++j) {
+    // t = tan(θ/2) for θ = 2πj/n, rounded to a rational with denominator 1000
+    const double th = 2 * M_PI * j / n;
+    if (2 * j == n) {
+      ring.push_back({Rational(-1), Rational(0)});
+      continue;
+    }
+    const Rational t(static_cast<long>(std::lround(1000 * std::tan(th / 2))), 1000);
+    ring.push_back({(1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)});
+  }
+  std::vector<geometry::Point3> X;
+  for (int r = 0; r < rings; ++r)
+    for (int j = 0; j < n; ++j) X.push_back({Rational(r, 2), ring[static_cast<size_t>(j)][0], ring[static_cast<size_t>(j)][1]});
+  if (nudge) X[1][0] = Rational(mpq_class(1, mpz_class(1) << 60));
+  std::vector<std::array<Index, 3>> T;
+  auto id = [&](int r, int j) { return static_cast<Index>(r * n + (j % n)); };
+  for (int r = 0; r + 1 < rings; ++r)
+    for (int j = 0; j < n; ++j) {
+      T.push_back({id(r, j), id(r, j + 1), id(r + 1, j + 1)});
+      T.push_back({id(r, j), id(r + 1, j + 1), id(r + 1, j)});
+    }
+  return geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X);
+}
+}  // namespace
+
+// Distance ties whose two ways share no history — mirror images, or a
+// straight way along a straight rim against the run of rim edges, or through
+// a rim vertex — are proven from their terms (Options::matched_ties) before
+// the general test, which the sums over whole geodesics overwhelm. The run
+// must be the same as without them (same windows, replays, bit-identical
+// bounds), with fewer ties left undecided; on the nudged prism, where these
+// are near ties, a proof that found a zero would change the distances.
+TEST(Geodesic, MatchedTiesAgreeWithTheGeneralTest) {
+  for (bool nudge : {false, true}) {
+    const geometry::Surface s = rational_prism(16, 6, nudge);
+    geodesic::GeodesicSolver solver(s);
+    geodesic::Options on, off;
+    on.exact_values = off.exact_values = false;
+    off.matched_ties = false;
+    const auto a = solver.solve({SurfacePoint::vertex(0)}, on);
+    const auto b = solver.solve({SurfacePoint::vertex(0)}, off);
+    const std::string what = nudge ? "nudged prism" : "prism";
+    if (!nudge) EXPECT_GE(a.stats.matched_ties, 10u) << what;
+    EXPECT_EQ(b.stats.matched_ties, 0u) << what;
+    EXPECT_EQ(a.stats.replays, b.stats.replays) << what;
+    EXPECT_EQ(a.stats.windows_created, b.stats.windows_created) << what;
+    EXPECT_LE(a.stats.undecided, b.stats.undecided) << what;
+    for (size_t v = 0; v < a.value.size(); ++v) {
+      EXPECT_EQ(a.lower[v], b.lower[v]) << what << " " << v;
+      EXPECT_EQ(a.upper[v], b.upper[v]) << what << " " << v;
+    }
+    std::printf("%s: %zu replays, %zu matched, undecided %zu with and %zu without\n", what.c_str(), a.stats.replays,
+                a.stats.matched_ties, a.stats.undecided, b.stats.undecided);
+  }
+}
+
 TEST(Geodesic, MirrorTiesFromAnEdgePointAreProvenExactly) {
   const geometry::Surface s = surf("icosphere", {{"subdivisions", "1"}});
   const auto& m = s.mesh();

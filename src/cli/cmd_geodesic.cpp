@@ -122,6 +122,7 @@ nlohmann::ordered_json stats_json(const geodesic::Stats& st) {
           {"undecided_ties", st.undecided},
           {"replays", st.replays},
           {"direct_ties", st.direct_ties},
+          {"matched_ties", st.matched_ties},
           {"decisions", c.total()},
           {"escalated", c.escalated()},
           {"probabilistic", c.probabilistic()}};

@@ -125,6 +125,12 @@ FilterOptions& filter_options() {
 }
 
 namespace {
+thread_local int certified_only_depth = 0;
+}
+CertifiedOnlyScope::CertifiedOnlyScope() { ++certified_only_depth; }
+CertifiedOnlyScope::~CertifiedOnlyScope() { --certified_only_depth; }
+
+namespace {
 Decision record(Decision d) {
   ++decision_counters().by_method[static_cast<int>(d.method)];
   return d;
@@ -186,7 +192,7 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
     z = detail::calcium_zero_test(n, opt.calcium_max_radicals, opt.calcium_max_nested);
     zero_method = Method::kCalcium;
   }
-  if (z == detail::ZeroTest::kUnknown && opt.allow_probabilistic) {
+  if (z == detail::ZeroTest::kUnknown && opt.allow_probabilistic && certified_only_depth == 0) {
     z = detail::modular_zero_test(n, opt.modular_primes);
     zero_method = Method::kModular;
   }

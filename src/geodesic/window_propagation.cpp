@@ -15,7 +15,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <queue>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
@@ -29,6 +28,7 @@
 #include "../exact/radical_field.hpp"
 #include "chunked_vector.hpp"
 #include "engine_interval.hpp"
+#include "indexed_heap.hpp"
 
 namespace systole::geodesic {
 
@@ -552,18 +552,10 @@ class Engine {
     enum Kind : std::uint8_t { kNone, kSource, kFromVertex, kFromPoint, kWindow } kind = kNone;
     std::int32_t a = -1;  // kFromVertex: the vertex; kFromPoint: source index; kWindow: history record
   };
-  // 16 bytes (the heap moves them on every push and pop).
-  struct Event {
-    double key;
-    std::uint32_t tagged;  // 2·id + is_vertex; id: halfedge of a window list, or vertex
-    std::uint32_t version;
-    Event(double k, Index id, bool is_vertex, std::uint32_t ver)
-        : key(k), tagged(2 * static_cast<std::uint32_t>(id) + (is_vertex ? 1 : 0)), version(ver) {}
-    Index id() const { return static_cast<Index>(tagged >> 1); }
-    bool is_vertex() const { return tagged & 1; }
-    bool operator<(const Event& o) const { return key > o.key; }  // min-heap
-  };
-  static_assert(sizeof(Event) == 16);
+  // Events: a window list (by halfedge) or a vertex, as one id of the queue.
+  static std::uint32_t event_id(Index id, bool is_vertex) {
+    return 2 * static_cast<std::uint32_t>(id) + (is_vertex ? 1 : 0);
+  }
   struct Query {
     std::size_t index;
     Index f;
@@ -650,13 +642,12 @@ class Engine {
     geoE_.apex_y = &apexE_y_;
     head_.assign(H, -1);
     list_key_.assign(H, std::numeric_limits<double>::infinity());
-    list_version_.assign(H, 0);
     const size_t V = static_cast<size_t>(m_.num_vertices());
     dist_.assign(V, std::nullopt);
     dr_.assign(V, -1);
     dist_approx_.assign(V, std::numeric_limits<double>::infinity());
     label_.assign(V, -1);
-    version_.assign(V, 0);
+    queue_.reset(2 * (std::max)(H, V) + 2);
     settled_.assign(V, 0);
     is_source_.assign(V, 0);
     prov_.assign(V, Prov{});
@@ -723,11 +714,10 @@ class Engine {
     std::size_t settled_count = 0;
     for (;;) {
       while (!queue_.empty() && queue_.top().key <= stop_key) {
-        Event ev = queue_.top();
-        queue_.pop();
-        if (ev.is_vertex()) {
-          Index v = ev.id();
-          if (ev.version != version_[static_cast<size_t>(v)]) continue;  // stale
+        const detail::IndexedHeap::Entry ev = queue_.pop();
+        const Index id = static_cast<Index>(ev.id >> 1);
+        if (ev.id & 1) {
+          const Index v = id;
           if (!settled_[static_cast<size_t>(v)]) {
             settled_[static_cast<size_t>(v)] = 1;
             ++settled_count;
@@ -739,10 +729,9 @@ class Engine {
           if (pseudo_[static_cast<size_t>(v)] || is_source_[static_cast<size_t>(v)]) spawn(v);
           continue;
         }
-        if (ev.version != list_version_[static_cast<size_t>(ev.id())]) continue;  // stale
         bound_replay_memos();
         const std::size_t before = st_.windows_processed;
-        propagate_list(ev.id());
+        propagate_list(id);
         if (opt.progress && (before >> 16) != (st_.windows_processed >> 16)) {
           ToNearest n;
           opt.progress(st_.windows_processed, settled_count);
@@ -1293,6 +1282,7 @@ class Engine {
       T diff = d - *cur;
       const std::int32_t cur_dr = dr_[static_cast<size_t>(v)];
       if (direct_tie(diff, [&] { return offer_tie_is_zero(dr, cur_dr); })) return false;  // a tie: the way it has is kept
+      if (matched_tie(diff, dr, cur_dr)) return false;
       int s = decide(
           diff, [&] { return ball_difference(dr, exact::Ball(0), cur_dr, exact::Ball(0)); },
           [&] { return exact_difference(dr, Expr(0), cur_dr, Expr(0)); });
@@ -1304,10 +1294,9 @@ class Engine {
     dist_approx_[static_cast<size_t>(v)] = a;
     label_[static_cast<size_t>(v)] = src;
     prov_[static_cast<size_t>(v)] = how;
-    ++version_[static_cast<size_t>(v)];
     settled_[static_cast<size_t>(v)] = 0;
     sep_h_[static_cast<size_t>(v)] = mesh::kNone;  // the caller sets it for straight apex offers
-    queue_.push(Event(a, v, true, version_[static_cast<size_t>(v)]));
+    queue_.set(a, event_id(v, true));
     return true;
   }
   void offer_query(size_t i, const T& d, int src, Prov how, std::int32_t dr) {
@@ -1523,7 +1512,7 @@ class Engine {
                          " windows (the window limit): shortest paths cross the surface's edges that many times");
     if (key < list_key_[static_cast<size_t>(g)]) {
       list_key_[static_cast<size_t>(g)] = key;
-      queue_.push(Event(key, g, false, ++list_version_[static_cast<size_t>(g)]));
+      queue_.set(key, event_id(g, false));
     }
     ++st_.windows_created;
   }
@@ -1541,8 +1530,7 @@ class Engine {
   void propagate_list(Index h) {
     std::int32_t first = head_[static_cast<size_t>(h)];
     head_[static_cast<size_t>(h)] = -1;
-    list_key_[static_cast<size_t>(h)] = std::numeric_limits<double>::infinity();
-    ++list_version_[static_cast<size_t>(h)];
+    list_key_[static_cast<size_t>(h)] = std::numeric_limits<double>::infinity();  // (its event was just popped)
     batch_.clear();
     for (std::int32_t id = first; id >= 0;) {
       Window& w = pool_[static_cast<size_t>(id)];
@@ -2102,6 +2090,123 @@ class Engine {
     return zero && !u.field().overflowed();
   }
 
+  // ---- ties of equal terms (exact mode) ---------------------------------------
+  // Two ways to a vertex that are mirror images of each other (a mesh with a
+  // plane of symmetry through the source: cylinder.off had 425 such ties
+  // left undecided and 153 decided probabilistically) share no history, so
+  // their difference is a sum over both whole geodesics, with more radicals
+  // than the general test takes. But their terms — edge lengths and straight
+  // ways from a window's image to an apex — are equal one by one: a
+  // bijection between the two sides' terms with every pair equal proves the
+  // sums equal. Each pair is compared by its squares (both terms are ≥ 0), a
+  // value of the few crossed faces' field, by the certified decision
+  // (a probabilistic one proves nothing). Anything else: not shown.
+  static constexpr size_t kMaxMatchedTerms = 64;
+  bool matched_tie(const T& diff, std::int32_t a, std::int32_t b) {
+    if constexpr (!std::is_same_v<T, Interval>) {
+      return false;
+    } else {
+      if (!matched_ties_ || N::sure(diff) != 2 || a < 0 || b < 0) return false;
+      std::vector<std::int32_t> ta, tb;  // the two sides' terms, past their common history
+      while (a != b) {
+        std::vector<std::int32_t>& side = a > b ? ta : tb;
+        std::int32_t& k = a > b ? a : b;
+        side.push_back(k);
+        if (side.size() > kMaxMatchedTerms) return false;
+        k = parent_dr(k);
+      }
+      ToNearest n;
+      exact::CertifiedOnlyScope certified;  // a probabilistic answer proves nothing here
+      if (ta.size() != tb.size() || ta.empty()) {
+        if (!collinear_tie(ta, tb) && !collinear_tie(tb, ta) && !two_term_tie(ta, tb) && !two_term_tie(tb, ta)) return false;
+        ++st_.replays;
+        ++st_.matched_ties;
+        return true;
+      }
+      std::vector<Expr> qa, qb;
+      for (std::int32_t k : ta) {
+        std::optional<Expr> q = term_square(k);
+        if (!q) return false;
+        qa.push_back(std::move(*q));
+      }
+      for (std::int32_t k : tb) {
+        std::optional<Expr> q = term_square(k);
+        if (!q) return false;
+        qb.push_back(std::move(*q));
+      }
+      std::vector<char> used(qb.size(), 0);
+      for (const Expr& x : qa) {
+        bool found = false;
+        for (size_t j = 0; j < qb.size() && !found; ++j) {
+          if (used[j] || x.lo() > qb[j].hi() || qb[j].lo() > x.hi()) continue;  // enclosures apart: not equal
+          try {
+            const exact::Decision d = exact::decide_sign_of_suspected_tie(x - qb[j]);
+            if (d.sign == 0) used[j] = 1, found = true;
+          } catch (const NumericLimit&) {
+          }
+        }
+        if (!found) return false;
+      }
+      ++st_.replays;
+      ++st_.matched_ties;
+      return true;
+    }
+  }
+  // The other kind of such tie: one side a straight way through a window, the
+  // other a run of edges from the same pseudo-source — a window's ray along
+  // edges that are straight on the surface (the rim and the columns of
+  // cylinder.off, whose rectangles make every rim vertex's angle exactly π:
+  // its 425 undecided ties and 152 probabilistic ones). Both sides are ≥ 0,
+  // so √Q = Σ √L_i (Q the window's squared way, L_i the squared edge
+  // lengths) is Q = (Σ √L_i)², a value of the field of the crossed faces'
+  // roots and the edges' roots, with no nested radical.
+  bool collinear_tie(const std::vector<std::int32_t>& apex, const std::vector<std::int32_t>& edges) {
+    if (apex.size() != 1 || edges.empty() || s_.roots_supplied()) return false;
+    if (drs_[static_cast<size_t>(apex[0])].kind != DR::kApex) return false;
+    Expr run(0);
+    for (std::int32_t k : edges) {
+      const DR& r = drs_[static_cast<size_t>(k)];
+      if (r.kind != DR::kEdge) return false;
+      run = run + exact::sqrt(sqE(r.b));
+    }
+    std::optional<Expr> Q = term_square(apex[0]);
+    if (!Q) return false;
+    try {
+      return exact::decide_sign_of_suspected_tie(*Q - run * run).sign == 0;
+    } catch (const NumericLimit&) {
+      return false;
+    }
+  }
+  // And a straight way through a window that passes exactly through a vertex
+  // (a pseudo-source: the flat rim of cylinder.off, 584 of its ties): one
+  // term against two, √Q = √Q1 + √Q2. With D = Q − Q1 − Q2 that is D ≥ 0 and
+  // D² = 4·Q1·Q2, values of the crossed faces' field, no nested radical.
+  bool two_term_tie(const std::vector<std::int32_t>& one, const std::vector<std::int32_t>& two) {
+    if (one.size() != 1 || two.size() != 2 || s_.roots_supplied()) return false;
+    std::optional<Expr> Q = term_square(one[0]), Q1 = term_square(two[0]), Q2 = term_square(two[1]);
+    if (!Q || !Q1 || !Q2) return false;
+    try {
+      const Expr D = *Q - *Q1 - *Q2;
+      if (exact::decide_sign(D).sign < 0) return false;
+      return exact::decide_sign_of_suspected_tie(D * D - Expr(4) * *Q1 * *Q2).sign == 0;
+    } catch (const NumericLimit&) {
+      return false;
+    }
+  }
+  // The square of distance record k's local term (edges and apex ways; other
+  // kinds: none).
+  std::optional<Expr> term_square(std::int32_t k) {
+    const DR& r = drs_[static_cast<size_t>(k)];
+    if (r.kind == DR::kEdge) return sqE(r.b);
+    if (r.kind != DR::kApex) return std::nullopt;
+    const Image<Expr>& w = exact_image(r.a);
+    const Index h = hist_[static_cast<size_t>(r.a)].h;
+    Expr cx, cy;
+    geoE_.apex_of(h, cx, cy);
+    const Expr dx = cx - w.x, dy = cy - w.y;
+    return (dx * dx + dy * dy) / sqE(h);
+  }
+
   // Query points in the face of h inside the window's cone.
   void offer_queries(Index h, const Window& w) {
     const W& v = w.v;
@@ -2319,7 +2424,8 @@ class Engine {
 
  public:
   std::size_t max_windows_ = 0;
-  bool direct_ties_ = true;  // Options::direct_ties
+  bool direct_ties_ = true;   // Options::direct_ties
+  bool matched_ties_ = true;  // Options::matched_ties
 
  private:
   const Surface& s_;
@@ -2338,7 +2444,6 @@ class Engine {
   std::vector<std::int32_t> dr_;
   std::vector<double> dist_approx_;
   std::vector<int> label_;
-  std::vector<std::uint32_t> version_;
   std::vector<char> settled_, is_source_;
   std::vector<Prov> prov_;
   // One-angle-one-split separator of each vertex C: when C's distance came
@@ -2352,8 +2457,7 @@ class Engine {
   std::vector<std::int32_t> free_;
   std::vector<std::int32_t> head_;
   std::vector<double> list_key_;  // smallest key of the windows in the list
-  std::vector<std::uint32_t> list_version_;
-  std::priority_queue<Event> queue_;
+  detail::IndexedHeap queue_;
   std::vector<Item> batch_;
   std::int32_t roots_ = 0;  // spawns so far (Window::root)
   struct Approx {
@@ -2391,6 +2495,7 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.prune);
   e.max_windows_ = opt.max_windows;
   e.direct_ties_ = opt.direct_ties;
+  e.matched_ties_ = opt.matched_ties;
   [[maybe_unused]] RoundingFor<N> mode;  // until the end: every use of the intervals (steps that leave them go to nearest)
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);

@@ -55,6 +55,17 @@ struct FilterOptions {
   bool allow_probabilistic = true;  // if false, an undecided tie throws NumericLimit
 };
 FilterOptions& filter_options();
+/// While one lives (on this thread), a tie the certified tests cannot settle
+/// throws NumericLimit instead of going to the probabilistic test: for a
+/// caller trying a proof, which can use no probabilistic answer and must not
+/// count one.
+class CertifiedOnlyScope {
+ public:
+  CertifiedOnlyScope();
+  ~CertifiedOnlyScope();
+  CertifiedOnlyScope(const CertifiedOnlyScope&) = delete;
+  CertifiedOnlyScope& operator=(const CertifiedOnlyScope&) = delete;
+};
 
 /// Certified sign of x.
 Decision decide_sign(const Expr& x);

@@ -81,6 +81,13 @@ struct Options {
   /// the crossed faces' roots, without an expression graph. Off only to
   /// cross-check against the general tie test.
   bool direct_ties = true;
+  /// Exact mode: a distance tie between two ways whose terms (edge lengths,
+  /// straight ways through windows) are equal one by one, or whose one
+  /// straight way runs along the other's edges or through its vertex (mirror
+  /// images; a straight rim), is proven from those terms' squares before the
+  /// general test, which such sums over whole geodesics overwhelm. Off only
+  /// to cross-check.
+  bool matched_ties = true;
   /// Stop with NumericLimit once more windows than this have been made
   /// (0: no limit). Skinny triangles make shortest paths cross an edge many
   /// times — about as often as the aspect ratio — and each crossing is a window.
@@ -122,6 +129,7 @@ struct Stats {
   std::size_t ball_decisions = 0;  // exact mode: decisions settled by 192-bit balls after the double intervals
   std::size_t replays = 0;    // exact mode: decisions replayed as exact expressions (intervals and balls could not settle)
   std::size_t direct_ties = 0;  // of those, ties proven zero directly (Options::direct_ties)
+  std::size_t matched_ties = 0;  // of those, distance ties proven from their terms (Options::matched_ties)
   std::size_t refreshes = 0;        // exact mode: windows whose loose intervals were re-tightened (balls replayed)
   std::size_t exact_refreshes = 0;  // of those, re-tightened from exact values (balls too loose)
   std::size_t saddle_vertices = 0, boundary_vertices = 0;

@@ -1,0 +1,98 @@
+// The engine's event queue: a 4-ary min-heap of (key, id) with at most one
+// entry per id, whose key can be changed in place. Entries are ordered by
+// key, then id — a total order, so the sequence of pops does not depend on
+// the heap's shape or history.
+//
+// It replaces a binary heap of version-stamped events, where a list whose
+// nearest window got nearer, or a vertex whose distance improved, pushed a
+// new event and left the old one to be skipped when popped: at 208K faces
+// 58% of the pops were such stale events (1.04M pushed, 605K stale), and
+// every push and pop sifts through unpredictable comparisons. A 4-ary heap
+// is half as deep as a binary one.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace systole::geodesic::detail {
+
+class IndexedHeap {
+ public:
+  struct Entry {
+    double key;
+    std::uint32_t id;
+  };
+
+  /// Ids in [0, ids), none queued.
+  void reset(std::size_t ids) {
+    pos_.assign(ids, kAbsent);
+    heap_.clear();
+  }
+  bool empty() const { return heap_.empty(); }
+  const Entry& top() const { return heap_.front(); }
+  /// Queues id with this key, or gives the queued id this key.
+  void set(double key, std::uint32_t id) {
+    std::uint32_t& p = pos_[id];
+    if (p == kAbsent) {
+      p = static_cast<std::uint32_t>(heap_.size());
+      heap_.push_back({key, id});
+      sift_up(p);
+      return;
+    }
+    const Entry old = heap_[p];
+    heap_[p].key = key;
+    if (before(heap_[p], old)) sift_up(p);
+    else sift_down(p);
+  }
+  Entry pop() {
+    const Entry e = heap_.front();
+    pos_[e.id] = kAbsent;
+    const Entry last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_.front() = last;
+      pos_[last.id] = 0;
+      sift_down(0);
+    }
+    return e;
+  }
+
+ private:
+  static constexpr std::uint32_t kAbsent = 0xffffffffu;
+  static bool before(const Entry& a, const Entry& b) { return a.key < b.key || (a.key == b.key && a.id < b.id); }
+  void place(std::uint32_t i, const Entry& e) {
+    heap_[i] = e;
+    pos_[e.id] = i;
+  }
+  void sift_up(std::uint32_t i) {
+    const Entry e = heap_[i];
+    while (i > 0) {
+      const std::uint32_t parent = (i - 1) / 4;
+      if (!before(e, heap_[parent])) break;
+      place(i, heap_[parent]);
+      i = parent;
+    }
+    place(i, e);
+  }
+  void sift_down(std::uint32_t i) {
+    const Entry e = heap_[i];
+    const std::uint32_t n = static_cast<std::uint32_t>(heap_.size());
+    for (;;) {
+      const std::uint32_t first = 4 * i + 1;
+      if (first >= n) break;
+      std::uint32_t best = first;
+      const std::uint32_t end = first + 4 < n ? first + 4 : n;
+      for (std::uint32_t c = first + 1; c < end; ++c)
+        if (before(heap_[c], heap_[best])) best = c;
+      if (!before(heap_[best], e)) break;
+      place(i, heap_[best]);
+      i = best;
+    }
+    place(i, e);
+  }
+
+  std::vector<Entry> heap_;
+  std::vector<std::uint32_t> pos_;  // where each id is in heap_, or kAbsent
+};
+
+}  // namespace systole::geodesic::detail
