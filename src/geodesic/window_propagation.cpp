@@ -2090,17 +2090,20 @@ class Engine {
     return zero && !u.field().overflowed();
   }
 
-  // ---- ties of equal terms (exact mode) ---------------------------------------
-  // Two ways to a vertex that are mirror images of each other (a mesh with a
-  // plane of symmetry through the source: cylinder.off had 425 such ties
-  // left undecided and 153 decided probabilistically) share no history, so
-  // their difference is a sum over both whole geodesics, with more radicals
-  // than the general test takes. But their terms — edge lengths and straight
-  // ways from a window's image to an apex — are equal one by one: a
-  // bijection between the two sides' terms with every pair equal proves the
-  // sums equal. Each pair is compared by its squares (both terms are ≥ 0), a
-  // value of the few crossed faces' field, by the certified decision
-  // (a probabilistic one proves nothing). Anything else: not shown.
+  // ---- distance ties proven from their terms (exact mode) ----------------------
+  // Two ways to a vertex that share little history — mirror images through a
+  // plane of symmetry, or a straight way against a run of edges along the
+  // same straight line — differ by a sum over both geodesics' last stretches,
+  // with more radicals than the general test takes (cylinder.off, a prism
+  // whose rim vertices have angle exactly π: 429 of its 2301 replays were
+  // left undecided, 153 probabilistic). Their terms — edge lengths and
+  // straight ways from a window's image to an apex, all ≥ 0 — are compared
+  // by their squares, values of the few crossed faces' field: equal one by
+  // one (a bijection between the sides), or one straight way as the sum of
+  // a run of edges or of two terms. Certified decisions only (a probabilistic
+  // one proves nothing); anything else: not shown. cylinder.off: 618 proven
+  // so (405 undecided and 152 probabilistic remain: ties of three to eight
+  // terms); cheese: 17.
   static constexpr size_t kMaxMatchedTerms = 64;
   bool matched_tie(const T& diff, std::int32_t a, std::int32_t b) {
     if constexpr (!std::is_same_v<T, Interval>) {
@@ -2152,14 +2155,11 @@ class Engine {
       return true;
     }
   }
-  // The other kind of such tie: one side a straight way through a window, the
-  // other a run of edges from the same pseudo-source — a window's ray along
-  // edges that are straight on the surface (the rim and the columns of
-  // cylinder.off, whose rectangles make every rim vertex's angle exactly π:
-  // its 425 undecided ties and 152 probabilistic ones). Both sides are ≥ 0,
-  // so √Q = Σ √L_i (Q the window's squared way, L_i the squared edge
-  // lengths) is Q = (Σ √L_i)², a value of the field of the crossed faces'
-  // roots and the edges' roots, with no nested radical.
+  // One side a straight way through a window, the other a run of edges from
+  // the same vertex, straight on the surface (a window's ray along them):
+  // √Q = Σ √L_i (Q the window's squared way, L_i the squared edge lengths)
+  // is Q = (Σ √L_i)², a value of the field of the crossed faces' roots and
+  // the edges' roots, with no nested radical.
   bool collinear_tie(const std::vector<std::int32_t>& apex, const std::vector<std::int32_t>& edges) {
     if (apex.size() != 1 || edges.empty() || s_.roots_supplied()) return false;
     if (drs_[static_cast<size_t>(apex[0])].kind != DR::kApex) return false;
@@ -2177,10 +2177,11 @@ class Engine {
       return false;
     }
   }
-  // And a straight way through a window that passes exactly through a vertex
-  // (a pseudo-source: the flat rim of cylinder.off, 584 of its ties): one
-  // term against two, √Q = √Q1 + √Q2. With D = Q − Q1 − Q2 that is D ≥ 0 and
-  // D² = 4·Q1·Q2, values of the crossed faces' field, no nested radical.
+  // A straight way through a window that passes exactly through a vertex on
+  // its line (a pseudo-source on cylinder.off's straight rim: 584 of its
+  // ties have this shape, 476 are proven so): one term against two,
+  // √Q = √Q1 + √Q2. With D = Q − Q1 − Q2 that is D ≥ 0 and D² = 4·Q1·Q2,
+  // values of the crossed faces' field, no nested radical.
   bool two_term_tie(const std::vector<std::int32_t>& one, const std::vector<std::int32_t>& two) {
     if (one.size() != 1 || two.size() != 2 || s_.roots_supplied()) return false;
     std::optional<Expr> Q = term_square(one[0]), Q1 = term_square(two[0]), Q2 = term_square(two[1]);
