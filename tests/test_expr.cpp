@@ -2,6 +2,7 @@
 #include <mpfr.h>
 
 #include <chrono>
+#include <thread>
 
 #include "systole/errors.hpp"
 #include "systole/exact/expr.hpp"
@@ -223,6 +224,22 @@ TEST(Predicates, ModularTestWhenRankIsLarge) {
   EXPECT_EQ(nz.method, Method::kBall);
   filter_options().allow_probabilistic = false;
   EXPECT_THROW(decide_sign(sqrt(Expr(8)) - Expr(2) * sqrt(Expr(2))), systole::NumericLimit);
+  // CertifiedOnlyScope does the same while it lives, on this thread only,
+  // and nests; the probabilistic test is back once the last one ends.
+  filter_options().allow_probabilistic = true;
+  const Expr tie = sqrt(Expr(8)) - Expr(2) * sqrt(Expr(2));
+  {
+    CertifiedOnlyScope outer;
+    {
+      CertifiedOnlyScope inner;
+      EXPECT_THROW(decide_sign(tie), systole::NumericLimit);
+    }
+    EXPECT_THROW(decide_sign(tie), systole::NumericLimit);
+    bool other_thread_probabilistic = false;
+    std::thread([&] { other_thread_probabilistic = decide_sign(tie).probabilistic(); }).join();
+    EXPECT_TRUE(other_thread_probabilistic);
+  }
+  EXPECT_TRUE(decide_sign(tie).probabilistic());
 }
 
 TEST(Predicates, DigitsAgreeWithMpfr) {
