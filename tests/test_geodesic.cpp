@@ -1012,7 +1012,9 @@ TEST(Geodesic, MatchedTiesAgreeWithTheGeneralTest) {
     const auto a = solver.solve({SurfacePoint::vertex(0)}, on);
     const auto b = solver.solve({SurfacePoint::vertex(0)}, off);
     const std::string what = nudge ? "nudged prism" : "prism";
-    if (!nudge) EXPECT_GE(a.stats.matched_ties, 10u) << what;
+    if (!nudge) {
+      EXPECT_GE(a.stats.matched_ties, 10u) << what;
+    }
     EXPECT_EQ(b.stats.matched_ties, 0u) << what;
     EXPECT_EQ(a.stats.replays, b.stats.replays) << what;
     EXPECT_EQ(a.stats.windows_created, b.stats.windows_created) << what;
