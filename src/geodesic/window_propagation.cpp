@@ -2562,8 +2562,16 @@ GeodesicSolver::GeodesicSolver(const Surface& s) : s_(s) {
   for (Index v = 0; v < m.num_vertices(); ++v) {
     if (m.vertex_halfedge(v) == mesh::kNone) continue;
     if (m.is_boundary_vertex(v)) {
-      pseudo_[static_cast<size_t>(v)] = 1;
-      ++boundary_;
+      // Only a reflex boundary vertex (angle > π, decided exactly) can be
+      // bent around; where the boundary is straight or convex (angle ≤ π),
+      // every point beyond it is seen past it, and a shortest path through
+      // it runs straight on. (All boundary vertices were pseudo-sources
+      // before: on cylinder.off, whose rim is exactly straight, their
+      // spawns made 2301 exact replays, 429 of them undecided.)
+      if (curvature[static_cast<size_t>(v)] == geometry::Curvature::kNegative) {
+        pseudo_[static_cast<size_t>(v)] = 1;
+        ++boundary_;
+      }
     } else if (curvature[static_cast<size_t>(v)] == geometry::Curvature::kNegative) {
       pseudo_[static_cast<size_t>(v)] = 1;
       ++saddles_;
