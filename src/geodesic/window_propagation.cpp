@@ -2095,15 +2095,16 @@ class Engine {
   // plane of symmetry, or a straight way against a run of edges along the
   // same straight line — differ by a sum over both geodesics' last stretches,
   // with more radicals than the general test takes (cylinder.off, a prism
-  // whose rim vertices have angle exactly π: 429 of its 2301 replays were
-  // left undecided, 153 probabilistic). Their terms — edge lengths and
+  // whose rim vertices have angle exactly π, when they were pseudo-sources:
+  // 429 of its 2301 replays were left undecided, 153 probabilistic). Their
+  // terms — edge lengths and
   // straight ways from a window's image to an apex, all ≥ 0 — are compared
   // by their squares, values of the few crossed faces' field: equal one by
   // one (a bijection between the sides), or one straight way as the sum of
   // a run of edges or of two terms. Certified decisions only (a probabilistic
-  // one proves nothing); anything else: not shown. cylinder.off: 618 proven
-  // so (405 undecided and 152 probabilistic remain: ties of three to eight
-  // terms); cheese: 17.
+  // one proves nothing); anything else: not shown. cylinder.off then: 618
+  // proven so; cheese: 17 (3 term by term, 9 along edges, 5 through a
+  // vertex), without which one of its ties goes to the probabilistic test.
   static constexpr size_t kMaxMatchedTerms = 64;
   bool matched_tie(const T& diff, std::int32_t a, std::int32_t b) {
     if constexpr (!std::is_same_v<T, Interval>) {
@@ -2178,8 +2179,9 @@ class Engine {
     }
   }
   // A straight way through a window that passes exactly through a vertex on
-  // its line (a pseudo-source on cylinder.off's straight rim: 584 of its
-  // ties have this shape, 476 are proven so): one term against two,
+  // its line (a pseudo-source on a straight line: on cylinder.off, when its
+  // rim vertices were pseudo-sources, 584 ties had this shape, 476 were
+  // proven so): one term against two,
   // √Q = √Q1 + √Q2. With D = Q − Q1 − Q2 that is D ≥ 0 and D² = 4·Q1·Q2,
   // values of the crossed faces' field, no nested radical.
   bool two_term_tie(const std::vector<std::int32_t>& one, const std::vector<std::int32_t>& two) {
