@@ -132,7 +132,7 @@ struct Stats {
   std::size_t matched_ties = 0;  // of those, distance ties proven from their terms (Options::matched_ties)
   std::size_t refreshes = 0;        // exact mode: windows whose loose intervals were re-tightened (balls replayed)
   std::size_t exact_refreshes = 0;  // of those, re-tightened from exact values (balls too loose)
-  std::size_t saddle_vertices = 0, boundary_vertices = 0;
+  std::size_t saddle_vertices = 0, boundary_vertices = 0;  // the pseudo-sources: saddles, and reflex boundary vertices (angle > π)
   double seconds = 0;
 };
 
