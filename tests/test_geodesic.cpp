@@ -1031,6 +1031,65 @@ TEST(Geodesic, MatchedTiesAgreeWithTheGeneralTest) {
   }
 }
 
+// A planar 8×4 grid of unit squares with two triangular holes whose reflex
+// corners (2,2) and (4,2) — angle 7π/4, pseudo-sources like every corner of
+// a hole — lie on the line
+// y = 2 through the source (0,2): the straight way along that line ties
+// with the ways that bend (by nothing) at either corner, and with the run of
+// grid edges along it — the along-edges and through-a-vertex forms of the
+// term proofs. With `nudge` 1, corner (4,2) moves up by 2^-60 into the
+// line's way, and the ties through it become near ties (a through-a-vertex
+// proof that always says zero fails here, checked); with 2, the edge-run
+// vertex (3,2) moves. (No near tie here takes the along-edges form: a proof
+// of that form that always says zero is not caught by this test.)
+geometry::Surface grid_with_notches(int nudge) {
+  const int nx = 8, ny = 4;
+  std::vector<geometry::Point3> X;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) X.push_back({Rational(i), Rational(j), Rational(0)});
+  auto id = [&](int i, int j) { return static_cast<Index>(j * (nx + 1) + i); };
+  // 1: corner (4,2) up by 2^-60; 2: (3,2), between the corners, up by 2^-60
+  if (nudge) X[static_cast<size_t>(nudge == 1 ? id(4, 2) : id(3, 2))][1] += Rational(mpq_class(1, mpz_class(1) << 60));
+  std::vector<std::array<Index, 3>> T;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      // the holes: the lower-right triangles of squares (1,1) and (3,1)
+      if (!(j == 1 && (i == 1 || i == 3))) T.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      T.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X);
+}
+
+TEST(Geodesic, TiesAlongALineOfReflexCornersAreProvenFromTheirTerms) {
+  for (int nudge : {0, 1, 2}) {
+    const geometry::Surface s = grid_with_notches(nudge);
+    geodesic::GeodesicSolver solver(s);
+    geodesic::Options on, off;
+    on.exact_values = off.exact_values = false;
+    off.matched_ties = false;
+    const SurfacePoint src = SurfacePoint::vertex(18);  // (0,2)
+    const auto a = solver.solve({src}, on);
+    const auto b = solver.solve({src}, off);
+    const std::string what = nudge == 0 ? "corners on the line" : nudge == 1 ? "nudged corner" : "nudged edge run";
+    EXPECT_EQ(a.stats.boundary_vertices, 6u) << what;  // the holes' corners, all reflex
+    if (!nudge) {
+      EXPECT_GE(a.stats.matched_ties, 1u) << what;
+    }
+    EXPECT_EQ(a.stats.replays, b.stats.replays) << what;
+    EXPECT_EQ(a.stats.windows_created, b.stats.windows_created) << what;
+    for (size_t v = 0; v < a.value.size(); ++v) {
+      EXPECT_EQ(a.lower[v], b.lower[v]) << what << " " << v;
+      EXPECT_EQ(a.upper[v], b.upper[v]) << what << " " << v;
+    }
+    // (8,2) is 8 away: straight along the line (past the nudged corner, a hair more)
+    if (!nudge) {
+      EXPECT_LE(a.lower[26], 8.0);
+      EXPECT_GE(a.upper[26], 8.0);
+    }
+    std::printf("%s: %zu replays, %zu matched\n", what.c_str(), a.stats.replays, a.stats.matched_ties);
+  }
+}
+
 TEST(Geodesic, MirrorTiesFromAnEdgePointAreProvenExactly) {
   const geometry::Surface s = surf("icosphere", {{"subdivisions", "1"}});
   const auto& m = s.mesh();
