@@ -815,15 +815,7 @@ class Engine {
   }
   double window_lower_bound(Index h, const W& w) {
     if constexpr (std::is_same_v<T, Interval>) {
-      const Interval& L2 = geo_.sq(h);
-      const Interval a = w.p0 * L2, b = w.p1 * L2;  // the interval's ends on the axis, enclosed
-      // the gaps from the image's box to the segment [a, b] × {0}, as lower bounds
-      double gx = 0;
-      if (w.sx.sup() < a.inf()) gx = (a - w.sx).inf();
-      else if (w.sx.inf() > b.sup()) gx = (w.sx - b).inf();
-      const double gy = w.sy.sup() < 0 ? -w.sy.sup() : w.sy.inf() > 0 ? w.sy.inf() : 0;
-      const Interval len = detail::length_over(Interval((std::max)(gx, 0.0)), Interval(gy), L2);
-      return (w.sigma + len).inf();
+      return interval_window_lower_bound(geo_.sq(h), w.sx, w.sy, w.p0, w.p1, w.sigma);
     } else if constexpr (std::is_same_v<T, double>) {
       const double L2 = geo_.sq(h), a = w.p0 * L2, b = w.p1 * L2;
       const double gx = w.sx < a ? a - w.sx : w.sx > b ? w.sx - b : 0;
@@ -832,13 +824,20 @@ class Engine {
       // the unfiltered exact mode: its values' enclosures, in intervals
       detail::RoundUpward up;
       auto iv = [](const Expr& x) { return Interval(x.lo(), x.hi()); };
-      const Interval L2 = iv(geo_.sq(h)), a = iv(w.p0) * L2, b = iv(w.p1) * L2, sx = iv(w.sx), sy = iv(w.sy);
-      double gx = 0;
-      if (sx.sup() < a.inf()) gx = (a - sx).inf();
-      else if (sx.inf() > b.sup()) gx = (sx - b).inf();
-      const double gy = sy.sup() < 0 ? -sy.sup() : sy.inf() > 0 ? sy.inf() : 0;
-      return (iv(w.sigma) + detail::length_over(Interval((std::max)(gx, 0.0)), Interval(gy), L2)).inf();
+      return interval_window_lower_bound(iv(geo_.sq(h)), iv(w.sx), iv(w.sy), iv(w.p0), iv(w.p1), iv(w.sigma));
     }
+  }
+  // σ plus the distance from the image's box (sx, sy) to the interval's
+  // segment [p0, p1]·L2 on the axis, as a certified lower bound (the FPU
+  // rounding upward).
+  static double interval_window_lower_bound(const Interval& L2, const Interval& sx, const Interval& sy, const Interval& p0,
+                                            const Interval& p1, const Interval& sigma) {
+    const Interval a = p0 * L2, b = p1 * L2;  // the interval's ends on the axis, enclosed
+    double gx = 0;                            // the gaps from the box to the segment, as lower bounds
+    if (sx.sup() < a.inf()) gx = (a - sx).inf();
+    else if (sx.inf() > b.sup()) gx = (sx - b).inf();
+    const double gy = sy.sup() < 0 ? -sy.sup() : sy.inf() > 0 ? sy.inf() : 0;
+    return (sigma + detail::length_over(Interval((std::max)(gx, 0.0)), Interval(gy), L2)).inf();
   }
 
   // The replays' memos (images, windows and distances by record) serve the
@@ -1042,14 +1041,8 @@ class Engine {
     const DR& r = drs_[static_cast<size_t>(id)];
     switch (r.kind) {
       case DR::kZero: return Expr(0);
-      case DR::kEdge: return exact::sqrt(sqE(r.b));
-      case DR::kApex: {
-        const Image<Expr>& w = exact_image(r.a);
-        Index h = hist_[static_cast<size_t>(r.a)].h;
-        Expr cx, cy;
-        geoE_.apex_of(h, cx, cy);
-        return frame_length(cx - w.x, cy - w.y, sqE(h));
-      }
+      case DR::kEdge:
+      case DR::kApex: return exact::sqrt(*term_square(id));
       case DR::kQueryWindow: {
         // a = hist, b = query index
         const Image<Expr>& w = exact_image(r.a);
@@ -2197,7 +2190,7 @@ class Engine {
     }
   }
   // The square of distance record k's local term (edges and apex ways; other
-  // kinds: none).
+  // kinds: none). local_exact is its root for those two.
   std::optional<Expr> term_square(std::int32_t k) {
     const DR& r = drs_[static_cast<size_t>(k)];
     if (r.kind == DR::kEdge) return sqE(r.b);
