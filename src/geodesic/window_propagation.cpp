@@ -1275,7 +1275,7 @@ class Engine {
       T diff = d - *cur;
       const std::int32_t cur_dr = dr_[static_cast<size_t>(v)];
       if (direct_tie(diff, [&] { return offer_tie_is_zero(dr, cur_dr); })) return false;  // a tie: the way it has is kept
-      if (matched_tie(diff, dr, cur_dr)) return false;
+      if (proven_tie(diff, matched_ties_, st_.matched_ties, [&] { return terms_tie(dr, cur_dr); })) return false;
       int s = decide(
           diff, [&] { return ball_difference(dr, exact::Ball(0), cur_dr, exact::Ball(0)); },
           [&] { return exact_difference(dr, Expr(0), cur_dr, Expr(0)); });
@@ -1862,17 +1862,23 @@ class Engine {
     return N::decide(o, [&] { return orient_exact(h, hist, first, p, nullptr); }, st_);
   }
   // Exact mode: x is a value its interval cannot settle and `proof` shows
-  // it exactly zero (the ties below) — a replay decided directly.
+  // it exactly zero (the ties below) — a replay decided without the general
+  // test, counted in `proven` (Stats::direct_ties or matched_ties); `on`:
+  // the option that enables the proof.
   template <class Proof>
-  bool direct_tie(const T& x, Proof&& proof) {
+  bool proven_tie(const T& x, bool on, std::size_t& proven, Proof&& proof) {
     if constexpr (std::is_same_v<T, Interval>) {
-      if (direct_ties_ && N::sure(x) == 2 && proof()) {
+      if (on && N::sure(x) == 2 && proof()) {
         ++st_.replays;
-        ++st_.direct_ties;
+        ++proven;
         return true;
       }
     }
     return false;
+  }
+  template <class Proof>
+  bool direct_tie(const T& x, Proof&& proof) {
+    return proven_tie(x, direct_ties_, st_.direct_ties, proof);
   }
 
   // ---- ties proven directly (exact mode, Options::direct_ties) ------------
@@ -2099,55 +2105,44 @@ class Engine {
   // proven so; cheese: 17 (3 term by term, 9 along edges, 5 through a
   // vertex), without which one of its ties goes to the probabilistic test.
   static constexpr size_t kMaxMatchedTerms = 64;
-  bool matched_tie(const T& diff, std::int32_t a, std::int32_t b) {
-    if constexpr (!std::is_same_v<T, Interval>) {
-      return false;
-    } else {
-      if (!matched_ties_ || N::sure(diff) != 2 || a < 0 || b < 0) return false;
-      std::vector<std::int32_t> ta, tb;  // the two sides' terms, past their common history
-      while (a != b) {
-        std::vector<std::int32_t>& side = a > b ? ta : tb;
-        std::int32_t& k = a > b ? a : b;
-        side.push_back(k);
-        if (side.size() > kMaxMatchedTerms) return false;
-        k = parent_dr(k);
-      }
-      ToNearest n;
-      exact::CertifiedOnlyScope certified;  // a probabilistic answer proves nothing here
-      if (ta.size() != tb.size() || ta.empty()) {
-        if (!collinear_tie(ta, tb) && !collinear_tie(tb, ta) && !two_term_tie(ta, tb) && !two_term_tie(tb, ta)) return false;
-        ++st_.replays;
-        ++st_.matched_ties;
-        return true;
-      }
-      std::vector<Expr> qa, qb;
-      for (std::int32_t k : ta) {
-        std::optional<Expr> q = term_square(k);
-        if (!q) return false;
-        qa.push_back(std::move(*q));
-      }
-      for (std::int32_t k : tb) {
-        std::optional<Expr> q = term_square(k);
-        if (!q) return false;
-        qb.push_back(std::move(*q));
-      }
-      std::vector<char> used(qb.size(), 0);
-      for (const Expr& x : qa) {
-        bool found = false;
-        for (size_t j = 0; j < qb.size() && !found; ++j) {
-          if (used[j] || x.lo() > qb[j].hi() || qb[j].lo() > x.hi()) continue;  // enclosures apart: not equal
-          try {
-            const exact::Decision d = exact::decide_sign_of_suspected_tie(x - qb[j]);
-            if (d.sign == 0) used[j] = 1, found = true;
-          } catch (const NumericLimit&) {
-          }
-        }
-        if (!found) return false;
-      }
-      ++st_.replays;
-      ++st_.matched_ties;
-      return true;
+  bool terms_tie(std::int32_t a, std::int32_t b) {
+    if (a < 0 || b < 0) return false;
+    std::vector<std::int32_t> ta, tb;  // the two sides' terms, past their common history
+    while (a != b) {
+      std::vector<std::int32_t>& side = a > b ? ta : tb;
+      std::int32_t& k = a > b ? a : b;
+      side.push_back(k);
+      if (side.size() > kMaxMatchedTerms) return false;
+      k = parent_dr(k);
     }
+    ToNearest n;
+    exact::CertifiedOnlyScope certified;  // a probabilistic answer proves nothing here
+    if (ta.size() != tb.size() || ta.empty())
+      return collinear_tie(ta, tb) || collinear_tie(tb, ta) || two_term_tie(ta, tb) || two_term_tie(tb, ta);
+    auto squares = [this](const std::vector<std::int32_t>& t, std::vector<Expr>& q) {
+      for (std::int32_t k : t) {
+        std::optional<Expr> x = term_square(k);
+        if (!x) return false;
+        q.push_back(std::move(*x));
+      }
+      return true;
+    };
+    std::vector<Expr> qa, qb;
+    if (!squares(ta, qa) || !squares(tb, qb)) return false;
+    std::vector<char> used(qb.size(), 0);
+    for (const Expr& x : qa) {
+      bool found = false;
+      for (size_t j = 0; j < qb.size() && !found; ++j) {
+        if (used[j] || x.lo() > qb[j].hi() || qb[j].lo() > x.hi()) continue;  // enclosures apart: not equal
+        try {
+          const exact::Decision d = exact::decide_sign_of_suspected_tie(x - qb[j]);
+          if (d.sign == 0) used[j] = 1, found = true;
+        } catch (const NumericLimit&) {
+        }
+      }
+      if (!found) return false;
+    }
+    return true;
   }
   // One side a straight way through a window, the other a run of edges from
   // the same vertex, straight on the surface (a window's ray along them):
