@@ -2,6 +2,7 @@
 
 #include <CGAL/Interval_nt.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -47,6 +48,7 @@ using detail::Int128;
 template <class I>
 struct StarGeometry {
   using V3 = std::array<I, 3>;
+  explicit StarGeometry(const Surface& surface) : s(surface) {}
   const Surface& s;
   std::vector<V3> z;                        // all vertices, or
   std::unordered_map<Index, V3> local;      // just one vertex's closed star
@@ -54,14 +56,20 @@ struct StarGeometry {
   std::unordered_map<Index, V3> local_normals;
   std::vector<Index> out_;  // scratch, reused from vertex to vertex (no allocation per vertex)
   std::vector<V3> r_;
+  std::vector<std::array<double, 3>> rd_;
 
   bool too_far = false;  // a difference reached 2^40 (128-bit only): the results are void
+  // Every coordinate is below 2^39 in magnitude, so no difference reaches
+  // 2^40 and none needs the check (128-bit only; checking each difference
+  // was a tenth of the classification's instructions at 208K faces).
+  bool near = false;
 
   const V3& at(Index v) const { return local.empty() ? z[static_cast<size_t>(v)] : local.at(v); }
   V3 rel(Index from, Index to) {
     const V3 &a = at(from), &b = at(to);
     V3 d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     if constexpr (std::is_same_v<I, Int128>) {
+      if (near) return d;
       constexpr Int128 kLimit = Int128(1) << 40;
       bool far = false;
       for (const Int128& x : d) far = far || x >= kLimit || x <= -kLimit;
@@ -162,9 +170,30 @@ struct StarGeometry {
     std::vector<V3>& r = r_;
     r.resize(k);
     for (size_t i = 0; i < k; ++i) r[i] = rel(v, m.tip(out[i]));
+    // The pairs surely not parallel are passed over in doubles first. For
+    // parallel integer vectors u, w the cross product of their doubles is
+    // within 8·2⁻⁵³·|u||w| of the exact 0 (a relative error of 2⁻⁵³ per
+    // coordinate and per rounded step), so |c|² > 2⁻⁶⁰·|u|²|w|² proves the
+    // pair is not parallel: only pairs the doubles cannot rule out get the
+    // exact test. (A pair passed over wrongly would cost speed only: the
+    // classification then decides the vertex from the exact angle sum.)
+    std::vector<std::array<double, 3>>& rd = rd_;
+    if constexpr (std::is_same_v<I, Int128>) {
+      rd.resize(k);
+      for (size_t i = 0; i < k; ++i)
+        for (size_t c = 0; c < 3; ++c) rd[i][c] = static_cast<double>(r[i][c]);
+    }
+    auto surely_not_parallel = [&](size_t i, size_t j) {
+      const auto &u = rd[i], &w = rd[j];
+      const double c0 = u[1] * w[2] - u[2] * w[1], c1 = u[2] * w[0] - u[0] * w[2], c2 = u[0] * w[1] - u[1] * w[0];
+      const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+      return c0 * c0 + c1 * c1 + c2 * c2 > 0x1p-60 * uu * ww;
+    };
     for (size_t i = 0; i < k; ++i)
       for (size_t j = i + 2; j < k; ++j) {
         if (i == 0 && j == k - 1) continue;  // adjacent around the vertex
+        if constexpr (std::is_same_v<I, Int128>)
+          if (surely_not_parallel(i, j)) continue;
         if (!is_zero(cross(r[i], r[j])) || sign(dot(r[i], r[j])) >= 0) continue;  // not a segment through v
         if (planar_fan(v, out, i, j) && planar_fan(v, out, j, i + k)) return true;
       }
@@ -184,6 +213,12 @@ class ScaledStar {
     }
     detail::ScaledCoordinates sc = *detail::scale_to_integers(s.positions(), only == mesh::kNone ? nullptr : &vs);
     auto fill = [&](auto& g, auto& z) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(g)>, StarGeometry<Int128>>) {
+        constexpr Int128 kHalf = Int128(1) << 39;
+        g.near = std::all_of(z.begin(), z.end(), [&](const auto& p) {
+          return std::all_of(p.begin(), p.end(), [&](const Int128& x) { return x < kHalf && x > -kHalf; });
+        });
+      }
       if (only == mesh::kNone) {
         g.z = std::move(z);
         g.normals.resize(static_cast<size_t>(s.mesh().num_faces()));
@@ -191,8 +226,8 @@ class ScaledStar {
         for (size_t i = 0; i < vs.size(); ++i) g.local.emplace(vs[i], z[i]);
       }
     };
-    if (sc.small) fill(small_.emplace(StarGeometry<Int128>{s, {}, {}, {}, {}, {}, {}, false}), sc.narrow);
-    else fill(big_.emplace(StarGeometry<mpz_class>{s, {}, {}, {}, {}, {}, {}, false}), sc.wide);
+    if (sc.small) fill(small_.emplace(StarGeometry<Int128>{s}), sc.narrow);
+    else fill(big_.emplace(StarGeometry<mpz_class>{s}), sc.wide);
   }
   bool flat_star(Index v) {
     if (!small_) return big_->coplanar(v) || big_->crease(v);
@@ -201,7 +236,7 @@ class ScaledStar {
     if (!small_->too_far) return flat;
     // A long edge in this star: its coordinates in GMP integers.
     const Surface& s = small_->s;
-    StarGeometry<mpz_class> g{s, {}, {}, {}, {}, {}, {}, false};
+    StarGeometry<mpz_class> g{s};
     auto put = [&](Index u) {
       std::array<mpz_class, 3>& p = g.local[u];
       for (size_t c = 0; c < 3; ++c) detail::set_mpz(p[c], small_->at(u)[c]);
