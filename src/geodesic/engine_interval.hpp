@@ -21,6 +21,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "../exact/upward_sqrt.hpp"
+
 namespace systole::geodesic::detail {
 
 using Interval = CGAL::Interval_nt<false>;
@@ -32,17 +34,7 @@ struct RoundUpward {
   CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_UPWARD};
 };
 
-// √x: the upper end is the upward-rounded root, the lower end the double just
-// below it (below the true root unless that is the double itself; one ulp
-// looser than the best). CGAL's sqrt switches the rounding mode twice per call
-// to round the lower end down unless built for AVX-512, which we cannot assume.
-inline Interval sqrt_up(const Interval& x) {
-  if (!(x.sup() >= 0)) return Interval(0, std::numeric_limits<double>::infinity());  // NaN: no information
-  const double hi = std::sqrt(x.sup());
-  if (!(x.inf() > 0)) return Interval(0, hi);
-  const double r = std::sqrt(x.inf());  // > 0: its predecessor is one less in the bits
-  return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
-}
+using exact::detail::sqrt_up;  // (the FPU rounding upward)
 
 // x² (tighter than x·x, which does not know both factors are the same).
 inline Interval square(const Interval& x) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <unordered_map>
@@ -13,6 +14,7 @@
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
+#include "../exact/upward_sqrt.hpp"
 #include "scaled_coordinates.hpp"
 
 namespace systole::geometry {
@@ -131,9 +133,13 @@ struct StarGeometry {
     }
     return true;
   }
-  // Every face at interior vertex v in one plane, one orientation: the faces
-  // turn around v by exactly 2πk (the callers know k = 1 from an enclosure).
-  bool coplanar(Index v) { return interior_star(v) && cyclic(v) && planar_fan(v, out_, 0, out_.size()); }
+  // Either star test proves the interior vertex v flat (the star is walked
+  // once for both). Coplanar: every face in one plane, one orientation, so
+  // the faces turn around v by exactly 2πk (the callers know k = 1 from an
+  // enclosure). Or a crease (crease_in_star).
+  bool flat(Index v) {
+    return interior_star(v) && cyclic(v) && (planar_fan(v, out_, 0, out_.size()) || crease_in_star(v));
+  }
   // The faces of out_ in rotational order: face i spans tip(out[i]) and
   // tip(out[i+1]), so the turns of the faces add up around v.
   bool cyclic(Index) const {
@@ -160,10 +166,10 @@ struct StarGeometry {
   // An interior vertex strictly inside the straight segment between two of its
   // neighbours u, w, with the faces on each side of the segment in one plane
   // (subdivided creases, the midpoints of Loop/1-to-4 subdivision): each side
-  // turns by π modulo 2π, so the angle sum is 2π modulo 2π.
-  bool crease(Index v) {
+  // turns by π modulo 2π, so the angle sum is 2π modulo 2π. (out_ holds
+  // v's cyclic star.)
+  bool crease_in_star(Index v) {
     const auto& m = s.mesh();
-    if (!interior_star(v) || !cyclic(v)) return false;
     const std::vector<Index>& out = out_;
     const size_t k = out.size();
     if (k < 4) return false;
@@ -181,7 +187,8 @@ struct StarGeometry {
     if constexpr (std::is_same_v<I, Int128>) {
       rd.resize(k);
       for (size_t i = 0; i < k; ++i)
-        for (size_t c = 0; c < 3; ++c) rd[i][c] = static_cast<double>(r[i][c]);
+        for (size_t c = 0; c < 3; ++c)  // (below 2^40 when near: through 64 bits, inline)
+          rd[i][c] = near ? static_cast<double>(static_cast<std::int64_t>(r[i][c])) : static_cast<double>(r[i][c]);
     }
     auto surely_not_parallel = [&](size_t i, size_t j) {
       const auto &u = rd[i], &w = rd[j];
@@ -230,9 +237,9 @@ class ScaledStar {
     else fill(big_.emplace(StarGeometry<mpz_class>{s}), sc.wide);
   }
   bool flat_star(Index v) {
-    if (!small_) return big_->coplanar(v) || big_->crease(v);
+    if (!small_) return big_->flat(v);
     small_->too_far = false;
-    const bool flat = small_->coplanar(v) || small_->crease(v);
+    const bool flat = small_->flat(v);
     if (!small_->too_far) return flat;
     // A long edge in this star: its coordinates in GMP integers.
     const Surface& s = small_->s;
@@ -243,7 +250,7 @@ class ScaledStar {
     };
     put(v);
     for (Index h : s.mesh().outgoing(v)) put(s.mesh().tip(h));
-    return g.coplanar(v) || g.crease(v);
+    return g.flat(v);
   }
 
  private:
@@ -333,7 +340,7 @@ bool corner_vector_bounds(const Surface& s, Index h, const SquaredLengthBounds& 
   x = b + a - c;
   const UpInterval h16 = 4 * a * b - x * x;
   if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup())) return false;
-  y = CGAL::sqrt(h16);
+  y = exact::detail::sqrt_up(h16);  // (no rounding-mode switch, unlike CGAL::sqrt)
   return true;
 }
 Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bounds, bool boundary) {
