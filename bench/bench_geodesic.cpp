@@ -1,7 +1,11 @@
 // Single source to all vertices: systole (fast and exact) side by side with
 // CGAL's Surface_mesh_shortest_path (Epick) in one run. Each measurement runs
-// in a forked child, so its peak memory (ru_maxrss) is its own.
-//   ./build/bench/bench_geodesic [--exact-limit SECONDS] [mesh names...]
+// in a forked child, so its peak memory (ru_maxrss) is its own. The three
+// jobs run in rounds (fast, exact, CGAL; again), and each reports its least
+// CPU time: the machine's noise (30–50% between single runs here) only ever
+// adds time. Rounds stop once CGAL took more than a minute (the 832K mesh:
+// one round).
+//   ./build/bench/bench_geodesic [--exact-limit SECONDS] [--rounds N] [mesh names...]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
@@ -34,12 +38,14 @@ using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_tra
 constexpr Index kExactMaxFaces = 1000000;  // exact mode needs ~2.4 KB per face at 832K
 
 int main(int argc, char** argv) {
-  int exact_limit = 120;
+  int exact_limit = 120, rounds = 3;
   std::vector<std::string> names;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--exact-limit") && i + 1 < argc) exact_limit = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = (std::max)(1, std::atoi(argv[++i]));
     else names.push_back(argv[i]);
   }
+  constexpr double kOneRoundAbove = 60;  // CGAL CPU seconds past which a mesh gets one round
   if (names.empty()) names = {"fandisk", "camel", "armadillo", "bunny00", "armadillo+sub", "armadillo+sub+sub"};
   const std::string dir = SYSTOLE_SHARED_MESHES;
   std::printf("%-20s %8s | %10s %8s | %10s %8s %6s | %10s %8s | %s\n", "mesh", "faces", "fast s", "KB/face", "exact s",
@@ -59,6 +65,7 @@ int main(int argc, char** argv) {
     md = {};
     in = {};
     malloc_trim(0);
+    bool report = true;  // the statistics, from the first round only
     auto ours = [&](geodesic::Mode mode) {
       geodesic::Options o;
       o.mode = mode;
@@ -69,30 +76,35 @@ int main(int argc, char** argv) {
       for (double v : d.value) sum += v;
       if (mode == geodesic::Mode::kExact) {
         auto& c = exact::decision_counters();
-        std::fprintf(stderr, "  %s exact: %zu windows, %zu interval-undecided comparisons decided exactly (%zu ties proven directly), %zu windows re-tightened; general exact decisions: %llu (%llu beyond doubles, %llu probabilistic), %zu undecided ties\n",
-                     name.c_str(), d.stats.windows_created, d.stats.replays, d.stats.direct_ties, d.stats.refreshes, (unsigned long long)c.total(),
-                     (unsigned long long)c.escalated(), (unsigned long long)c.probabilistic(), d.stats.undecided);
+        if (report) {
+          std::fprintf(stderr, "  %s exact: %zu windows, %zu interval-undecided comparisons decided exactly (%zu ties proven directly), %zu windows re-tightened; general exact decisions: %llu (%llu beyond doubles, %llu probabilistic), %zu undecided ties\n",
+                       name.c_str(), d.stats.windows_created, d.stats.replays, d.stats.direct_ties, d.stats.refreshes, (unsigned long long)c.total(),
+                       (unsigned long long)c.escalated(), (unsigned long long)c.probabilistic(), d.stats.undecided);
+        }
         return sum + 1e-300 * double(c.escalated()) / double(c.total() + 1);
       }
-      std::fprintf(stderr, "  %s fast: %zu windows, %zu saddles\n", name.c_str(), d.stats.windows_created, d.stats.saddle_vertices);
+      if (report) std::fprintf(stderr, "  %s fast: %zu windows, %zu saddles\n", name.c_str(), d.stats.windows_created, d.stats.saddle_vertices);
       return sum;
     };
-    Result fast = measure([&](double* v) { v[0] = ours(geodesic::Mode::kFast); }, 0);
-    Result ex;
+    Result fast, ex, cg;
     ex.timed_out = true;
-    // exact mode up to the 208K mesh (832K: minutes of exact tie proofs)
-    if (F <= kExactMaxFaces) ex = measure([&](double* v) { v[0] = ours(geodesic::Mode::kExact); }, exact_limit);
-    Result cg = measure(
-        [&](double* out) {
-          CgalMesh cm;
-          CGAL::IO::read_polygon_mesh(off, cm);
-          SP sp(cm);
-          sp.add_source_point(*vertices(cm).begin());
-          double sum = 0;
-          for (auto v : vertices(cm)) sum += sp.shortest_distance_to_source_points(v).first;
-          out[0] = sum;
-        },
-        0);
+    for (int round = 0; round < rounds; ++round) {
+      fast = bench::best_of(fast, measure([&](double* v) { v[0] = ours(geodesic::Mode::kFast); }, 0));
+      if (F <= kExactMaxFaces) ex = bench::best_of(ex, measure([&](double* v) { v[0] = ours(geodesic::Mode::kExact); }, exact_limit));
+      report = false;
+      cg = bench::best_of(cg, measure(
+                                  [&](double* out) {
+                                    CgalMesh cm;
+                                    CGAL::IO::read_polygon_mesh(off, cm);
+                                    SP sp(cm);
+                                    sp.add_source_point(*vertices(cm).begin());
+                                    double sum = 0;
+                                    for (auto v : vertices(cm)) sum += sp.shortest_distance_to_source_points(v).first;
+                                    out[0] = sum;
+                                  },
+                                  0));
+      if (cg.cpu > kOneRoundAbove) break;
+    }
     std::remove(off.c_str());
     auto kb = [&](const Result& r) { return r.rss_kb / F; };
     char exs[32], exr[32];

@@ -190,4 +190,16 @@ Result measure(F body, int limit_s) {
   return r;
 }
 
+/// The better of two measurements of one job: the least CPU time (the
+/// machine's noise only ever adds time) with the larger peak memory. An empty
+/// (cpu < 0) or timed-out one gives way to the other.
+inline Result best_of(const Result& a, const Result& b) {
+  if (a.timed_out || a.cpu < 0) return b;
+  if (b.timed_out || b.cpu < 0) return a;
+  Result r = a.cpu <= b.cpu ? a : b;
+  r.rss_kb = (std::max)(a.rss_kb, b.rss_kb);
+  r.extra_kb = (std::max)(a.extra_kb, b.extra_kb);
+  return r;
+}
+
 }  // namespace systole::bench
