@@ -1730,12 +1730,12 @@ class Engine {
       double dx = a.x - t * l2;
       return a.s + std::sqrt((dx * dx + a.y * a.y) / l2);
     };
+    // (a window's distances at its ends, d0 and d1, are wanted only when
+    // another one contains its interval: made then, NaN until)
+    constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();
     for (size_t i = 0; i < n; ++i) {
       const W& v = batch_[i].w.v;
-      Approx& a = approx_[i];
-      a = {N::approx(v.sx), N::approx(v.sy), N::approx(v.sigma), N::approx(v.p0), N::approx(v.p1), 0, 0};
-      a.d0 = at(a, a.p0);
-      a.d1 = at(a, a.p1);
+      approx_[i] = {N::approx(v.sx), N::approx(v.sy), N::approx(v.sigma), N::approx(v.p0), N::approx(v.p1), kNotYet, kNotYet};
     }
     auto at_least_zero = [](int s) { return s == 0 || s == 1; };
     // Only overlapping windows can prune each other: a sweep along the edge
@@ -1752,7 +1752,7 @@ class Engine {
     }
     dead_.assign(n, 0);
     for (size_t i = 0; i < n; ++i) {
-      const Approx& ai = approx_[i];
+      Approx& ai = approx_[i];
       // A window containing i's interval starts no later (ties in the order
       // aside, which only cost a missed pruning) and reaches its end: the
       // scan back stops where no earlier window does (the overlap scan went
@@ -1762,6 +1762,7 @@ class Engine {
         const size_t j = order_[r];
         const Approx& aj = approx_[j];
         if (aj.p0 > ai.p0 || aj.p1 < ai.p1) continue;
+        if (std::isnan(ai.d0)) ai.d0 = at(ai, ai.p0), ai.d1 = at(ai, ai.p1);
         if (!(ai.d0 > at(aj, ai.p0) && ai.d1 > at(aj, ai.p1))) continue;  // cheap prefilter
         const W& v = batch_[i].w.v;
         const W& o = batch_[j].w.v;
