@@ -17,9 +17,7 @@ using CgalMesh = CGAL::Surface_mesh<K::Point_3>;
 using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<K, CgalMesh>>;
 
 namespace {
-// max_probabilistic: decisions the exact mode may leave to the probabilistic
-// test (0 but on cylinder.off, whose faces all have distinct radicands).
-void agree(const std::string& name, geodesic::Mode mode, std::size_t max_probabilistic = 0) {
+void agree(const std::string& name, geodesic::Mode mode) {
   std::string path = test::shared_mesh(name);
   CgalMesh cm;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path, cm));
@@ -32,11 +30,12 @@ void agree(const std::string& name, geodesic::Mode mode, std::size_t max_probabi
   o.exact_values = false;  // the certified enclosures' midpoints are compared; no expressions needed
   exact::reset_decision_counters();
   auto d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
-  // Exact mode proves its ties (cheese's co-circular ones: 183 decisions
-  // beyond doubles; 14 were left to the probabilistic test before the
-  // field test took 24 radicals).
+  // Exact mode proves its ties, none left to the probabilistic test
+  // (cheese's co-circular ones: 183 decisions beyond doubles, 14 of them
+  // probabilistic before the field test took 24 radicals; cylinder.off's
+  // orientation ties, 22 of them before it took 31).
   if (mode != geodesic::Mode::kFast) {
-    EXPECT_LE(exact::decision_counters().probabilistic(), max_probabilistic) << name;
+    EXPECT_EQ(exact::decision_counters().probabilistic(), 0u) << name;
   }
   double worst = 0;
   mesh::Index at = -1;
@@ -76,13 +75,14 @@ TEST(GeodesicVsCgal, Cheese) {
 // pseudo-sources; straight and convex ones are seen past. cylinder.off's
 // rim is exactly straight (its rectangles): when every rim vertex was a
 // pseudo-source, its exact run made 2301 replays, 425 of them undecided and
-// 153 probabilistic; now 66, with 22 orientation ties of faces of distinct
-// radicands left to the probabilistic test (past the direct tests' 10
-// generators).
+// 153 probabilistic; now 66, and its orientation ties of faces of distinct
+// radicands (past the direct tests' 10 generators) are proven in their
+// multiquadratic field of up to 31 radicals (22 were left to the
+// probabilistic test with 24).
 TEST(GeodesicVsCgal, SurfacesWithBoundary) {
   for (const char* name : {"holes.off", "cylinder.off", "mushroom.off", "elephant-with-holes.off"}) {
     SYSTOLE_REQUIRE_SHARED(name);
     agree(name, geodesic::Mode::kFast);
-    agree(name, geodesic::Mode::kExact, std::string(name) == "cylinder.off" ? 22 : 0);
+    agree(name, geodesic::Mode::kExact);
   }
 }

@@ -45,7 +45,7 @@ struct FilterOptions {
   long min_bits = 64;          // first Arb precision (plus the node depth)
   long cap_bits = 4096;        // precision after which a tie is suspected
   long hard_cap_bits = 1L << 16;  // refining a (believed) non-zero stops here (NumericLimit)
-  int field_max_base = 24;        // multiquadratic exact test: at most this many independent radicals
+  int field_max_base = 31;        // multiquadratic exact test: at most this many independent radicals (31: all a term's 32-bit mask holds)
   std::size_t field_max_terms = 1024;  // ... and elements of at most this many terms
   int nested_max_eliminations = 3;     // at most this many nested square roots are removed by squaring (then the field test)
   std::size_t nested_max_nodes = 20000;  // ... in graphs of at most this many nodes
