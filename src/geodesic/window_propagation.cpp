@@ -343,17 +343,19 @@ void map_image(const Geo<U>& geo, Index h, Side side, const U& x, const U& y, U&
 // A point (x, y) given by doubles, in frame(h), mapped to the frame of h's
 // left or right edge (Geo::map_left / map_right with the constant part of
 // the right map, C·conj(B − C)/L2 = (cx − |CA|², cy), folded in; shift =
-// |CA|² − cx, used on the right only).
-inline void map_point(Side side, const Interval& cx, const Interval& cy, const Interval& L2, const Interval& shift,
-                      double x, double y, Interval& X, Interval& Y) {
+// |CA|² − cx, used on the right only). inv_L2 encloses 1/L2: products by it
+// instead of quotients by L2 (a division's latency is several products').
+inline void map_point(Side side, const Interval& cx, const Interval& cy, const Interval& L2, const Interval& inv_L2,
+                      const Interval& shift, double x, double y, Interval& X, Interval& Y) {
   using detail::scale;
+  using detail::times_by_positive;
   if (side == kLeft) {
-    X = div_positive(scale(x, cx) + scale(y, cy), L2);
-    Y = div_positive(scale(y, cx) - scale(x, cy), L2);
+    X = times_by_positive(scale(x, cx) + scale(y, cy), inv_L2);
+    Y = times_by_positive(scale(y, cx) - scale(x, cy), inv_L2);
   } else {
     const Interval ux = L2 - cx;
-    X = div_positive(scale(x, ux) - scale(y, cy), L2) + shift;
-    Y = div_positive(scale(x, cy) + scale(y, ux), L2) - cy;
+    X = times_by_positive(scale(x, ux) - scale(y, cy), inv_L2) + shift;
+    Y = times_by_positive(scale(x, cy) + scale(y, ux), inv_L2) - cy;
   }
 }
 
@@ -389,10 +391,12 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
     if (d.r < 0) {
       map(w.sx, w.sy, c.sx, c.sy);
     } else {
-      // |M| = |C|/L2 = √(|CA|²/L2) (left) or |B − C|/L2 = √(|CB|²/L2)
-      // (right), rounded upward
-      const double mabs = std::sqrt(geo.sq(side == kLeft ? geo.m.prev(h) : geo.m.next(h)).sup() / L2.inf());
-      auto centre = [&](double x, double y, Interval& X, Interval& Y) { map_point(side, cx, cy, L2, shift, x, y, X, Y); };
+      // 1/L2 (L2 > 0; with the rounding upward, the lower end through a
+      // negation); |M| = |C|/L2 = √(|CA|²/L2) (left) or |B − C|/L2 =
+      // √(|CB|²/L2) (right), rounded upward
+      const Interval inv_L2(-((-1.0) / L2.sup()), 1.0 / L2.inf());
+      const double mabs = std::sqrt(geo.sq(side == kLeft ? geo.m.prev(h) : geo.m.next(h)).sup() * inv_L2.sup());
+      auto centre = [&](double x, double y, Interval& X, Interval& Y) { map_point(side, cx, cy, L2, inv_L2, shift, x, y, X, Y); };
       c.disc = map_disc(d, mabs, centre, c.sx, c.sy);
     }
   } else {
