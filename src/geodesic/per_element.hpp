@@ -1,0 +1,53 @@
+// Per-element tables of the geodesic engine (internal; window_propagation.cpp).
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace systole::geodesic::detail {
+
+// Values by edge or face, either all given or each made on first use: exact
+// and ball replays touch few faces, and making every face's exact root up
+// front cost 0.5 s on the 208K subdivided armadillo. Values made on use are
+// kept in a hash map: a table with a slot per element, allocated at the
+// first use, held 0.28 KB per face at 832K faces (a 192-bit ball is 48
+// bytes) for the few thousand elements the replays read.
+template <class U>
+class PerElement {
+ public:
+  void assign(std::vector<U> v) {
+    v_ = std::move(v);
+    made_.clear();
+    n_ = 0;
+  }
+  void make_on_use(size_t n, std::function<U(size_t)> make) {
+    v_.clear();
+    made_.clear();
+    n_ = n;
+    make_ = std::move(make);
+  }
+  // The engine reads the given tables on every step: that path is inline,
+  // the making out of line.
+  const U& operator[](size_t i) const {
+    if (n_) [[unlikely]]
+      return made(i);
+    return v_[i];
+  }
+
+ private:
+  // References stay valid: the map's nodes never move.
+  [[gnu::noinline]] const U& made(size_t i) const {
+    auto it = made_.find(i);
+    if (it == made_.end()) it = made_.emplace(i, make_(i)).first;
+    return it->second;
+  }
+  std::vector<U> v_;
+  mutable std::unordered_map<size_t, U> made_;
+  size_t n_ = 0;  // 0: all given
+  std::function<U(size_t)> make_;
+};
+
+}  // namespace systole::geodesic::detail
