@@ -13,10 +13,11 @@ add_executable(systole_tests
   test_intrinsic.cpp
   test_engine_interval.cpp
   test_window_comparison.cpp
+  test_window_step.cpp
   test_continuation_sector.cpp
 )
 # The engine's intervals rely on the FPU rounding mode (as in src/).
-set_source_files_properties(test_engine_interval.cpp test_window_comparison.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-frounding-math>")
+set_source_files_properties(test_engine_interval.cpp test_window_comparison.cpp test_window_step.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-frounding-math>")
 target_link_libraries(systole_tests PRIVATE systole GTest::gtest GTest::gtest_main mpfr)
 target_compile_definitions(systole_tests PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOLE_SHARED_MESHES}"
   SYSTOLE_CLI="$<TARGET_FILE:systole_cli>" SYSTOLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
