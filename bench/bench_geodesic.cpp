@@ -35,7 +35,7 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalMesh = CGAL::Surface_mesh<K::Point_3>;
 using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<K, CgalMesh>>;
 
-constexpr Index kExactMaxFaces = 1000000;  // exact mode needs ~2.4 KB per face at 832K
+constexpr Index kExactMaxFaces = 1000000;  // exact mode past this is skipped (0.87 KB per face and about 7 s at 832K faces)
 
 int main(int argc, char** argv) {
   int exact_limit = 120, rounds = 3;
