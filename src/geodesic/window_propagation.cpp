@@ -56,7 +56,6 @@ using detail::ExactNum;
 using detail::FastNum;
 using detail::FilteredNum;
 using detail::RoundingFor;
-using detail::exact_sign;
 using detail::PerElement;
 using detail::Geo;
 using detail::Image;
@@ -71,7 +70,6 @@ using detail::kLeft;
 using detail::kRight;
 using detail::child_values;
 using detail::map_image;
-using detail::halve;
 
 template <class N>
 class Engine {
