@@ -54,10 +54,8 @@ struct StarGeometry {
   const Surface& s;
   std::vector<V3> z;                        // all vertices, or
   std::unordered_map<Index, V3> local;      // just one vertex's closed star
-  std::vector<std::optional<V3>> normals;   // per face, computed once (all-vertex mode)
-  std::unordered_map<Index, V3> local_normals;
   std::vector<Index> out_;  // scratch, reused from vertex to vertex (no allocation per vertex)
-  std::vector<V3> r_;
+  std::vector<V3> r_;       // r_[i]: tip(out_[i]) relative to the vertex
   std::vector<std::array<double, 3>> rd_;
 
   bool too_far = false;  // a difference reached 2^40 (128-bit only): the results are void
@@ -88,48 +86,28 @@ struct StarGeometry {
   static I dot(const V3& u, const V3& w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; }
   static int sign(const I& x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
   static bool is_zero(const V3& u) { return sign(u[0]) == 0 && sign(u[1]) == 0 && sign(u[2]) == 0; }
-  // Twice the area vector of the face of h (the same from any corner); one
-  // made from a difference too long is not kept.
-  V3 normal(Index h) {
-    const auto& m = s.mesh();
-    const Index f = m.face(h);
-    auto make = [&] {
-      const bool before = too_far;
-      too_far = false;
-      V3 n = cross(rel(m.origin(h), m.tip(h)), rel(m.origin(h), m.origin(m.prev(h))));
-      const bool keep = !too_far;
-      too_far = too_far || before;
-      return std::make_pair(n, keep);
-    };
-    if (normals.empty()) {
-      auto it = local_normals.find(f);
-      if (it != local_normals.end()) return it->second;
-      auto [n, keep] = make();
-      if (keep) local_normals.emplace(f, n);
-      return n;
-    }
-    auto& slot = normals[static_cast<size_t>(f)];
-    if (slot) return *slot;
-    auto [n, keep] = make();
-    if (keep) slot = n;
-    return n;
+  // One coordinate of cross(u, w).
+  static I cross_at(const V3& u, const V3& w, size_t c) {
+    const size_t a = (c + 1) % 3, b = (c + 2) % 3;
+    return u[a] * w[b] - u[b] * w[a];
   }
-  // Faces out[from..to-1] (indices mod k) around v lie in one plane with one
+  // Faces from..to-1 (indices mod k) of v's star lie in one plane with one
   // orientation: every vertex of them in the plane of the first (degree 3),
-  // and each normal nonzero on the side of the first — for parallel vectors
-  // the sign of one nonzero coordinate says which side. The fan is cyclic
-  // (checked by the callers): each face's second side is the next face's
-  // first, so each side is tested once.
-  bool planar_fan(Index v, const std::vector<Index>& out, size_t from, size_t to) {
-    const size_t k = out.size();
-    const auto& m = s.mesh();
-    const V3 n0 = normal(out[from % k]);
+  // and each face's normal nonzero on the side of the first's — for
+  // parallel vectors the sign of one nonzero coordinate says which side.
+  // Face i spans r_[i] and r_[i + 1] (the star is cyclic, checked by the
+  // callers), so its normal is their cross product and each side is tested
+  // once. (The normals come from the star's own vectors: a per-face cache
+  // of 56 bytes a face cost more in memory traffic than the products.)
+  bool planar_fan(size_t from, size_t to) const {
+    const size_t k = r_.size();
+    const V3 n0 = cross(r_[from % k], r_[(from + 1) % k]);
     if (is_zero(n0)) return false;
     const size_t c = sign(n0[0]) ? 0 : sign(n0[1]) ? 1 : 2;
-    for (size_t f = from; f < to; ++f) {
-      Index h = out[f % k];
-      if (sign(dot(n0, rel(v, m.origin(m.prev(h))))) != 0) return false;
-      if (sign(normal(h)[c]) != sign(n0[c])) return false;
+    const int side = sign(n0[c]);
+    for (size_t f = from + 1; f < to; ++f) {  // (the first face holds r_[from + 1] and its own side)
+      if (sign(dot(n0, r_[(f + 1) % k])) != 0) return false;
+      if (sign(cross_at(r_[f % k], r_[(f + 1) % k], c)) != side) return false;
     }
     return true;
   }
@@ -138,7 +116,11 @@ struct StarGeometry {
   // the faces turn around v by exactly 2πk (the callers know k = 1 from an
   // enclosure). Or a crease (crease_in_star).
   bool flat(Index v) {
-    return interior_star(v) && cyclic(v) && (planar_fan(v, out_, 0, out_.size()) || crease_in_star(v));
+    if (!interior_star(v) || !cyclic(v)) return false;
+    const auto& m = s.mesh();
+    r_.resize(out_.size());
+    for (size_t i = 0; i < out_.size(); ++i) r_[i] = rel(v, m.tip(out_[i]));
+    return planar_fan(0, out_.size()) || crease_in_star();
   }
   // The faces of out_ in rotational order: face i spans tip(out[i]) and
   // tip(out[i+1]), so the turns of the faces add up around v.
@@ -167,15 +149,11 @@ struct StarGeometry {
   // neighbours u, w, with the faces on each side of the segment in one plane
   // (subdivided creases, the midpoints of Loop/1-to-4 subdivision): each side
   // turns by π modulo 2π, so the angle sum is 2π modulo 2π. (out_ holds
-  // v's cyclic star.)
-  bool crease_in_star(Index v) {
-    const auto& m = s.mesh();
-    const std::vector<Index>& out = out_;
-    const size_t k = out.size();
+  // v's cyclic star, r_ its vectors.)
+  bool crease_in_star() {
+    const size_t k = r_.size();
     if (k < 4) return false;
-    std::vector<V3>& r = r_;
-    r.resize(k);
-    for (size_t i = 0; i < k; ++i) r[i] = rel(v, m.tip(out[i]));
+    const std::vector<V3>& r = r_;
     // The pairs surely not parallel are passed over in doubles first. For
     // parallel integer vectors u, w the cross product of their doubles is
     // within 8·2⁻⁵³·|u||w| of the exact 0 (a relative error of 2⁻⁵³ per
@@ -202,7 +180,7 @@ struct StarGeometry {
         if constexpr (std::is_same_v<I, Int128>)
           if (surely_not_parallel(i, j)) continue;
         if (!is_zero(cross(r[i], r[j])) || sign(dot(r[i], r[j])) >= 0) continue;  // not a segment through v
-        if (planar_fan(v, out, i, j) && planar_fan(v, out, j, i + k)) return true;
+        if (planar_fan(i, j) && planar_fan(j, i + k)) return true;
       }
     return false;
   }
@@ -228,7 +206,6 @@ class ScaledStar {
       }
       if (only == mesh::kNone) {
         g.z = std::move(z);
-        g.normals.resize(static_cast<size_t>(s.mesh().num_faces()));
       } else {
         for (size_t i = 0; i < vs.size(); ++i) g.local.emplace(vs[i], z[i]);
       }
