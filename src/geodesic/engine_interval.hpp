@@ -90,4 +90,27 @@ inline Interval length_over(const Interval& dx, const Interval& dy, const Interv
   return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
 }
 
+// length_over with an enclosure inv of 1/L2 (inv.inf() > 0): products
+// instead of quotients (the quotient's latency is on the path of every
+// distance the engine forms).
+inline Interval length_times(const Interval& dx, const Interval& dy, const Interval& inv) {
+  auto abs_ends = [](const Interval& x, double& lo, double& hi) {
+    if (x.inf() >= 0) lo = x.inf(), hi = x.sup();
+    else if (x.sup() <= 0) lo = -x.sup(), hi = -x.inf();
+    else lo = 0, hi = (std::max)(-x.inf(), x.sup());
+  };
+  double xl, xh, yl, yh;
+  abs_ends(dx, xl, xh);
+  abs_ends(dy, yl, yh);
+  const double hi = std::sqrt((xh * xh + yh * yh) * inv.sup());  // every step rounded up
+  // lower end: (−xl·xl − yl·yl) rounded up bounds −S from above; times inv.inf() > 0, rounded up, then negated
+  const double q = -(((-xl) * xl + (-yl) * yl) * inv.inf());
+  if (!(hi >= 0)) return Interval(0, std::numeric_limits<double>::infinity());  // NaN: no information
+  if (!(q > 0)) return Interval(0, hi);
+  const double r = std::sqrt(q);
+  return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
+}
+// An enclosure of 1/L2 for L2 > 0 (the FPU rounding upward: the lower end through a negation).
+inline Interval reciprocal_positive(const Interval& L2) { return Interval(-((-1.0) / L2.sup()), 1.0 / L2.inf()); }
+
 }  // namespace systole::geodesic::detail

@@ -53,6 +53,25 @@ inline double frame_length(double dx, double dy, double L2) {
 inline Interval frame_length(const Interval& dx, const Interval& dy, const Interval& L2) {
   return length_over(dx, dy, L2);
 }
+// The same from inv = 1/L2 (an enclosure of it for intervals): products
+// instead of quotients.
+template <class U>
+U frame_length_times(const U& dx, const U& dy, const U& inv) {
+  return sqrt((squared(dx) + squared(dy)) * inv);
+}
+inline double frame_length_times(double dx, double dy, double inv) {
+  const double q = (dx * dx + dy * dy) * inv;
+  return std::sqrt(q > 0 ? q : 0);
+}
+inline Interval frame_length_times(const Interval& dx, const Interval& dy, const Interval& inv) {
+  return length_times(dx, dy, inv);
+}
+// 1/L2 for L2 > 0 in any number type (an enclosure for intervals).
+template <class U>
+U reciprocal(const U& L2) {
+  return U(1) / L2;
+}
+inline Interval reciprocal(const Interval& L2) { return reciprocal_positive(L2); }
 
 // Exact mode keeps the source image S also as a disc: rotating a box (two
 // coordinate intervals) from frame to frame over-covers it by up to √2 per

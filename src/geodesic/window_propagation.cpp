@@ -46,6 +46,7 @@ using detail::Disc;
 using detail::distance_at;
 using detail::div_positive;
 using detail::frame_length;
+using detail::frame_length_times;
 using detail::squared;
 using detail::times_pos;
 using detail::WindowValues;
@@ -178,6 +179,8 @@ class Engine {
     have_len_.assign(E, 0);
     roots.reserve(F);
     [[maybe_unused]] RoundingFor<N> mode;
+    inv_sq_.reserve(E);
+    for (size_t e = 0; e < E; ++e) inv_sq_.push_back(detail::reciprocal(sq_[e]));
     for (Index f = 0; f < m_.num_faces(); ++f) {
       if constexpr (std::is_same_v<T, double>) roots.push_back(fast_root(f));  // no expression needed
       else if constexpr (std::is_same_v<T, Expr>) roots.push_back(rootE_[static_cast<size_t>(f)]);
@@ -1087,7 +1090,10 @@ class Engine {
   }
 
   // |(dx, dy)| in true length, (dx, dy) given in a frame scaled by √L2.
-  T through(const W& w, const T& p, const T& L2) { return distance_at(w, p, L2); }
+  // 1/L2 of the edge of h, and |(dx, dy)| in true length in frame(h) (frame_length by a product).
+  const T& inv_sq(Index h) const { return inv_sq_[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
+  T flen(const T& dx, const T& dy, Index h) const { return detail::frame_length_times(dx, dy, inv_sq(h)); }
+  T through(const W& w, const T& p, Index h) const { return w.sigma + flen(w.sx - times_pos(p, geo_.sq(h)), w.sy, h); }
   // through() without σ, for source images replayed exactly or in balls.
   template <class U>
   static U through_local(const Image<U>& s, const U& p, const U& L2) {
@@ -1125,12 +1131,12 @@ class Engine {
     bool try_x = dist_[static_cast<size_t>(X)].has_value(), try_y = dist_[static_cast<size_t>(Y)].has_value();
     if constexpr (std::is_same_v<T, Interval>) {
       const double l2 = N::approx(L2), sx = N::approx(v.sx), sy = N::approx(v.sy), s = N::approx(v.sigma);
-      const double p0 = N::approx(v.p0), p1 = N::approx(v.p1), l = N::approx(len(m_.edge(g)));
-      if (try_x) try_x = s + frame_length(sx - p1 * l2, sy, l2) > N::approx(*dist_[static_cast<size_t>(X)]) + p1 * l;
-      if (try_y) try_y = s + frame_length(sx - p0 * l2, sy, l2) > N::approx(*dist_[static_cast<size_t>(Y)]) + (1 - p0) * l;
+      const double p0 = N::approx(v.p0), p1 = N::approx(v.p1), l = N::approx(len(m_.edge(g))), inv = N::approx(inv_sq(g));
+      if (try_x) try_x = s + frame_length_times(sx - p1 * l2, sy, inv) > N::approx(*dist_[static_cast<size_t>(X)]) + p1 * l;
+      if (try_y) try_y = s + frame_length_times(sx - p0 * l2, sy, inv) > N::approx(*dist_[static_cast<size_t>(Y)]) + (1 - p0) * l;
     }
     if (try_x) {
-      T diff = through(v, v.p1, L2) - (*dist_[static_cast<size_t>(X)] + times_pos(v.p1, len(m_.edge(g))));
+      T diff = through(v, v.p1, g) - (*dist_[static_cast<size_t>(X)] + times_pos(v.p1, len(m_.edge(g))));
       auto exact = [&] {
         const Expr p1 = exact_end(hist, false, v.p1);
         return exact_difference(sigma_dr(hist), through_local(exact_image(hist), p1, sqE(g)), dr_[static_cast<size_t>(X)],
@@ -1145,7 +1151,7 @@ class Engine {
       if (decide(diff, ball, exact) > 0) return true;
     }
     if (try_y) {
-      T diff = through(v, v.p0, L2) - (*dist_[static_cast<size_t>(Y)] + times_pos(N::one() - v.p0, len(m_.edge(g))));
+      T diff = through(v, v.p0, g) - (*dist_[static_cast<size_t>(Y)] + times_pos(N::one() - v.p0, len(m_.edge(g))));
       auto exact = [&] {
         const Expr p0 = exact_end(hist, true, v.p0);
         return exact_difference(sigma_dr(hist), through_local(exact_image(hist), p0, sqE(g)), dr_[static_cast<size_t>(Y)],
@@ -1198,11 +1204,12 @@ class Engine {
     }
     // Key: smallest distance over the interval, approximately (order only).
     const T& L2 = geo_.sq(g);
-    double lx = N::approx(L2), x = N::approx(v.sx), y = N::approx(v.sy), a = N::approx(v.p0), b = N::approx(v.p1);
-    double foot = x / lx;
+    double lx = N::approx(L2), inv = N::approx(inv_sq(g)), x = N::approx(v.sx), y = N::approx(v.sy), a = N::approx(v.p0),
+           b = N::approx(v.p1);
+    double foot = x * inv;
     double q = foot < a ? a : foot > b ? b : foot;
     double dx = x - q * lx;
-    double key = N::approx(v.sigma) + std::sqrt((dx * dx + y * y) / lx);
+    double key = N::approx(v.sigma) + std::sqrt((dx * dx + y * y) * inv);
     std::int32_t id;
     if (!free_.empty()) {
       id = free_.back();
@@ -1269,13 +1276,13 @@ class Engine {
         T scale = (cx - v.sx) * (cx - v.sx) + (cy - v.sy) * (cy - v.sy) + L2 * L2;
         if (N::grazes(or0, scale) || N::grazes(or1, scale)) {
           T dx = cx - v.sx, dy = cy - v.sy;
-          offer_vertex(C, v.sigma + frame_length(dx, dy, L2), it.w.src, {Prov::kWindow, it.w.hist},
+          offer_vertex(C, v.sigma + flen(dx, dy, h), it.w.src, {Prov::kWindow, it.w.hist},
                        new_dr({DR::kApex, it.w.hist}));
         }
         continue;
       }
       T dx = cx - v.sx, dy = cy - v.sy;
-      it.to_apex = v.sigma + frame_length(dx, dy, L2);
+      it.to_apex = v.sigma + flen(dx, dy, h);
       if (offer_vertex(C, it.to_apex, it.w.src, {Prov::kWindow, it.w.hist}, new_dr({DR::kApex, it.w.hist}))) {
         sep_h_[Cs] = h;
         sep_hist_[Cs] = it.w.hist;
@@ -1339,11 +1346,11 @@ class Engine {
   void prune_dominated(Index h) {
     const size_t n = batch_.size();
     if (n < 2) return;
-    const double l2 = N::approx(geo_.sq(h));
+    const double l2 = N::approx(geo_.sq(h)), inv = N::approx(inv_sq(h));
     approx_.resize(n);
     auto at = [&](const Approx& a, double t) {
       double dx = a.x - t * l2;
-      return a.s + std::sqrt((dx * dx + a.y * a.y) / l2);
+      return a.s + std::sqrt((dx * dx + a.y * a.y) * inv);
     };
     // (a window's distances at its ends, d0 and d1, are wanted only when
     // another one contains its interval: made then, NaN until)
@@ -1413,7 +1420,7 @@ class Engine {
     const T& L2 = geo_.sq(h);
     const T& p = it.o0 > 0 ? v.p0 : v.p1;
     T dx = apex_x_[static_cast<size_t>(h)] - times_pos(p, L2), dy = apex_y_[static_cast<size_t>(h)];
-    return through(v, p, L2) + frame_length(dx, dy, L2);
+    return through(v, p, h) + flen(dx, dy, h);
   }
   // Whether the window's shortest way to C is surely no shorter than the separator's.
   bool no_shorter_to_apex(Index h, Item& it, const Sep& sep) {
@@ -2049,6 +2056,7 @@ class Engine {
   Geo<Expr> geoE_;
   Geo<exact::Ball> geoB_;
   PerElement<T> sq_, root_h_;
+  std::vector<T> inv_sq_;  // by edge: 1/L2 (an enclosure in exact mode), for products instead of quotients
   std::vector<T> len_;
   PerElement<Expr> sqE_, rootE_, apexE_x_, apexE_y_;  // exact values (replays, paths), made on first use
   PerElement<T> apex_x_, apex_y_;  // by halfedge: the apex of its face in its frame
