@@ -198,6 +198,7 @@ class Engine {
     }
     geo_.apex_x = &apex_x_;
     geo_.apex_y = &apex_y_;
+    geo_.inv_sq_by_edge = &inv_sq_;
     // Replays cross the same faces again and again: their apexes are kept
     // (the exact ones are rational arithmetic and radicals each time).
     apexE_x_.make_on_use(H, [this](size_t h) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <type_traits>
+#include <vector>
 
 #include "systole/mesh/halfedge_mesh.hpp"
 #include "engine_interval.hpp"
@@ -37,6 +38,10 @@ struct Geo {
   // number type; made on first use for replays).
   const PerElement<U>* apex_x = nullptr;
   const PerElement<U>* apex_y = nullptr;
+  // 1/L2 by edge (an enclosure for intervals), when the engine keeps it:
+  // exact mode's disc maps multiply by it instead of dividing. (Fast mode's
+  // maps by products measured no faster than its quotients.)
+  const std::vector<U>* inv_sq_by_edge = nullptr;
 
   const U& sq(Index h) const { return sq_by_edge[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   const U& root(Index f) const { return root_by_face[static_cast<size_t>(f)]; }
@@ -180,7 +185,8 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
       // 1/L2 (L2 > 0; with the rounding upward, the lower end through a
       // negation); |M| = |C|/L2 = √(|CA|²/L2) (left) or |B − C|/L2 =
       // √(|CB|²/L2) (right), rounded upward
-      const Interval inv_L2(-((-1.0) / L2.sup()), 1.0 / L2.inf());
+      const Interval inv_L2 = geo.inv_sq_by_edge ? (*geo.inv_sq_by_edge)[static_cast<size_t>(HalfedgeMesh::edge(h))]
+                                                 : reciprocal_positive(L2);
       const double mabs = std::sqrt(geo.sq(side == kLeft ? geo.m.prev(h) : geo.m.next(h)).sup() * inv_L2.sup());
       auto centre = [&](double x, double y, Interval& X, Interval& Y) { map_point(side, cx, cy, L2, inv_L2, shift, x, y, X, Y); };
       c.disc = map_disc(d, mabs, centre, c.sx, c.sy);
