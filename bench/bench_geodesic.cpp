@@ -3,8 +3,10 @@
 // in a forked child, so its peak memory (ru_maxrss) is its own. The three
 // jobs run in rounds (fast, exact, CGAL; again), and each reports its least
 // CPU time: the machine's noise (30–50% between single runs here) only ever
-// adds time. Rounds stop once CGAL took more than a minute (the 832K mesh:
-// one round).
+// adds time. By default a mesh gets at least 3 rounds and more while its
+// rounds have taken under 20 s (at most 15: the small meshes, whose
+// sub-0.1 s runs the noise moves most); rounds stop once CGAL took more than
+// a minute (the 832K mesh: one round). --rounds N fixes the count.
 //   ./build/bench/bench_geodesic [--exact-limit SECONDS] [--rounds N] [mesh names...]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -38,7 +40,7 @@ using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_tra
 constexpr Index kExactMaxFaces = 1000000;  // exact mode past this is skipped (0.87 KB per face and about 7 s at 832K faces)
 
 int main(int argc, char** argv) {
-  int exact_limit = 120, rounds = 3;
+  int exact_limit = 120, rounds = 0;  // 0: by the time the rounds take
   std::vector<std::string> names;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--exact-limit") && i + 1 < argc) exact_limit = std::atoi(argv[++i]);
@@ -88,11 +90,22 @@ int main(int argc, char** argv) {
     };
     Result fast, ex, cg;
     ex.timed_out = true;
-    for (int round = 0; round < rounds; ++round) {
-      fast = bench::best_of(fast, measure([&](double* v) { v[0] = ours(geodesic::Mode::kFast); }, 0));
-      if (F <= kExactMaxFaces) ex = bench::best_of(ex, measure([&](double* v) { v[0] = ours(geodesic::Mode::kExact); }, exact_limit));
+    constexpr int kMinRounds = 3, kMaxRounds = 15;
+    constexpr double kRoundsBudget = 20;  // CPU seconds of one mesh's rounds, past which no more start
+    double spent = 0;
+    int done = 0;  // rounds run
+    for (int round = 0; rounds ? round < rounds : round < kMinRounds || (round < kMaxRounds && spent < kRoundsBudget);
+         ++round) {
+      const Result rf = measure([&](double* v) { v[0] = ours(geodesic::Mode::kFast); }, 0);
+      fast = bench::best_of(fast, rf);
+      spent += (std::max)(rf.cpu, 0.0);
+      if (F <= kExactMaxFaces) {
+        const Result rx = measure([&](double* v) { v[0] = ours(geodesic::Mode::kExact); }, exact_limit);
+        ex = bench::best_of(ex, rx);
+        spent += rx.timed_out ? exact_limit : (std::max)(rx.cpu, 0.0);
+      }
       report = false;
-      cg = bench::best_of(cg, measure(
+      const Result rc = measure(
                                   [&](double* out) {
                                     CgalMesh cm;
                                     CGAL::IO::read_polygon_mesh(off, cm);
@@ -102,7 +115,10 @@ int main(int argc, char** argv) {
                                     for (auto v : vertices(cm)) sum += sp.shortest_distance_to_source_points(v).first;
                                     out[0] = sum;
                                   },
-                                  0));
+                                  0);
+      cg = bench::best_of(cg, rc);
+      ++done;
+      spent += (std::max)(rc.cpu, 0.0);
       if (cg.cpu > kOneRoundAbove) break;
     }
     std::remove(off.c_str());
@@ -110,9 +126,9 @@ int main(int argc, char** argv) {
     char exs[32], exr[32];
     if (ex.timed_out) std::snprintf(exs, sizeof exs, "%s", F <= kExactMaxFaces ? ">limit" : "skipped"), std::snprintf(exr, sizeof exr, "-");
     else std::snprintf(exs, sizeof exs, "%.3f", ex.cpu), std::snprintf(exr, sizeof exr, "%.2f", cg.cpu / ex.cpu);
-    std::printf("%-20s %8.0f | %10.3f %8.2f | %10s %8.2f %6s | %10.3f %8.2f | %6.2f     %s   (sum diff %.2e)\n", name.c_str(), F,
+    std::printf("%-20s %8.0f | %10.3f %8.2f | %10s %8.2f %6s | %10.3f %8.2f | %6.2f     %s   (sum diff %.2e, %d rounds)\n", name.c_str(), F,
                 fast.cpu, kb(fast), exs, kb(ex), "", cg.cpu, kb(cg), cg.cpu / fast.cpu, exr,
-                std::fabs(fast.value[0] - cg.value[0]) / cg.value[0]);
+                std::fabs(fast.value[0] - cg.value[0]) / cg.value[0], done);
     std::fflush(stdout);
   }
   return 0;

@@ -1325,8 +1325,6 @@ class Engine {
       }
       if (prune_ && static_cast<std::ptrdiff_t>(i) != sep.item) {
         // Rays reaching C–B are dropped when the window lies wholly left of s,
-        // rays reaching C–A when it lies wholly right of s.
-        // Rays reaching C–B are dropped when the window lies wholly left of s,
         // rays reaching C–A when it lies wholly right of s (signs the
         // intervals settle only: the rule is optional).
         if (right && N::sure(v.p1 - sep.sp) == -1 && no_shorter_to_apex(h, it, sep)) right = false;
