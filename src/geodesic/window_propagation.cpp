@@ -43,7 +43,6 @@ using mesh::HalfedgeMesh;
 using detail::Interval;
 using detail::Bisector;
 using detail::Disc;
-using detail::distance_at;
 using detail::div_positive;
 using detail::frame_length;
 using detail::frame_length_times;
@@ -1090,8 +1089,9 @@ class Engine {
     return {with_lower ? (std::max)(std::atan2(yl, xh) - 1e-12, 0.0) : 0.0, std::atan2(yh, xl) + 1e-12};
   }
 
-  // |(dx, dy)| in true length, (dx, dy) given in a frame scaled by √L2.
-  // 1/L2 of the edge of h, and |(dx, dy)| in true length in frame(h) (frame_length by a product).
+  // 1/L2 of the edge of h; |(dx, dy)| in true length for (dx, dy) in
+  // frame(h), scaled by √L2 (frame_length by a product); the window's
+  // distance at the point of parameter p of that edge.
   const T& inv_sq(Index h) const { return inv_sq_[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   T flen(const T& dx, const T& dy, Index h) const { return detail::frame_length_times(dx, dy, inv_sq(h)); }
   T through(const W& w, const T& p, Index h) const { return w.sigma + flen(w.sx - times_pos(p, geo_.sq(h)), w.sy, h); }
