@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "../exact/upward_sqrt.hpp"
+#include "../exact/upward_interval.hpp"
 
 namespace systole::geodesic::detail {
 
@@ -37,17 +37,7 @@ struct RoundUpward {
 using exact::detail::sqrt_up;  // (the FPU rounding upward)
 
 // x² (tighter than x·x, which does not know both factors are the same).
-inline Interval square(const Interval& x) {
-  double lo, hi;
-  if (x.inf() >= 0) {
-    lo = x.inf(), hi = x.sup();
-  } else if (x.sup() <= 0) {
-    lo = -x.sup(), hi = -x.inf();
-  } else {
-    lo = 0, hi = (std::max)(-x.inf(), x.sup());
-  }
-  return Interval(-((-lo) * lo), hi * hi);
-}
+inline Interval square(const Interval& x) { return exact::detail::square_up(x); }
 
 // s·x for a double s.
 inline Interval scale(double s, const Interval& x) {
@@ -57,11 +47,7 @@ inline Interval scale(double s, const Interval& x) {
 
 // a·b for b ≥ 0 (b.inf() ≥ 0) and a of any sign: each end from one product
 // (the engine's apex heights and squared lengths are such b).
-inline Interval times_by_positive(const Interval& a, const Interval& b) {
-  const double lo = a.inf() >= 0 ? -((-a.inf()) * b.inf()) : -((-a.inf()) * b.sup());
-  const double hi = a.sup() >= 0 ? a.sup() * b.sup() : a.sup() * b.inf();
-  return Interval(lo, hi);
-}
+inline Interval times_by_positive(const Interval& a, const Interval& b) { return exact::detail::times_positive_up(a, b); }
 
 // a / b for b > 0 (b.inf() > 0: the engine's squared lengths).
 inline Interval over_positive(const Interval& a, const Interval& b) {

@@ -14,7 +14,7 @@
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
-#include "../exact/upward_sqrt.hpp"
+#include "../exact/upward_interval.hpp"
 #include "scaled_coordinates.hpp"
 
 namespace systole::geometry {
@@ -315,7 +315,9 @@ bool corner_vector_bounds(const Surface& s, Index h, const SquaredLengthBounds& 
   };
   const UpInterval b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
   x = b + a - c;
-  const UpInterval h16 = 4 * a * b - x * x;
+  // (a, b > 0: their product and x² by the sign-aware inline products; ×4 is exact)
+  const UpInterval ab = exact::detail::times_positive_up(a, b);
+  const UpInterval h16 = UpInterval(4 * ab.inf(), 4 * ab.sup()) - exact::detail::square_up(x);
   if (!(h16.inf() > 0) || !std::isfinite(h16.sup()) || !std::isfinite(x.inf()) || !std::isfinite(x.sup())) return false;
   y = exact::detail::sqrt_up(h16);  // (no rounding-mode switch, unlike CGAL::sqrt)
   return true;
@@ -335,7 +337,8 @@ Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bou
       if (++corners > m.num_halfedges()) return Quick::kUnknown;
       I x, y;
       if (!corner_vector_bounds(s, h, bounds, x, y)) return Quick::kUnknown;
-      I r = re * x - im * y, i = re * y + im * x;
+      // (y > 0: two of the four products by the inline sign-aware one)
+      I r = re * x - exact::detail::times_positive_up(im, y), i = exact::detail::times_positive_up(re, y) + im * x;
       // Rescale by a power of two (exact): the argument is unchanged and the
       // product never overflows.
       const double big = (std::max)((std::max)(std::fabs(r.inf()), std::fabs(r.sup())),
