@@ -56,9 +56,13 @@ inline Interval over_positive(const Interval& a, const Interval& b) {
   return Interval(lo, hi);
 }
 
-// √((dx² + dy²)/L2) for L2 > 0, fused: the squares' ends from |dx| and |dy|
-// (no sign cases for the sum), one quotient per end, one root per end.
-inline Interval length_over(const Interval& dx, const Interval& dy, const Interval& L2) {
+// √((dx² + dy²)·k) for a factor k > 0, fused: the squares' ends from |dx|
+// and |dy| (no sign cases for the sum), one scaling per end, one root per
+// end. up(S) is S·k rounded up with k's upper end; down(N), for N ≤ 0 an
+// upper bound of −S, is N·k rounded up with k's lower end (so −down(N) is a
+// lower bound of S·k).
+template <class Up, class Down>
+Interval scaled_length(const Interval& dx, const Interval& dy, Up&& up, Down&& down) {
   auto abs_ends = [](const Interval& x, double& lo, double& hi) {
     if (x.inf() >= 0) lo = x.inf(), hi = x.sup();
     else if (x.sup() <= 0) lo = -x.sup(), hi = -x.inf();
@@ -67,34 +71,23 @@ inline Interval length_over(const Interval& dx, const Interval& dy, const Interv
   double xl, xh, yl, yh;
   abs_ends(dx, xl, xh);
   abs_ends(dy, yl, yh);
-  const double hi = std::sqrt((xh * xh + yh * yh) / L2.inf());  // every step rounded up
+  const double hi = std::sqrt(up(xh * xh + yh * yh));  // every step rounded up
   // lower end: each step rounded down by negation, then the root's predecessor
-  const double q = -(((-xl) * xl + (-yl) * yl) / L2.sup());
+  const double q = -down((-xl) * xl + (-yl) * yl);
   if (!(hi >= 0)) return Interval(0, std::numeric_limits<double>::infinity());  // NaN: no information
   if (!(q > 0)) return Interval(0, hi);
   const double r = std::sqrt(q);
   return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
 }
-
-// length_over with an enclosure inv of 1/L2 (inv.inf() > 0): products
-// instead of quotients (the quotient's latency is on the path of every
-// distance the engine forms).
+// √((dx² + dy²)/L2) for L2 > 0.
+inline Interval length_over(const Interval& dx, const Interval& dy, const Interval& L2) {
+  return scaled_length(dx, dy, [&](double x) { return x / L2.inf(); }, [&](double n) { return n / L2.sup(); });
+}
+// The same from an enclosure inv of 1/L2 (inv.inf() > 0): products instead
+// of quotients (the quotient's latency is on the path of every distance the
+// engine forms).
 inline Interval length_times(const Interval& dx, const Interval& dy, const Interval& inv) {
-  auto abs_ends = [](const Interval& x, double& lo, double& hi) {
-    if (x.inf() >= 0) lo = x.inf(), hi = x.sup();
-    else if (x.sup() <= 0) lo = -x.sup(), hi = -x.inf();
-    else lo = 0, hi = (std::max)(-x.inf(), x.sup());
-  };
-  double xl, xh, yl, yh;
-  abs_ends(dx, xl, xh);
-  abs_ends(dy, yl, yh);
-  const double hi = std::sqrt((xh * xh + yh * yh) * inv.sup());  // every step rounded up
-  // lower end: (−xl·xl − yl·yl) rounded up bounds −S from above; times inv.inf() > 0, rounded up, then negated
-  const double q = -(((-xl) * xl + (-yl) * yl) * inv.inf());
-  if (!(hi >= 0)) return Interval(0, std::numeric_limits<double>::infinity());  // NaN: no information
-  if (!(q > 0)) return Interval(0, hi);
-  const double r = std::sqrt(q);
-  return Interval(std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1), hi);
+  return scaled_length(dx, dy, [&](double x) { return x * inv.sup(); }, [&](double n) { return n * inv.inf(); });
 }
 // An enclosure of 1/L2 for L2 > 0 (the FPU rounding upward: the lower end through a negation).
 inline Interval reciprocal_positive(const Interval& L2) { return Interval(-((-1.0) / L2.sup()), 1.0 / L2.inf()); }
