@@ -1130,11 +1130,23 @@ class Engine {
     // intervals, nor replayed where the intervals cannot tell (a tie keeps
     // the window too). Most windows are kept (94% on fandisk).
     bool try_x = dist_[static_cast<size_t>(X)].has_value(), try_y = dist_[static_cast<size_t>(Y)].has_value();
+    // In doubles σ + |(dx, dy)| > D is tested without the root:
+    // D − σ < 0, or (dx² + dy²)/L2 > (D − σ)².
+    auto longer = [](double sigma, double dx, double dy, double inv, double D) {
+      const double r = D - sigma;
+      return r < 0 || (dx * dx + dy * dy) * inv > r * r;
+    };
+    if constexpr (std::is_same_v<T, double>) {  // fast mode: that test is the decision
+      const double l2 = L2, l = len(m_.edge(g)), inv = inv_sq(g);
+      if (try_x && longer(v.sigma, v.sx - v.p1 * l2, v.sy, inv, *dist_[static_cast<size_t>(X)] + v.p1 * l)) return true;
+      if (try_y && longer(v.sigma, v.sx - v.p0 * l2, v.sy, inv, *dist_[static_cast<size_t>(Y)] + (1 - v.p0) * l)) return true;
+      return false;
+    }
     if constexpr (std::is_same_v<T, Interval>) {
       const double l2 = N::approx(L2), sx = N::approx(v.sx), sy = N::approx(v.sy), s = N::approx(v.sigma);
       const double p0 = N::approx(v.p0), p1 = N::approx(v.p1), l = N::approx(len(m_.edge(g))), inv = N::approx(inv_sq(g));
-      if (try_x) try_x = s + frame_length_times(sx - p1 * l2, sy, inv) > N::approx(*dist_[static_cast<size_t>(X)]) + p1 * l;
-      if (try_y) try_y = s + frame_length_times(sx - p0 * l2, sy, inv) > N::approx(*dist_[static_cast<size_t>(Y)]) + (1 - p0) * l;
+      if (try_x) try_x = longer(s, sx - p1 * l2, sy, inv, N::approx(*dist_[static_cast<size_t>(X)]) + p1 * l);
+      if (try_y) try_y = longer(s, sx - p0 * l2, sy, inv, N::approx(*dist_[static_cast<size_t>(Y)]) + (1 - p0) * l);
     }
     if (try_x) {
       T diff = through(v, v.p1, g) - (*dist_[static_cast<size_t>(X)] + times_pos(v.p1, len(m_.edge(g))));
