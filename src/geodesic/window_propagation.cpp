@@ -41,9 +41,6 @@ namespace systole::geodesic {
 namespace {
 using mesh::HalfedgeMesh;
 using detail::Interval;
-using detail::Bisector;
-using detail::Disc;
-using detail::div_positive;
 using detail::frame_length;
 using detail::frame_length_times;
 using detail::squared;
