@@ -50,16 +50,49 @@ class IndexedHeap {
     const Entry last = heap_.back();
     heap_.pop_back();
     if (!heap_.empty()) {
-      heap_.front() = last;
-      pos_[last.id] = 0;
-      sift_down(0);
+      // Floyd's bottom-up pop: the hole at the root goes down the path of
+      // least children to a leaf, with no comparison against the last
+      // entry, which then rises from there — it belongs near the bottom, so
+      // it rises a step or two, where sifting it down from the root compared
+      // it at every level, each comparison a coin flip for the branch
+      // predictor.
+      std::uint32_t i = 0;
+      const std::uint32_t n = static_cast<std::uint32_t>(heap_.size());
+      for (;;) {
+        const std::uint32_t first = 4 * i + 1;
+        if (first >= n) break;
+        const std::uint32_t best = least_child(first, n);
+        place(i, heap_[best]);
+        i = best;
+      }
+      heap_[i] = last;
+      sift_up(i);
     }
     return e;
   }
 
  private:
   static constexpr std::uint32_t kAbsent = 0xffffffffu;
-  static bool before(const Entry& a, const Entry& b) { return a.key < b.key || (a.key == b.key && a.id < b.id); }
+  // (bitwise, not short-circuit: the choices below compile to conditional
+  // moves, not branches)
+  static bool before(const Entry& a, const Entry& b) { return (a.key < b.key) | ((a.key == b.key) & (a.id < b.id)); }
+  // a when !b_first, else b — by arithmetic, which the compiler cannot turn
+  // back into a branch.
+  static std::uint32_t pick(std::uint32_t a, std::uint32_t b, bool b_first) {
+    return a + (b - a) * static_cast<std::uint32_t>(b_first);
+  }
+  // The least of the children of a node, from its first child (< n): a
+  // tournament of pairs when it has all four, without branches.
+  std::uint32_t least_child(std::uint32_t first, std::uint32_t n) const {
+    if (first + 4 <= n) [[likely]] {
+      const std::uint32_t a = pick(first, first + 1, before(heap_[first + 1], heap_[first]));
+      const std::uint32_t b = pick(first + 2, first + 3, before(heap_[first + 3], heap_[first + 2]));
+      return pick(a, b, before(heap_[b], heap_[a]));
+    }
+    std::uint32_t best = first;
+    for (std::uint32_t c = first + 1; c < n; ++c) best = pick(best, c, before(heap_[c], heap_[best]));
+    return best;
+  }
   void place(std::uint32_t i, const Entry& e) {
     heap_[i] = e;
     pos_[e.id] = i;
@@ -80,10 +113,7 @@ class IndexedHeap {
     for (;;) {
       const std::uint32_t first = 4 * i + 1;
       if (first >= n) break;
-      std::uint32_t best = first;
-      const std::uint32_t end = first + 4 < n ? first + 4 : n;
-      for (std::uint32_t c = first + 1; c < end; ++c)
-        if (before(heap_[c], heap_[best])) best = c;
+      const std::uint32_t best = least_child(first, n);
       if (!before(heap_[best], e)) break;
       place(i, heap_[best]);
       i = best;
