@@ -73,8 +73,7 @@ class IndexedHeap {
 
  private:
   static constexpr std::uint32_t kAbsent = 0xffffffffu;
-  // (bitwise, not short-circuit: the choices below compile to conditional
-  // moves, not branches)
+  // (bitwise, not short-circuit: the comparison itself takes no branch)
   static bool before(const Entry& a, const Entry& b) { return (a.key < b.key) | ((a.key == b.key) & (a.id < b.id)); }
   // a when !b_first, else b — by arithmetic, which the compiler cannot turn
   // back into a branch.
