@@ -132,6 +132,9 @@ class Engine {
     Window w;
     std::int8_t o0, o1;  // orientation of C w.r.t. the rays through p0 and p1
     T to_apex;           // distance to C through the window (straight when C is in its cone)
+    // Exact mode: whether to_apex is made yet for a window whose cone misses
+    // C (bent_to_apex in intervals is wanted only where doubles cannot tell)
+    bool bent_made = false;
   };
   // The one-angle-one-split separator of a batch: a way to C of length
   // `value` crossing the edge at parameter sp; `own` when it is C's recorded
@@ -1310,11 +1313,21 @@ class Engine {
       double best = std::numeric_limits<double>::infinity();
       for (size_t i = 0; i < batch_.size(); ++i) {
         Item& it = batch_[i];
-        if (!(it.o0 <= 0 && it.o1 >= 0)) it.to_apex = bent_to_apex(h, it);
-        double a = N::approx(it.to_apex);
+        double a;
+        if (it.o0 <= 0 && it.o1 >= 0) {
+          a = N::approx(it.to_apex);
+        } else if constexpr (std::is_same_v<T, Interval>) {
+          a = bent_to_apex_approx(h, it);  // (any real way to C makes a sound separator)
+        } else {
+          it.to_apex = bent_to_apex(h, it);
+          a = N::approx(it.to_apex);
+        }
         if (a < best) best = a, sep.item = static_cast<std::ptrdiff_t>(i);
       }
-      const Item& b = batch_[static_cast<size_t>(sep.item)];
+      Item& b = batch_[static_cast<size_t>(sep.item)];
+      if constexpr (std::is_same_v<T, Interval>) {
+        if (!(b.o0 <= 0 && b.o1 >= 0)) b.to_apex = bent_to_apex(h, b), b.bent_made = true;
+      }
       sep.value = b.to_apex;
       const bool split = b.o0 <= 0 && b.o1 >= 0;
       sep.sp = split ? geo_.hit(b.w.v.sx, b.w.v.sy, cx, cy, L2) : b.o0 > 0 ? b.w.v.p0 : b.w.v.p1;
@@ -1430,9 +1443,31 @@ class Engine {
     T dx = apex_x_[static_cast<size_t>(h)] - times_pos(p, L2), dy = apex_y_[static_cast<size_t>(h)];
     return through(v, p, h) + flen(dx, dy, h);
   }
+  // The same in doubles (exact mode's approximation of it).
+  double bent_to_apex_approx(Index h, const Item& it) const {
+    const W& v = it.w.v;
+    const double l2 = N::approx(geo_.sq(h)), inv = N::approx(inv_sq(h));
+    const double px = N::approx(it.o0 > 0 ? v.p0 : v.p1) * l2;
+    const double sx = N::approx(v.sx) - px, sy = N::approx(v.sy);
+    const double ax = N::approx(apex_x_[static_cast<size_t>(h)]) - px, ay = N::approx(apex_y_[static_cast<size_t>(h)]);
+    return N::approx(v.sigma) + std::sqrt((sx * sx + sy * sy) * inv) + std::sqrt((ax * ax + ay * ay) * inv);
+  }
   // Whether the window's shortest way to C is surely no shorter than the separator's.
   bool no_shorter_to_apex(Index h, Item& it, const Sep& sep) {
-    if (!(it.o0 <= 0 && it.o1 >= 0) && sep.own) it.to_apex = bent_to_apex(h, it);
+    if (!(it.o0 <= 0 && it.o1 >= 0)) {
+      if constexpr (std::is_same_v<T, Interval>) {
+        if (!it.bent_made) {
+          // Answering no never costs more than a pruning missed, so the
+          // intervals are made only where the doubles do not find this way
+          // shorter than the separator's.
+          if (bent_to_apex_approx(h, it) < N::approx(sep.value)) return false;
+          it.to_apex = bent_to_apex(h, it);
+          it.bent_made = true;
+        }
+      } else if (sep.own) {
+        it.to_apex = bent_to_apex(h, it);
+      }
+    }
     int s = N::sure(it.to_apex - sep.value);
     return s == 0 || s == 1;
   }
