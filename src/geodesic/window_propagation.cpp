@@ -1443,14 +1443,13 @@ class Engine {
     T dx = apex_x_[static_cast<size_t>(h)] - times_pos(p, L2), dy = apex_y_[static_cast<size_t>(h)];
     return through(v, p, h) + flen(dx, dy, h);
   }
-  // The same in doubles (exact mode's approximation of it).
+  // The same in doubles (exact mode's approximation of it: fast mode's
+  // lengths on the values' approximations).
   double bent_to_apex_approx(Index h, const Item& it) const {
     const W& v = it.w.v;
-    const double l2 = N::approx(geo_.sq(h)), inv = N::approx(inv_sq(h));
-    const double px = N::approx(it.o0 > 0 ? v.p0 : v.p1) * l2;
-    const double sx = N::approx(v.sx) - px, sy = N::approx(v.sy);
-    const double ax = N::approx(apex_x_[static_cast<size_t>(h)]) - px, ay = N::approx(apex_y_[static_cast<size_t>(h)]);
-    return N::approx(v.sigma) + std::sqrt((sx * sx + sy * sy) * inv) + std::sqrt((ax * ax + ay * ay) * inv);
+    const double inv = N::approx(inv_sq(h)), px = N::approx(it.o0 > 0 ? v.p0 : v.p1) * N::approx(geo_.sq(h));
+    return N::approx(v.sigma) + frame_length_times(N::approx(v.sx) - px, N::approx(v.sy), inv) +
+           frame_length_times(N::approx(apex_x_[static_cast<size_t>(h)]) - px, N::approx(apex_y_[static_cast<size_t>(h)]), inv);
   }
   // Whether the window's shortest way to C is surely no shorter than the separator's.
   bool no_shorter_to_apex(Index h, Item& it, const Sep& sep) {
