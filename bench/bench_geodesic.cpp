@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
                                   [&](double* out) {
                                     CgalMesh cm;
                                     CGAL::IO::read_polygon_mesh(off, cm);
+                                    bench::restart_clock();  // reading text is not CGAL's job (ours starts from a built surface too)
                                     SP sp(cm);
                                     sp.add_source_point(*vertices(cm).begin());
                                     double sum = 0;

@@ -152,8 +152,17 @@ struct Result {
   bool timed_out = false;
 };
 
+/// The CPU clock a measurement counts from; a body restarts it after work
+/// that is not part of the job (CGAL's reading of its input file).
+inline std::clock_t& clock_start() {
+  static std::clock_t c0 = 0;
+  return c0;
+}
+inline void restart_clock() { clock_start() = std::clock(); }
+
 /// Runs body(values) in a forked child with an optional time limit; body
-/// fills up to four numbers to report and its CPU time is measured.
+/// fills up to four numbers to report and its CPU time is measured (from the
+/// start, or from its last restart_clock()).
 template <class F>
 Result measure(F body, int limit_s) {
   int fd[2];
@@ -164,9 +173,9 @@ Result measure(F body, int limit_s) {
     if (limit_s > 0) alarm(static_cast<unsigned>(limit_s));
     long start = rss_kb();
     double msg[7] = {0, 0, 0, 0, 0, 0, 0};
-    std::clock_t c0 = std::clock();
+    restart_clock();
     body(msg + 2);
-    msg[0] = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    msg[0] = double(std::clock() - clock_start()) / CLOCKS_PER_SEC;
     msg[1] = double(rss_kb("VmHWM:") - start);
     (void)!write(fd[1], msg, sizeof msg);
     _exit(0);
