@@ -48,8 +48,8 @@ struct Tables {
   d::PerElement<Expr> sqE, rootE;
   d::PerElement<Interval> sqI, rootI;
   explicit Tables(const Face& f) {
-    std::vector<Expr> sq(static_cast<size_t>(m.num_edges()));
-    std::vector<Interval> sqi(sq.size());
+    d::Table<Expr> sq(static_cast<size_t>(m.num_edges()));
+    d::Table<Interval> sqi(sq.size());
     Rational len2[3];  // squared length opposite each corner
     for (Index e = 0; e < m.num_edges(); ++e) {
       const Index h = HalfedgeMesh::halfedge(e, 0);

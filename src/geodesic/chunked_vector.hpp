@@ -3,15 +3,17 @@
 // A std::vector that outgrows its capacity copies into one twice as large,
 // so for a moment it holds both (the history of a solve on 832K faces has
 // some 20M records; with this and smaller records, exact mode's peak went
-// from 2.18 to 1.78 KB per face). Blocks never move,
-// and a block's untouched tail costs address space only (the records are
-// trivially constructible: new T[] leaves the memory as the kernel gave it).
+// from 2.18 to 1.78 KB per face). Blocks never move, and a block's untouched
+// tail costs address space only (the records are trivially constructible:
+// the memory stays as the kernel gave it until written). Blocks of 2 MB and
+// more are in huge pages (huge_pages.hpp).
 #pragma once
 
 #include <cstddef>
-#include <memory>
 #include <type_traits>
 #include <vector>
+
+#include "huge_pages.hpp"
 
 namespace systole::geodesic::detail {
 
@@ -21,8 +23,18 @@ class ChunkedVector {
   static constexpr std::size_t kBlock = std::size_t(1) << kLogBlock;
 
  public:
+  ChunkedVector() = default;
+  ChunkedVector(const ChunkedVector&) = delete;
+  ChunkedVector& operator=(const ChunkedVector&) = delete;
+  ~ChunkedVector() {
+    HugePageAllocator<T> a;
+    for (T* b : blocks_) a.deallocate(b, kBlock);
+  }
   void push_back(const T& x) {
-    if ((size_ & (kBlock - 1)) == 0) blocks_.emplace_back(new T[kBlock]);
+    if ((size_ & (kBlock - 1)) == 0) {
+      blocks_.reserve(blocks_.size() + 1);  // (so the push below cannot throw and leak the block)
+      blocks_.push_back(HugePageAllocator<T>().allocate(kBlock));
+    }
     blocks_.back()[size_ & (kBlock - 1)] = x;
     ++size_;
   }
@@ -31,7 +43,7 @@ class ChunkedVector {
   const T& operator[](std::size_t i) const { return blocks_[i >> kLogBlock][i & (kBlock - 1)]; }
 
  private:
-  std::vector<std::unique_ptr<T[]>> blocks_;
+  std::vector<T*> blocks_;
   std::size_t size_ = 0;
 };
 

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "huge_pages.hpp"
+
 namespace systole::geodesic::detail {
 
 // Values by edge or face, either all given or each made on first use: exact
@@ -18,7 +20,7 @@ namespace systole::geodesic::detail {
 template <class U>
 class PerElement {
  public:
-  void assign(std::vector<U> v) {
+  void assign(Table<U> v) {
     v_ = std::move(v);
     made_.clear();
     n_ = 0;
@@ -44,7 +46,7 @@ class PerElement {
     if (it == made_.end()) it = made_.emplace(i, make_(i)).first;
     return it->second;
   }
-  std::vector<U> v_;
+  Table<U> v_;
   mutable std::unordered_map<size_t, U> made_;
   size_t n_ = 0;  // 0: all given
   std::function<U(size_t)> make_;

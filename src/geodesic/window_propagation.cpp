@@ -30,6 +30,7 @@
 #include "chunked_vector.hpp"
 #include "continuation_sector.hpp"
 #include "engine_interval.hpp"
+#include "huge_pages.hpp"
 #include "indexed_heap.hpp"
 #include "number_policies.hpp"
 #include "per_element.hpp"
@@ -40,7 +41,9 @@ namespace systole::geodesic {
 
 namespace {
 using mesh::HalfedgeMesh;
+using detail::ArenaAllocator;
 using detail::Interval;
+using detail::Table;
 using detail::frame_length;
 using detail::frame_length_times;
 using detail::squared;
@@ -157,7 +160,7 @@ class Engine {
         geoE_{m_, sqE_, rootE_},
         geoB_{m_, sqB_, rootB_} {
     const size_t E = static_cast<size_t>(m_.num_edges()), F = static_cast<size_t>(m_.num_faces());
-    std::vector<T> sq, roots;
+    Table<T> sq(in_arena()), roots(in_arena());
     sq.reserve(E);
     for (Index e = 0; e < m_.num_edges(); ++e) sq.push_back(N::from(s.squared_length(e)));
     sq_.assign(std::move(sq));
@@ -174,10 +177,11 @@ class Engine {
       ToNearest n;
       return exact::Ball(rootE_[f]);
     });
-    len_.resize(E);
-    have_len_.assign(E, 0);
+    make(len_, E, T{});
+    make(have_len_, E, char(0));
     roots.reserve(F);
     [[maybe_unused]] RoundingFor<N> mode;
+    inv_sq_ = Table<T>(in_arena());
     inv_sq_.reserve(E);
     for (size_t e = 0; e < E; ++e) inv_sq_.push_back(detail::reciprocal(sq_[e]));
     for (Index f = 0; f < m_.num_faces(); ++f) {
@@ -189,7 +193,7 @@ class Engine {
     // The apex of every face in the frame of each of its halfedges.
     const size_t H = 2 * E;
     {
-      std::vector<T> ax(H), ay(H);
+      Table<T> ax(H, in_arena()), ay(H, in_arena());
       for (Index h = 0; h < static_cast<Index>(H); ++h)
         if (!m_.is_boundary(h)) geo_.apex_of(h, ax[static_cast<size_t>(h)], ay[static_cast<size_t>(h)]);
       apex_x_.assign(std::move(ax));
@@ -210,21 +214,21 @@ class Engine {
     });
     geoE_.apex_x = &apexE_x_;
     geoE_.apex_y = &apexE_y_;
-    head_.assign(H, -1);
-    list_key_.assign(H, std::numeric_limits<double>::infinity());
+    make(head_, H, std::int32_t(-1));
+    make(list_key_, H, std::numeric_limits<double>::infinity());
     const size_t V = static_cast<size_t>(m_.num_vertices());
-    dist_.assign(V, std::nullopt);
-    dr_.assign(V, -1);
-    dist_approx_.assign(V, std::numeric_limits<double>::infinity());
-    label_.assign(V, -1);
+    make(dist_, V, std::optional<T>());
+    make(dr_, V, std::int32_t(-1));
+    make(dist_approx_, V, std::numeric_limits<double>::infinity());
+    make(label_, V, -1);
     queue_.reset(2 * (std::max)(H, V) + 2);
-    settled_.assign(V, 0);
-    is_source_.assign(V, 0);
-    prov_.assign(V, Prov{});
-    sep_h_.assign(V, mesh::kNone);
-    sep_hist_.assign(V, -1);
-    sep_sp_.assign(V, N::zero());
-    arrive_edge_.assign(V, mesh::kNone);
+    make(settled_, V, char(0));
+    make(is_source_, V, char(0));
+    make(prov_, V, Prov{});
+    make(sep_h_, V, mesh::kNone);
+    make(sep_hist_, V, std::int32_t(-1));
+    make(sep_sp_, V, N::zero());
+    make(arrive_edge_, V, mesh::kNone);
     face_queries_.resize(static_cast<size_t>(m_.num_faces()));
   }
 
@@ -429,8 +433,8 @@ class Engine {
     ball_drs_.clear();
   }
 
-  std::vector<double>& dist_approx() { return dist_approx_; }
-  std::vector<int>& labels() { return label_; }
+  const Table<double>& dist_approx() const { return dist_approx_; }
+  const Table<int>& labels() const { return label_; }
   bool reached(Index v) const { return dist_[static_cast<size_t>(v)].has_value(); }
   /// Exact distance of vertex v (replayed from its record when filtered).
   Expr exact_vertex(Index v) {
@@ -2097,28 +2101,40 @@ class Engine {
   Geo<T> geo_;
   Geo<Expr> geoE_;
   Geo<exact::Ball> geoB_;
+  // The tables by vertex, edge and halfedge, in huge pages (huge_pages.hpp):
+  // declared before them, so it goes after them.
+  detail::HugeArena arena_;
+  template <class X>
+  ArenaAllocator<X> in_arena() {
+    return ArenaAllocator<X>(&arena_);
+  }
+  ArenaAllocator<T> in_arena() { return in_arena<T>(); }
+  template <class X>
+  void make(Table<X>& t, size_t n, const X& x) {
+    t = Table<X>(n, x, in_arena<X>());
+  }
   PerElement<T> sq_, root_h_;
-  std::vector<T> inv_sq_;  // by edge: 1/L2 (an enclosure in exact mode), for products instead of quotients
-  std::vector<T> len_;
+  Table<T> inv_sq_;  // by edge: 1/L2 (an enclosure in exact mode), for products instead of quotients
+  Table<T> len_;
   PerElement<Expr> sqE_, rootE_, apexE_x_, apexE_y_;  // exact values (replays, paths), made on first use
   PerElement<T> apex_x_, apex_y_;  // by halfedge: the apex of its face in its frame
-  std::vector<char> have_len_;
-  std::vector<std::optional<T>> dist_;
-  std::vector<std::int32_t> dr_;
-  std::vector<double> dist_approx_;
-  std::vector<int> label_;
-  std::vector<char> settled_, is_source_;
-  std::vector<Prov> prov_;
+  Table<char> have_len_;
+  Table<std::optional<T>> dist_;
+  Table<std::int32_t> dr_;
+  Table<double> dist_approx_;
+  Table<int> label_;
+  Table<char> settled_, is_source_;
+  Table<Prov> prov_;
   // One-angle-one-split separator of each vertex C: when C's distance came
   // straight from a window on halfedge sep_h_[C] (C its apex), that window's
   // record and the parameter where its ray to C crosses edge(sep_h_[C]).
-  std::vector<Index> sep_h_;
-  std::vector<std::int32_t> sep_hist_;
-  std::vector<T> sep_sp_;
+  Table<Index> sep_h_;
+  Table<std::int32_t> sep_hist_;
+  Table<T> sep_sp_;
   // A vertex's way in when it came along an edge (prov_ kFromVertex): that
   // edge, out of it; or straight from a source point in one of its faces
   // (kFromPoint): the corner and the direction, as in continuation_sector.
-  std::vector<Index> arrive_edge_;
+  Table<Index> arrive_edge_;
   struct PointWay {
     Index v, corner;
     T x, y;
@@ -2131,10 +2147,10 @@ class Engine {
   std::vector<double> corner_hi_, ahead_end_, behind_start_;
   size_t sector_j_ = 0;  // the corner of the way in (continuation_sector)
   // Windows: a pool, one singly linked list per halfedge, processed a list at a time.
-  std::vector<Window> pool_;
+  detail::BigVector<Window> pool_;
   std::vector<std::int32_t> free_;
-  std::vector<std::int32_t> head_;
-  std::vector<double> list_key_;  // smallest key of the windows in the list
+  Table<std::int32_t> head_;
+  Table<double> list_key_;  // smallest key of the windows in the list
   detail::IndexedHeap queue_;
   std::vector<Item> batch_;
   std::int32_t roots_ = 0;  // spawns so far (Window::root)
@@ -2146,9 +2162,9 @@ class Engine {
   std::vector<size_t> order_, rank_;  // the batch sorted by start, and each window's place
   std::vector<double> reach_;         // farthest end among the first r + 1 in that order
   std::vector<char> dead_;
-  detail::ChunkedVector<Hist> hist_;
+  detail::ChunkedVector<Hist, 18> hist_;  // (3 MB blocks: in huge pages)
   std::vector<RootRec> roots_rec_;
-  std::vector<DR> drs_;
+  detail::BigVector<DR> drs_;
   std::unordered_map<std::int32_t, WE> exact_windows_;
   std::unordered_map<std::int32_t, WindowValues<exact::Ball>> ball_windows_;
   std::unordered_map<std::int32_t, Image<Expr>> exact_images_;  // by record that changed the frame
@@ -2178,8 +2194,8 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);
   e.run(opt);
   const size_t V = static_cast<size_t>(s.mesh().num_vertices());
-  out.value = e.dist_approx();
-  out.nearest_source = e.labels();
+  out.value.assign(e.dist_approx().begin(), e.dist_approx().end());
+  out.nearest_source.assign(e.labels().begin(), e.labels().end());
   out.lower = out.value;
   out.upper = out.value;
   if (opt.mode != Mode::kFast) {

@@ -41,7 +41,7 @@ struct Geo {
   // 1/L2 by edge (an enclosure for intervals), when the engine keeps it:
   // exact mode's disc maps multiply by it instead of dividing. (Fast mode's
   // maps by products measured no faster than its quotients.)
-  const std::vector<U>* inv_sq_by_edge = nullptr;
+  const Table<U>* inv_sq_by_edge = nullptr;
 
   const U& sq(Index h) const { return sq_by_edge[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   const U& root(Index f) const { return root_by_face[static_cast<size_t>(f)]; }
