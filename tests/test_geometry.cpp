@@ -275,6 +275,8 @@ TEST(Geometry, HeronAndTriangleInequality) {
   mesh::HalfedgeMesh m = mesh::HalfedgeMesh::from_gluing(3, {{0, 1, 2}});
   Surface s(m, std::vector<Expr>{Expr(9), Expr(16), Expr(25)});
   EXPECT_EQ(s.heron16(0).rational(), Rational(16 * 36));  // area 6
+  ASSERT_TRUE(s.heron16_rational(0).has_value());
+  EXPECT_EQ(*s.heron16_rational(0), Rational(16 * 36));
   EXPECT_EQ(exact::compare(s.total_area(), Expr(6)), 0);
   EXPECT_THROW(Surface(m, std::vector<Expr>{Expr(1), Expr(1), Expr(9)}), InvalidInput);
   // Equality (degenerate) is accepted and has zero area.

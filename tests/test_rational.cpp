@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "systole/errors.hpp"
 #include "systole/exact/rational.hpp"
@@ -59,4 +60,22 @@ TEST(Rational, SignOfSumOfSquareRoots) {
   EXPECT_EQ(sign_sum_sqrt(1, 8, -2, 2), 0);
   EXPECT_EQ(sign_sum_sqrt(0, 8, -2, 0), 0);
   EXPECT_EQ(sign_sum_sqrt(-1, 5, 0, 2), -1);
+}
+
+TEST(Rational, EnclosuresHoldTheValueAndAreExactForDoubles) {
+  double lo, hi;
+  for (const Rational& q : std::vector<Rational>{Rational(1, 3), Rational(-2, 7), Rational(10000031, 3), Rational(1, 3000000021)}) {
+    rational_enclosure(q, lo, hi);
+    EXPECT_LT(lo, hi) << q.get_str();
+    EXPECT_LE(rational_from_double(lo), q) << q.get_str();
+    EXPECT_GE(rational_from_double(hi), q) << q.get_str();
+    EXPECT_LE(std::nextafter(std::nextafter(lo, INFINITY), INFINITY), hi) << q.get_str();  // at most two ulps wide
+  }
+  for (double d : {0.5, -0.1, 3.0, 1e-300}) {  // doubles are their own enclosure
+    rational_enclosure(rational_from_double(d), lo, hi);
+    EXPECT_EQ(lo, d);
+    EXPECT_EQ(hi, d);
+  }
+  rational_enclosure(Rational(mpz_class(1) << 2000, 3), lo, hi);  // past the double range
+  EXPECT_EQ(hi, INFINITY);
 }

@@ -57,33 +57,12 @@ std::uint64_t hash_rational(const Rational& q) {
   return h;
 }
 
-void rational_interval(const Rational& q, double& lo, double& hi) {
-  double d = q.get_d();  // truncates toward zero
-  if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<double>::max()) {
-    lo = -std::numeric_limits<double>::infinity();
-    hi = std::numeric_limits<double>::infinity();
-    return;
-  }
-  // Only a dyadic rational (denominator a power of two) can be a double:
-  // the round trip, which allocates, is for those alone.
-  const mpz_srcptr den = q.get_den_mpz_t();
-  if (mpz_scan1(den, 0) + 1 == mpz_sizeinbase(den, 2)) {
-    Rational back;
-    mpq_set_d(back.get_mpq_t(), d);
-    if (back == q) {
-      lo = hi = d;
-      return;
-    }
-  }
-  lo = std::nextafter(d, -std::numeric_limits<double>::infinity());
-  hi = std::nextafter(d, std::numeric_limits<double>::infinity());
-}
 
 Interval interval_of(const Node* n) { return Interval(n->lo, n->hi); }
 
 void compute_interval(Node* n) {
   if (n->op == Op::kRational) {
-    rational_interval((*n->q), n->lo, n->hi);
+    rational_enclosure((*n->q), n->lo, n->hi);
     return;
   }
   Interval r;

@@ -94,6 +94,28 @@ Rational rational_from_double(double d) {
   return q;
 }
 
+void rational_enclosure(const Rational& q, double& lo, double& hi) {
+  double d = q.get_d();  // truncates toward zero
+  if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<double>::max()) {
+    lo = -std::numeric_limits<double>::infinity();
+    hi = std::numeric_limits<double>::infinity();
+    return;
+  }
+  // Only a dyadic rational (denominator a power of two) can be a double:
+  // the round trip, which allocates, is for those alone.
+  const mpz_srcptr den = q.get_den_mpz_t();
+  if (mpz_scan1(den, 0) + 1 == mpz_sizeinbase(den, 2)) {
+    Rational back;
+    mpq_set_d(back.get_mpq_t(), d);
+    if (back == q) {
+      lo = hi = d;
+      return;
+    }
+  }
+  lo = std::nextafter(d, -std::numeric_limits<double>::infinity());
+  hi = std::nextafter(d, std::numeric_limits<double>::infinity());
+}
+
 double to_double(const Rational& q) {
   // mpq_get_d truncates; round to nearest through MPFR-free long division:
   // compare against the two neighbouring doubles exactly.

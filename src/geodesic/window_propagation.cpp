@@ -229,7 +229,16 @@ class Engine {
     make(sep_hist_, V, std::int32_t(-1));
     make(sep_sp_, V, N::zero());
     make(arrive_edge_, V, mesh::kNone);
-    face_queries_.resize(static_cast<size_t>(m_.num_faces()));
+    // Lists that grow: in the arena too, reserved for what the meshes of the
+    // benchmark use (windows alive at once 0.15-0.7 V, distance records
+    // 1.2-1.9 V, spawns 0.45-0.55 V), so they seldom outgrow it (a table
+    // that does leaves its old storage in the arena).
+    reserve(pool_, V / 2 + 64);
+    reserve(free_, V / 2 + 64);
+    if (keep_history_) {  // (fast mode keeps no records unless asked for paths)
+      reserve(drs_, 2 * V + 64);
+      reserve(roots_rec_, 3 * V / 4 + 64);
+    }
   }
 
   void add_source(const SurfacePoint& given, int src) {
@@ -256,6 +265,7 @@ class Engine {
     qprov_.emplace_back();
     qlabel_.push_back(-1);
     if (q.kind == SurfacePoint::Kind::kVertex) return;  // answered by the vertex distance
+    if (face_queries_.empty()) face_queries_.resize(static_cast<size_t>(m_.num_faces()));
     for (auto& [h0, w] : face_weights<N>(q)) {
       Index f = m_.face(h0);
       face_queries_[static_cast<size_t>(f)].push_back(Query{i, f, h0, w});
@@ -494,6 +504,21 @@ class Engine {
     const T q = T(4) * a * b - squared(x);
     if (q.inf() > 0 && q.sup() - q.inf() <= 0x1p-44 * q.inf()) return sqrt_up(q);
     ToNearest n;
+    // Rational squared lengths (every embedded mesh): the enclosure
+    // exact::sqrt(heron16) would get, from the rational h itself, without
+    // making expression nodes: their inserts into the shared table of
+    // rationals cost a solve in a forked child ~350 copy-on-write faults on
+    // camel's 540 such faces (the table is the parent's).
+    if (const std::optional<exact::Rational> h16 = s_.heron16_rational(f)) {
+      exact::Rational root;
+      double lo, hi;
+      if (exact::rational_sqrt(*h16, &root)) {
+        exact::rational_enclosure(root, lo, hi);
+        return Interval(lo, hi);
+      }
+      exact::rational_enclosure(*h16, lo, hi);
+      return CGAL::sqrt(Interval((std::max)(0.0, lo), (std::max)(0.0, hi)));  // as the expression's node has it
+    }
     return N::from(rootE_[static_cast<size_t>(f)]);
   }
   // 4·area of face f in doubles from its side lengths, sorted a ≥ b ≥ c:
@@ -943,7 +968,7 @@ class Engine {
         ++st_.spawn_faces_skipped;
         continue;
       }
-      for (const Query& q : face_queries_[static_cast<size_t>(m_.face(h))]) {
+      for (const Query& q : queries_in(m_.face(h))) {
         Weights at_v{N::one(), N::zero(), N::zero()};
         T d = sigma + straight_in_face(geo_, h, at_v, rotate_to(h, q.h0, q.w), [](const T& x) { return N::sqrt(x); });
         offer_query(q.index, d, src, {Prov::kFromVertex, v}, new_dr({DR::kQueryVertex, vdr, h, static_cast<std::int32_t>(q.index)}));
@@ -1282,7 +1307,7 @@ class Engine {
     for (size_t i = 0; i < batch_.size(); ++i) {
       Item& it = batch_[i];
       const W& v = it.w.v;
-      if (!face_queries_[static_cast<size_t>(m_.face(h))].empty()) offer_queries(h, it.w);
+      if (!queries_in(m_.face(h)).empty()) offer_queries(h, it.w);
       T p0x = times_pos(v.p0, L2), p1x = times_pos(v.p1, L2);
       T or0 = geo_.orient(v.sx, v.sy, p0x, cx, cy), or1 = geo_.orient(v.sx, v.sy, p1x, cx, cy);
       it.o0 = static_cast<std::int8_t>(orientation(h, or0, it.w.hist, true, v.p0));
@@ -1880,7 +1905,7 @@ class Engine {
     const T& cx = apex_x_[static_cast<size_t>(h)];
     const T& cy = apex_y_[static_cast<size_t>(h)];
     T p0x = v.p0 * L2, p1x = v.p1 * L2;
-    for (const Query& q : face_queries_[static_cast<size_t>(m_.face(h))]) {
+    for (const Query& q : queries_in(m_.face(h))) {
       Weights wq = rotate_to(h, q.h0, q.w);
       T qx = wq[1] * L2 + wq[2] * cx, qy = wq[2] * cy;
       std::optional<std::array<Expr, 3>> qe;
@@ -2113,6 +2138,11 @@ class Engine {
   void make(Table<X>& t, size_t n, const X& x) {
     t = Table<X>(n, x, in_arena<X>());
   }
+  template <class X>
+  void reserve(Table<X>& t, size_t n) {
+    t = Table<X>(in_arena<X>());
+    t.reserve(n);
+  }
   PerElement<T> sq_, root_h_;
   Table<T> inv_sq_;  // by edge: 1/L2 (an enclosure in exact mode), for products instead of quotients
   Table<T> len_;
@@ -2147,8 +2177,8 @@ class Engine {
   std::vector<double> corner_hi_, ahead_end_, behind_start_;
   size_t sector_j_ = 0;  // the corner of the way in (continuation_sector)
   // Windows: a pool, one singly linked list per halfedge, processed a list at a time.
-  detail::BigVector<Window> pool_;
-  std::vector<std::int32_t> free_;
+  Table<Window> pool_;
+  Table<std::int32_t> free_;
   Table<std::int32_t> head_;
   Table<double> list_key_;  // smallest key of the windows in the list
   detail::IndexedHeap queue_;
@@ -2163,8 +2193,8 @@ class Engine {
   std::vector<double> reach_;         // farthest end among the first r + 1 in that order
   std::vector<char> dead_;
   detail::ChunkedVector<Hist, 18> hist_;  // (3 MB blocks: in huge pages)
-  std::vector<RootRec> roots_rec_;
-  detail::BigVector<DR> drs_;
+  Table<RootRec> roots_rec_;
+  Table<DR> drs_;
   std::unordered_map<std::int32_t, WE> exact_windows_;
   std::unordered_map<std::int32_t, WindowValues<exact::Ball>> ball_windows_;
   std::unordered_map<std::int32_t, Image<Expr>> exact_images_;  // by record that changed the frame
@@ -2177,7 +2207,11 @@ class Engine {
   std::vector<std::int32_t> qdr_;
   std::vector<Prov> qprov_;
   std::vector<int> qlabel_;
-  std::vector<std::vector<Query>> face_queries_;
+  std::vector<std::vector<Query>> face_queries_;  // by face; made by the first query point
+  const std::vector<Query>& queries_in(Index f) const {
+    static const std::vector<Query> none;
+    return face_queries_.empty() ? none : face_queries_[static_cast<size_t>(f)];
+  }
 };
 
 template <class N>

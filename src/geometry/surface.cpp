@@ -92,30 +92,37 @@ Index Surface::first_zero_area_face() const {
   return mesh::kNone;
 }
 
-Expr Surface::heron16(Index f) const {
+std::optional<exact::Rational> Surface::heron16_rational(Index f) const {
   Index h = mesh_.face_halfedge(f);
   const Expr& a = squared_length(mesh_.edge(h));
   const Expr& b = squared_length(mesh_.edge(mesh_.next(h)));
   const Expr& c = squared_length(mesh_.edge(mesh_.prev(h)));
-  if (a.is_rational() && b.is_rational() && c.is_rational()) {
-    // Over a common denominator D, in integers: 16·area² = (4xy − (x + y −
-    // z)²)/D² for numerators x, y, z. One normalization at the end instead
-    // of one per rational operation (this runs for every face an exact
-    // replay crosses).
-    const Rational &A = a.rational(), &B = b.rational(), &C = c.rational();
-    mpz_class D = A.get_den();
-    if (B.get_den() != D) D = lcm(D, B.get_den());
-    if (C.get_den() != D) D = lcm(D, C.get_den());
-    auto numerator = [&D](const Rational& q) -> mpz_class {
-      if (q.get_den() == D) return q.get_num();
-      return q.get_num() * (D / q.get_den());
-    };
-    const mpz_class x = numerator(A), y = numerator(B), z = numerator(C);
-    const mpz_class u = x + y - z;
-    Rational r(4 * x * y - u * u, D * D);
-    r.canonicalize();
-    return Expr(r);
-  }
+  if (!(a.is_rational() && b.is_rational() && c.is_rational())) return std::nullopt;
+  // Over a common denominator D, in integers: 16·area² = (4xy − (x + y −
+  // z)²)/D² for numerators x, y, z. One normalization at the end instead
+  // of one per rational operation (this runs for every face an exact
+  // replay crosses).
+  const Rational &A = a.rational(), &B = b.rational(), &C = c.rational();
+  mpz_class D = A.get_den();
+  if (B.get_den() != D) D = lcm(D, B.get_den());
+  if (C.get_den() != D) D = lcm(D, C.get_den());
+  auto numerator = [&D](const Rational& q) -> mpz_class {
+    if (q.get_den() == D) return q.get_num();
+    return q.get_num() * (D / q.get_den());
+  };
+  const mpz_class x = numerator(A), y = numerator(B), z = numerator(C);
+  const mpz_class u = x + y - z;
+  Rational r(4 * x * y - u * u, D * D);
+  r.canonicalize();
+  return r;
+}
+
+Expr Surface::heron16(Index f) const {
+  if (std::optional<Rational> r = heron16_rational(f)) return Expr(*r);
+  Index h = mesh_.face_halfedge(f);
+  const Expr& a = squared_length(mesh_.edge(h));
+  const Expr& b = squared_length(mesh_.edge(mesh_.next(h)));
+  const Expr& c = squared_length(mesh_.edge(mesh_.prev(h)));
   return Expr(2) * (a * b + b * c + c * a) - a * a - b * b - c * c;
 }
 

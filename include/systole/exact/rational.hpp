@@ -27,6 +27,11 @@ Rational rational_from_double(double d);
 /// Nearest double (round to nearest).
 double to_double(const Rational& q);
 
+/// An enclosure [lo, hi] of q in doubles: q's double when it is one, else
+/// the doubles on either side of its truncation (infinite ends past the
+/// double range). Independent of the FPU rounding mode.
+void rational_enclosure(const Rational& q, double& lo, double& hi);
+
 /// Shortest decimal text that reads back as the same double (for writers of
 /// text formats, where the exact rational is not representable).
 std::string double_text(double d);

@@ -40,6 +40,9 @@ class Surface {
 
   /// h_f = 16·area(f)², from the squared lengths (Heron). Non-negative.
   Expr heron16(Index f) const;
+  /// heron16(f) as a rational when all three squared lengths are rational
+  /// (every embedded mesh), without making an expression; else nullopt.
+  std::optional<exact::Rational> heron16_rational(Index f) const;
   /// The first face of zero area (decided exactly; double intervals settle
   /// almost every face first), or mesh::kNone.
   Index first_zero_area_face() const;
