@@ -2233,7 +2233,7 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   out.lower = out.value;
   out.upper = out.value;
   if (opt.mode != Mode::kFast) {
-    out.exact.assign(V, std::nullopt);
+    if (opt.exact_values) out.exact.assign(V, std::nullopt);
     for (size_t v = 0; v < V; ++v) {
       if (!e.reached(static_cast<Index>(v))) continue;
       if (opt.exact_values) {

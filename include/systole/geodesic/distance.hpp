@@ -70,7 +70,8 @@ struct Options {
   /// Surface points whose distance (and shortest path) is wanted as well.
   std::vector<SurfacePoint> query_points;
   /// Exact modes: also build every vertex distance as an exact expression
-  /// (DistanceField::exact). Off, distances are still certified doubles.
+  /// (DistanceField::exact, left empty when off). Off, distances are still
+  /// certified doubles (value, lower, upper).
   bool exact_values = true;
   /// The list rules (pairwise domination, trimming, one angle one split).
   /// They never change a distance; off only to cross-check that they don't.
@@ -144,7 +145,8 @@ struct Stats {
 
 struct DistanceField {
   Mode mode = Mode::kExact;
-  /// Per vertex: exact distance (exact mode; nullopt when unreachable).
+  /// Per vertex: exact distance (exact modes with Options::exact_values;
+  /// nullopt when unreachable). Empty otherwise.
   std::vector<std::optional<Expr>> exact;
   /// Per vertex: distance as a double (+inf when unreachable). Exact modes:
   /// the midpoint of the certified enclosure [lower, upper], whose relative
