@@ -2192,7 +2192,7 @@ class Engine {
   std::vector<size_t> order_, rank_;  // the batch sorted by start, and each window's place
   std::vector<double> reach_;         // farthest end among the first r + 1 in that order
   std::vector<char> dead_;
-  detail::ChunkedVector<Hist, 18> hist_;  // (3 MB blocks: in huge pages)
+  detail::ChunkedVector<Hist, 19> hist_;  // (6 MB blocks: three whole huge pages)
   Table<RootRec> roots_rec_;
   Table<DR> drs_;
   std::unordered_map<std::int32_t, WE> exact_windows_;
