@@ -24,7 +24,15 @@
 #include <type_traits>
 #include <vector>
 
-#if defined(__linux__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SYSTOLE_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define SYSTOLE_UNDER_ASAN 1
+#endif
+#if defined(__linux__) && !defined(SYSTOLE_UNDER_ASAN)
 #include <sys/mman.h>
 #define SYSTOLE_HUGE_PAGES 1
 #endif

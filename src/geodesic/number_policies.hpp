@@ -71,6 +71,7 @@ struct FilteredNum {
     ToNearest n;
     return T(e.lo(), e.hi());
   }
+  static T from(const exact::Enclosure& b) { return T(b.lo, b.hi); }
   static T sqrt(const T& x) { return sqrt_up(x); }
   static T zero() { return T(0); }
   static T one() { return T(1); }
@@ -137,6 +138,8 @@ struct FastNum {
     const double m = e.lo() == e.hi() ? e.lo() : 0.5 * (e.lo() + e.hi());
     return std::isfinite(m) ? m : e.to_double();
   }
+  // (a squared length's bounds: finite, the solver refuses any past 2^±500)
+  static T from(const exact::Enclosure& b) { return b.lo == b.hi ? b.lo : 0.5 * (b.lo + b.hi); }
   static T sqrt(T x) { return std::sqrt(x > 0 ? x : 0); }
   static T zero() { return 0; }
   static T one() { return 1; }

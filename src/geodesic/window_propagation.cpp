@@ -162,7 +162,10 @@ class Engine {
     const size_t E = static_cast<size_t>(m_.num_edges()), F = static_cast<size_t>(m_.num_faces());
     Table<T> sq(in_arena()), roots(in_arena());
     sq.reserve(E);
-    for (Index e = 0; e < m_.num_edges(); ++e) sq.push_back(N::from(s.squared_length(e)));
+    for (Index e = 0; e < m_.num_edges(); ++e) {
+      if constexpr (std::is_same_v<T, Expr>) sq.push_back(s.squared_length(e));
+      else sq.push_back(N::from(s.squared_length_bounds(e)));  // (one array, not the expressions' nodes)
+    }
     sq_.assign(std::move(sq));
     sqE_.make_on_use(E, [&s](size_t e) { return s.squared_length(static_cast<Index>(e)); });
     rootE_.make_on_use(F, [&s](size_t f) {
@@ -2278,9 +2281,9 @@ GeodesicSolver::GeodesicSolver(const Surface& s) : s_(s) {
   // leave the double range make every interval infinite (and every decision
   // an exact replay of ever longer chains), so such surfaces are refused.
   for (Index e = 0; e < m.num_edges(); ++e) {
-    const Expr& q = s.squared_length(e);
-    if (!(q.lo() >= 0x1p-500 && q.hi() <= 0x1p500))
-      throw UnsupportedSurface("edge " + std::to_string(e) + " has squared length " + q.decimal(6) +
+    const exact::Enclosure& q = s.squared_length_bounds(e);
+    if (!(q.lo >= 0x1p-500 && q.hi <= 0x1p500))
+      throw UnsupportedSurface("edge " + std::to_string(e) + " has squared length " + s.squared_length(e).decimal(6) +
                                ": geodesics need squared edge lengths between 2^-500 and 2^500 (about 3e-151 to 3e150)");
   }
   pseudo_.assign(static_cast<size_t>(m.num_vertices()), 0);

@@ -297,21 +297,16 @@ namespace {
 // interval arithmetic runs unprotected with the rounding upward for the
 // whole star (a mode switch per operation cost as much as the rest).
 enum class Quick { kPositive, kNegative, kNear, kUnknown };
-struct SquaredLengthBounds {
-  std::vector<double> lo, hi;  // by edge; empty: read the expressions
-};
 using UpInterval = CGAL::Interval_nt<false>;  // for stretches run with the rounding upward
 // The corner vector (x, y) = (b + a − c, √(4ab − x²)) at the corner where h
 // starts, from double intervals of its squared side lengths, with the
 // rounding upward; false when y cannot be bounded away from 0 (a face too
 // flat for the intervals) or a bound is not finite.
-bool corner_vector_bounds(const Surface& s, Index h, const SquaredLengthBounds& bounds, UpInterval& x, UpInterval& y) {
+bool corner_vector_bounds(const Surface& s, Index h, UpInterval& x, UpInterval& y) {
   const auto& m = s.mesh();
   auto sq = [&](Index g) {
-    const size_t e = static_cast<size_t>(m.edge(g));
-    if (!bounds.lo.empty()) return UpInterval(bounds.lo[e], bounds.hi[e]);
-    const Expr& v = s.squared_length(m.edge(g));
-    return UpInterval(v.lo(), v.hi());
+    const exact::Enclosure& b = s.squared_length_bounds(m.edge(g));
+    return UpInterval(b.lo, b.hi);
   };
   const UpInterval b = sq(h), a = sq(m.prev(h)), c = sq(m.next(h));
   x = b + a - c;
@@ -322,7 +317,7 @@ bool corner_vector_bounds(const Surface& s, Index h, const SquaredLengthBounds& 
   y = exact::detail::sqrt_up(h16);  // (no rounding-mode switch, unlike CGAL::sqrt)
   return true;
 }
-Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bounds, bool boundary) {
+Quick quick_cone_angle(const Surface& s, Index v, bool boundary) {
   using I = UpInterval;
   const auto& m = s.mesh();
   CGAL::Protect_FPU_rounding<true> upward;
@@ -336,7 +331,7 @@ Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bou
     if (!m.is_boundary(h)) {
       if (++corners > m.num_halfedges()) return Quick::kUnknown;
       I x, y;
-      if (!corner_vector_bounds(s, h, bounds, x, y)) return Quick::kUnknown;
+      if (!corner_vector_bounds(s, h, x, y)) return Quick::kUnknown;
       // (y > 0: two of the four products by the inline sign-aware one)
       I r = re * x - exact::detail::times_positive_up(im, y), i = exact::detail::times_positive_up(re, y) + im * x;
       // Rescale by a power of two (exact): the argument is unchanged and the
@@ -393,23 +388,11 @@ Quick quick_cone_angle(const Surface& s, Index v, const SquaredLengthBounds& bou
   if (im.inf() > 0) return Quick::kPositive;         // θ in (0, π)
   return Quick::kUnknown;                            // near π
 }
-SquaredLengthBounds all_squared_length_bounds(const Surface& s) {
-  SquaredLengthBounds b;
-  const size_t E = static_cast<size_t>(s.mesh().num_edges());
-  b.lo.resize(E);
-  b.hi.resize(E);
-  for (size_t e = 0; e < E; ++e) {
-    const Expr& x = s.squared_length(static_cast<Index>(e));
-    b.lo[e] = x.lo();
-    b.hi[e] = x.hi();
-  }
-  return b;
-}
 }  // namespace
 
 namespace {
 // `whole`: classifying every vertex (the scaled coordinates are shared).
-Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, bool whole, const SquaredLengthBounds& bounds) {
+Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, bool whole) {
   if (s.mesh().vertex_halfedge(v) == mesh::kNone) return Curvature::kPositive;  // isolated: an empty star
   const bool boundary = s.mesh().is_boundary_vertex(v);
   // The exact star tests (coplanar, or a crease) prove an interior vertex of
@@ -424,7 +407,7 @@ Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, b
   };
   const double target = boundary ? M_PI : 2 * M_PI;
   // Clear cases from double intervals, without building an expression.
-  switch (quick_cone_angle(s, v, bounds, boundary)) {
+  switch (quick_cone_angle(s, v, boundary)) {
     case Quick::kPositive: return Curvature::kPositive;
     case Quick::kNegative: return Curvature::kNegative;
     case Quick::kNear:
@@ -453,7 +436,6 @@ Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, b
 
 std::vector<AngleEnclosure> corner_angles(const Surface& s) {
   const auto& m = s.mesh();
-  const SquaredLengthBounds bounds = all_squared_length_bounds(s);
   const Index H = m.num_halfedges();
   std::vector<AngleEnclosure> out(static_cast<size_t>(H));
   std::vector<Index> exact_ones;
@@ -470,7 +452,7 @@ std::vector<AngleEnclosure> corner_angles(const Surface& s) {
         bx = {0, 0, 0, 0};
         if (m.is_boundary(h)) continue;
         UpInterval x, y;
-        if (!corner_vector_bounds(s, h, bounds, x, y)) {
+        if (!corner_vector_bounds(s, h, x, y)) {
           exact_ones.push_back(h);
           continue;
         }
@@ -514,15 +496,14 @@ std::vector<AngleEnclosure> cone_angles(const Surface& s, const std::vector<Angl
 
 Curvature classify_vertex(const Surface& s, Index v) {
   std::optional<ScaledStar> star;
-  return classify(s, v, star, false, SquaredLengthBounds{});
+  return classify(s, v, star, false);
 }
 
 std::vector<Curvature> classify_vertices(const Surface& s) {
   std::optional<ScaledStar> star;
   std::vector<Curvature> out;
   out.reserve(static_cast<size_t>(s.mesh().num_vertices()));
-  const SquaredLengthBounds bounds = all_squared_length_bounds(s);
-  for (Index v = 0; v < s.mesh().num_vertices(); ++v) out.push_back(classify(s, v, star, true, bounds));
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v) out.push_back(classify(s, v, star, true));
   return out;
 }
 

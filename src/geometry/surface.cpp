@@ -34,6 +34,7 @@ Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions)
       sq_len_.emplace_back(squared_distance(positions_[static_cast<size_t>(mesh_.origin(h))],
                                             positions_[static_cast<size_t>(mesh_.tip(h))]));
     }
+    keep_bounds();
     return;
   }
   const mpz_class d2 = sc->denominator * sc->denominator;
@@ -46,6 +47,13 @@ Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions)
     q.canonicalize();
     sq_len_.emplace_back(q);
   }
+  keep_bounds();
+}
+
+void Surface::keep_bounds() {
+  sq_len_bounds_.clear();
+  sq_len_bounds_.reserve(sq_len_.size());
+  for (const Expr& x : sq_len_) sq_len_bounds_.push_back({x.lo(), x.hi()});
 }
 
 Surface::Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths)
@@ -56,6 +64,7 @@ Surface::Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths)
   for (Index e = 0; e < mesh_.num_edges(); ++e)
     if (exact::sign(sq_len_[static_cast<size_t>(e)]) <= 0)
       throw InvalidInput("edge " + std::to_string(e) + " has a non-positive length");
+  keep_bounds();
   check_triangles();
 }
 
@@ -80,8 +89,8 @@ Index Surface::first_zero_area_face() const {
   for (Index f = 0; f < mesh_.num_faces(); ++f) {
     Index h = mesh_.face_halfedge(f);
     auto sq = [&](Index g) {
-      const Expr& x = squared_length(mesh_.edge(g));
-      return I(x.lo(), x.hi());
+      const exact::Enclosure& x = squared_length_bounds(mesh_.edge(g));
+      return I(x.lo, x.hi);
     };
     I a = sq(h), b = sq(mesh_.next(h)), c = sq(mesh_.prev(h));
     I x = a + b - c;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "systole/exact/expr.hpp"
+#include "systole/exact/real_functions.hpp"
 #include "systole/mesh/halfedge_mesh.hpp"
 
 namespace systole::geometry {
@@ -34,7 +35,12 @@ class Surface {
   bool embedded() const { return !positions_.empty(); }
   const std::vector<Point3>& positions() const { return positions_; }
   const Expr& squared_length(Index e) const { return sq_len_[static_cast<size_t>(e)]; }
-  std::vector<Expr>& squared_lengths() { return sq_len_; }
+  /// Certified double bounds of squared_length(e) (its expression's cached
+  /// enclosure), kept in one array: the geodesic solver and the vertex
+  /// classification read every edge's, and reading them through the
+  /// expressions' scattered nodes cost a solve on a cold 52K-face surface
+  /// about 20 ms of cache misses.
+  const exact::Enclosure& squared_length_bounds(Index e) const { return sq_len_bounds_[static_cast<size_t>(e)]; }
   /// Length of edge e (sqrt of the squared length; rational when a square).
   Expr length(Index e) const { return exact::sqrt(squared_length(e)); }
 
@@ -69,6 +75,8 @@ class Surface {
   mesh::HalfedgeMesh mesh_;
   std::vector<Point3> positions_;
   std::vector<Expr> sq_len_;
+  std::vector<exact::Enclosure> sq_len_bounds_;  // by edge, made with sq_len_ (keep_bounds)
+  void keep_bounds();
   std::vector<Expr> sqrt_h16_;  // optional
 };
 
