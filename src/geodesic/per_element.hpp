@@ -33,7 +33,7 @@ class PerElement {
   }
   // The engine reads the given tables on every step: that path is inline,
   // the making out of line.
-  const U& operator[](size_t i) const {
+  [[gnu::always_inline]] const U& operator[](size_t i) const {
     if (n_) [[unlikely]]
       return made(i);
     return v_[i];

@@ -958,7 +958,7 @@ class Engine {
     std::int32_t vdr = dr_[static_cast<size_t>(v)];
     int src = label_[static_cast<size_t>(v)];
     const std::int32_t root = N::is_exact_zero(sigma) ? 0 : ++roots_;
-    out_ = m_.outgoing(v);
+    m_.outgoing(v, out_);  // (into the scratch: no allocation per spawn)
     const bool sector = sectors_ && !is_source_[static_cast<size_t>(v)] && continuation_sector(v);
     for (size_t k = 0; k < out_.size(); ++k) {
       const Index h = out_[k];

@@ -43,7 +43,7 @@ struct Geo {
   // maps by products measured no faster than its quotients.)
   const Table<U>* inv_sq_by_edge = nullptr;
 
-  const U& sq(Index h) const { return sq_by_edge[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
+  [[gnu::always_inline]] const U& sq(Index h) const { return sq_by_edge[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   const U& root(Index f) const { return root_by_face[static_cast<size_t>(f)]; }
   // Apex of face(h) in frame(h).
   void apex_of(Index h, U& cx, U& cy) const {
@@ -155,7 +155,7 @@ template <class U>
 U affine(const U& a, const U& b, const U& p) {
   return a + b * p;
 }
-inline Interval affine(const Interval& a, const Interval& b, const Interval& p) {
+[[gnu::always_inline]] inline Interval affine(const Interval& a, const Interval& b, const Interval& p) {
   return p.inf() == p.sup() ? a + detail::scale(p.inf(), b) : a + b * p;
 }
 

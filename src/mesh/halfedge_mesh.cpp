@@ -200,14 +200,19 @@ std::array<Index, 3> HalfedgeMesh::face_vertices(Index f) const {
 
 std::vector<Index> HalfedgeMesh::outgoing(Index v) const {
   std::vector<Index> out;
+  outgoing(v, out);
+  return out;
+}
+
+void HalfedgeMesh::outgoing(Index v, std::vector<Index>& out) const {
+  out.clear();
   Index start = vertex_halfedge(v);
-  if (start == kNone) return out;
+  if (start == kNone) return;
   Index h = start;
   do {
     out.push_back(h);
     h = rotate_ccw(h);
   } while (h != start && out.size() <= origin_.size());
-  return out;
 }
 
 Index HalfedgeMesh::num_boundary_loops() const {

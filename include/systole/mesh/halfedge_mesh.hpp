@@ -57,6 +57,9 @@ class HalfedgeMesh {
   std::array<Index, 3> face_vertices(Index f) const;
   /// Outgoing halfedges of v, counterclockwise, starting at vertex_halfedge(v).
   std::vector<Index> outgoing(Index v) const;
+  /// The same into `out` (cleared first), which keeps its storage: for
+  /// loops over many vertices.
+  void outgoing(Index v, std::vector<Index>& out) const;
   Index degree(Index v) const { return static_cast<Index>(outgoing(v).size()); }
   /// Number of boundary loops.
   Index num_boundary_loops() const;
