@@ -71,7 +71,8 @@ inline void huge_deallocate(void* p, std::size_t bytes) {
 #endif
 }
 
-// std::allocator, except that blocks of 2 MB and more come from huge_allocate.
+// std::allocator, except that blocks of 2 MB and more come from huge_allocate
+// (the window history's blocks, chunked_vector.hpp).
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
@@ -90,10 +91,6 @@ struct HugePageAllocator {
   }
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
 };
-
-// A std::vector whose storage, once it reaches 2 MB, is in huge pages.
-template <class T>
-using BigVector = std::vector<T, HugePageAllocator<T>>;
 
 // A bump allocator over huge-page blocks for the engine's tables, which are
 // made once (by vertex, edge, halfedge) and kept for the engine's life:

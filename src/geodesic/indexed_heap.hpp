@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "huge_pages.hpp"
+
 namespace systole::geodesic::detail {
 
 class IndexedHeap {
@@ -23,10 +25,13 @@ class IndexedHeap {
     std::uint32_t id;
   };
 
-  /// Ids in [0, ids), none queued.
-  void reset(std::size_t ids) {
-    pos_.assign(ids, kAbsent);
-    heap_.clear();
+  /// Ids in [0, ids), none queued; its arrays in the arena when given one
+  /// (huge_pages.hpp; the heap then holds up to `ids` entries before it
+  /// grows, which leaves its old storage in the arena).
+  void reset(std::size_t ids, HugeArena* arena = nullptr) {
+    pos_ = Table<std::uint32_t>(ids, kAbsent, ArenaAllocator<std::uint32_t>(arena));
+    heap_ = Table<Entry>(ArenaAllocator<Entry>(arena));
+    if (arena) heap_.reserve(ids);
   }
   bool empty() const { return heap_.empty(); }
   const Entry& top() const { return heap_.front(); }
@@ -120,8 +125,8 @@ class IndexedHeap {
     place(i, e);
   }
 
-  std::vector<Entry> heap_;
-  std::vector<std::uint32_t> pos_;  // where each id is in heap_, or kAbsent
+  Table<Entry> heap_;
+  Table<std::uint32_t> pos_;  // where each id is in heap_, or kAbsent
 };
 
 }  // namespace systole::geodesic::detail

@@ -224,7 +224,7 @@ class Engine {
     make(dr_, V, std::int32_t(-1));
     make(dist_approx_, V, std::numeric_limits<double>::infinity());
     make(label_, V, -1);
-    queue_.reset(2 * (std::max)(H, V) + 2);
+    queue_.reset(2 * (std::max)(H, V) + 2, &arena_);
     make(settled_, V, char(0));
     make(is_source_, V, char(0));
     make(prov_, V, Prov{});
