@@ -3,15 +3,16 @@
 //
 // A solve fills its memory once, as it grows, and then reads its window pool
 // and history at random. In 4 KB pages that costs a page fault per 4 KB: on
-// camel, exact mode's first solve in a process took 8400 faults and 80 ms,
+// camel, exact mode's first solve in a process took 2498 faults and 80 ms,
 // against 63 ms for a second solve in the same process, whose memory malloc
 // hands back already mapped. Linux backs a 2 MB-aligned anonymous mapping
 // with 2 MB pages when asked to (madvise MADV_HUGEPAGE; Debian's kernels are
 // in that "madvise" mode by default): 512 times fewer faults, and fewer TLB
 // misses too. glibc's malloc asks only when the user sets
 // GLIBC_TUNABLES=glibc.malloc.hugetlb=1 before the process starts, which a
-// library cannot do for its callers; so the arrays that reach 2 MB take
-// their memory from mmap here. (The hint may be refused — THP disabled, or no
+// library cannot do for its callers; so the engine's tables take their
+// memory from an arena of such mappings here, and the window history's
+// blocks one mapping each. (The hint may be refused — THP disabled, or no
 // huge page free — and the mapping is then an ordinary one.)
 //
 // Under AddressSanitizer everything goes through operator new, so the
