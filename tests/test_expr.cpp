@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <thread>
+#include <vector>
 
 #include "systole/errors.hpp"
 #include "systole/exact/expr.hpp"
@@ -305,4 +306,19 @@ TEST(RadicalField, ProvesZerosAndNeverCallsANonzeroZero) {
   EXPECT_FALSE(F::of({Z(2), Z(3), Z(5)}, 2).has_value());
   EXPECT_FALSE(F::of({Z(2), Z(-3)}).has_value());
   EXPECT_FALSE(F::of({Z(0)}).has_value());
+}
+
+// sqrt_enclosure gives exactly the enclosure the root's expression caches,
+// without making it: squares (a rational root) and non-squares alike.
+TEST(Expr, SqrtEnclosureMatchesTheExpressionsOwn) {
+  using systole::exact::Rational;
+  for (const Rational& q : std::vector<Rational>{Rational(2), Rational(9, 4), Rational(1, 3), Rational(576), Rational(10000031, 7),
+                                                 Rational(1, 1000000007), Rational(0), Rational(1, 9), Rational(4, 49)}) {
+    double lo, hi;
+    systole::exact::sqrt_enclosure(q, lo, hi);
+    const Expr r = systole::exact::sqrt(Expr(q));
+    EXPECT_EQ(lo, r.lo()) << q.get_str();
+    EXPECT_EQ(hi, r.hi()) << q.get_str();
+    EXPECT_LE(lo, hi) << q.get_str();
+  }
 }

@@ -60,6 +60,9 @@ std::uint64_t hash_rational(const Rational& q) {
 
 Interval interval_of(const Node* n) { return Interval(n->lo, n->hi); }
 
+// A square root node's interval from its operand's (shared with sqrt_enclosure).
+Interval sqrt_interval(const Interval& a) { return CGAL::sqrt(Interval((std::max)(0.0, a.inf()), (std::max)(0.0, a.sup()))); }
+
 void compute_interval(Node* n) {
   if (n->op == Op::kRational) {
     rational_enclosure((*n->q), n->lo, n->hi);
@@ -80,7 +83,7 @@ void compute_interval(Node* n) {
       break;
     }
     case Op::kNeg: r = -a; break;
-    case Op::kSqrt: r = CGAL::sqrt(Interval((std::max)(0.0, a.inf()), (std::max)(0.0, a.sup()))); break;
+    case Op::kSqrt: r = sqrt_interval(a); break;
     default: break;
   }
   n->lo = r.inf();
@@ -387,6 +390,17 @@ Expr sqrt(const Expr& x) {
     if (s == 0) return Expr(0L);
   }
   return make(Op::kSqrt, x, nullptr);
+}
+
+void sqrt_enclosure(const Rational& q, double& lo, double& hi) {
+  Rational r;
+  if (rational_sqrt(q, &r)) {
+    rational_enclosure(r, lo, hi);
+    return;
+  }
+  rational_enclosure(q, lo, hi);
+  const detail::Interval s = detail::sqrt_interval(detail::Interval(lo, hi));
+  lo = s.inf(), hi = s.sup();
 }
 
 }  // namespace systole::exact

@@ -67,11 +67,11 @@ struct ExactNum {
 
 struct FilteredNum {
   using T = Interval;
+  static T from(const exact::Enclosure& b) { return T(b.lo, b.hi); }
   static T from(const Expr& e) {
     ToNearest n;
-    return T(e.lo(), e.hi());
+    return from(exact::Enclosure{e.lo(), e.hi()});
   }
-  static T from(const exact::Enclosure& b) { return T(b.lo, b.hi); }
   static T sqrt(const T& x) { return sqrt_up(x); }
   static T zero() { return T(0); }
   static T one() { return T(1); }
@@ -134,12 +134,12 @@ struct FastNum {
   using T = double;
   // Fast mode: the cached enclosure's midpoint (within an ulp; no rational
   // rounding, which cost ~1 µs per edge).
+  // (a squared length's bounds are finite: the solver refuses any past 2^±500)
+  static T from(const exact::Enclosure& b) { return b.lo == b.hi ? b.lo : 0.5 * (b.lo + b.hi); }
   static T from(const Expr& e) {
-    const double m = e.lo() == e.hi() ? e.lo() : 0.5 * (e.lo() + e.hi());
+    const double m = from(exact::Enclosure{e.lo(), e.hi()});
     return std::isfinite(m) ? m : e.to_double();
   }
-  // (a squared length's bounds: finite, the solver refuses any past 2^±500)
-  static T from(const exact::Enclosure& b) { return b.lo == b.hi ? b.lo : 0.5 * (b.lo + b.hi); }
   static T sqrt(T x) { return std::sqrt(x > 0 ? x : 0); }
   static T zero() { return 0; }
   static T one() { return 1; }

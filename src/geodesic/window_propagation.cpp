@@ -513,14 +513,9 @@ class Engine {
     // rationals cost a solve in a forked child ~350 copy-on-write faults on
     // camel's 540 such faces (the table is the parent's).
     if (const std::optional<exact::Rational> h16 = s_.heron16_rational(f)) {
-      exact::Rational root;
       double lo, hi;
-      if (exact::rational_sqrt(*h16, &root)) {
-        exact::rational_enclosure(root, lo, hi);
-        return Interval(lo, hi);
-      }
-      exact::rational_enclosure(*h16, lo, hi);
-      return CGAL::sqrt(Interval((std::max)(0.0, lo), (std::max)(0.0, hi)));  // as the expression's node has it
+      exact::sqrt_enclosure(*h16, lo, hi);
+      return Interval(lo, hi);
     }
     return N::from(rootE_[static_cast<size_t>(f)]);
   }

@@ -81,6 +81,10 @@ class Expr {
 
 /// √x (namespace-scope declaration so exact::sqrt can be named).
 Expr sqrt(const Expr& x);
+/// The enclosure [lo, hi] that sqrt(Expr(q)) caches, for a rational q >= 0,
+/// without making expression nodes (a rational root's when q is a square,
+/// else the outward-rounded root of q's enclosure).
+void sqrt_enclosure(const Rational& q, double& lo, double& hi);
 
 /// Parses "sqrt(2+sqrt(2))", "1/3", "0.25", "-(3*2)/7", "2e-3".
 /// Throws InvalidInput naming the position of the error.
