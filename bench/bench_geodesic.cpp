@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     // system, so the peaks below are the job's own plus the surface).
     md = {};
     in = {};
-    malloc_trim(0);
+    bench::trim_and_settle_heap();
     bool report = true;  // the statistics, from the first round only
     auto ours = [&](geodesic::Mode mode) {
       geodesic::Options o;

@@ -1,12 +1,14 @@
 // Shared helpers of the benchmarks: meshes made larger in code (exact
 // rational subdivisions) and forked measurements of CPU time and memory.
 #pragma once
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <map>
@@ -151,6 +153,27 @@ struct Result {
   double value[4] = {0, 0, 0, 0};
   bool timed_out = false;
 };
+
+/// Returns the parent's freed heap to the system and leaves it in the state a
+/// fresh process would hand its first allocation, before children are forked.
+/// malloc_trim consolidates the free small chunks into glibc's unsorted bin,
+/// and the first small allocation that misses the thread cache then sorts the
+/// whole bin, writing a link into every free chunk. In a forked child each of
+/// those writes is a copy-on-write fault: after fandisk and camel had been
+/// built and freed, armadillo's children took 1700 of them (about 25 ms)
+/// inside their first allocation. CGAL's child paid them while reading its
+/// file, outside its clock; ours paid them inside. A burst of small
+/// allocations here makes the parent do the sort, on pages that are its own.
+inline void trim_and_settle_heap() {
+  malloc_trim(0);
+  constexpr int kBurst = 64;  // more than the thread cache holds of one size (7)
+  void* p[kBurst];
+  for (void*& q : p) {
+    q = std::malloc(8);
+    asm volatile("" : : "r"(q) : "memory");  // the compiler may not drop the pair
+  }
+  for (void* q : p) std::free(q);
+}
 
 /// The CPU clock a measurement counts from; a body restarts it after work
 /// that is not part of the job (CGAL's reading of its input file).
