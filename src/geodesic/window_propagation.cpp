@@ -193,17 +193,18 @@ class Engine {
       else roots.push_back(interval_root(f));
     }
     root_h_.assign(std::move(roots));
-    // The apex of every face in the frame of each of its halfedges.
+    // The apex of every face in the frame of each of its halfedges: its x by
+    // halfedge; its y is half the face's root, the same for the face's three
+    // halfedges, so it is read from root_h_ (a table of it by halfedge was
+    // 2.5 MB of fresh memory on armadillo in exact mode).
     const size_t H = 2 * E;
     {
-      Table<T> ax(H, in_arena()), ay(H, in_arena());
+      Table<T> ax(H, in_arena());
       for (Index h = 0; h < static_cast<Index>(H); ++h)
-        if (!m_.is_boundary(h)) geo_.apex_of(h, ax[static_cast<size_t>(h)], ay[static_cast<size_t>(h)]);
+        if (!m_.is_boundary(h)) ax[static_cast<size_t>(h)] = geo_.apex_x_of(h);
       apex_x_.assign(std::move(ax));
-      apex_y_.assign(std::move(ay));
     }
     geo_.apex_x = &apex_x_;
-    geo_.apex_y = &apex_y_;
     geo_.inv_sq_by_edge = &inv_sq_;
     // Replays cross the same faces again and again: their apexes are kept
     // (the exact ones are rational arithmetic and radicals each time).
@@ -1015,7 +1016,7 @@ class Engine {
       // cross cy·sp·L2.
       const Index g = sep_h_[static_cast<size_t>(v)];
       const T& cx = apex_x_[static_cast<size_t>(g)];
-      const T& cy = apex_y_[static_cast<size_t>(g)];
+      const T cy = geo_.apex_y_of(g);
       const T xs = sep_sp_[static_cast<size_t>(v)] * geo_.sq(g);
       in = m_.prev(g), x = cx * cx + cy * cy - cx * xs, y = cy * xs;
     } else if (how.kind == Prov::kFromVertex) {
@@ -1297,7 +1298,7 @@ class Engine {
     if (batch_.empty()) return;
     const T& L2 = geo_.sq(h);
     const T& cx = apex_x_[static_cast<size_t>(h)];
-    const T& cy = apex_y_[static_cast<size_t>(h)];
+    const T cy = geo_.apex_y_of(h);
     const Index C = m_.origin(m_.prev(h));
     const size_t Cs = static_cast<size_t>(C);
     // Pass 1: where each window's cone lies w.r.t. C; queries; apex offers.
@@ -1467,7 +1468,7 @@ class Engine {
     const W& v = it.w.v;
     const T& L2 = geo_.sq(h);
     const T& p = it.o0 > 0 ? v.p0 : v.p1;
-    T dx = apex_x_[static_cast<size_t>(h)] - times_pos(p, L2), dy = apex_y_[static_cast<size_t>(h)];
+    T dx = apex_x_[static_cast<size_t>(h)] - times_pos(p, L2), dy = geo_.apex_y_of(h);
     return through(v, p, h) + flen(dx, dy, h);
   }
   // The same in doubles (exact mode's approximation of it: fast mode's
@@ -1476,7 +1477,7 @@ class Engine {
     const W& v = it.w.v;
     const double inv = N::approx(inv_sq(h)), px = N::approx(it.o0 > 0 ? v.p0 : v.p1) * N::approx(geo_.sq(h));
     return N::approx(v.sigma) + frame_length_times(N::approx(v.sx) - px, N::approx(v.sy), inv) +
-           frame_length_times(N::approx(apex_x_[static_cast<size_t>(h)]) - px, N::approx(apex_y_[static_cast<size_t>(h)]), inv);
+           frame_length_times(N::approx(apex_x_[static_cast<size_t>(h)]) - px, N::approx(geo_.apex_y_of(h)), inv);
   }
   // Whether the window's shortest way to C is surely no shorter than the separator's.
   bool no_shorter_to_apex(Index h, Item& it, const Sep& sep) {
@@ -1901,7 +1902,7 @@ class Engine {
     const W& v = w.v;
     const T& L2 = geo_.sq(h);
     const T& cx = apex_x_[static_cast<size_t>(h)];
-    const T& cy = apex_y_[static_cast<size_t>(h)];
+    const T cy = geo_.apex_y_of(h);
     T p0x = v.p0 * L2, p1x = v.p1 * L2;
     for (const Query& q : queries_in(m_.face(h))) {
       Weights wq = rotate_to(h, q.h0, q.w);
@@ -2145,7 +2146,7 @@ class Engine {
   Table<T> inv_sq_;  // by edge: 1/L2 (an enclosure in exact mode), for products instead of quotients
   Table<T> len_;
   PerElement<Expr> sqE_, rootE_, apexE_x_, apexE_y_;  // exact values (replays, paths), made on first use
-  PerElement<T> apex_x_, apex_y_;  // by halfedge: the apex of its face in its frame
+  PerElement<T> apex_x_;  // by halfedge: the apex's x in its frame (its y: Geo::apex_y_of)
   Table<char> have_len_;
   Table<std::optional<T>> dist_;
   Table<std::int32_t> dr_;

@@ -34,8 +34,9 @@ struct Geo {
   const PerElement<U>& sq_by_edge;    // squared edge lengths
   const PerElement<U>& root_by_face;  // √h_f = 4·area
 
-  // Apexes by halfedge, when the engine keeps them (given for its own
-  // number type; made on first use for replays).
+  // Apexes by halfedge, when the engine keeps them: the x for its own
+  // number type (the y is half the face's root, apex_y_of); both made on
+  // first use for replays, where the y is an expression.
   const PerElement<U>* apex_x = nullptr;
   const PerElement<U>* apex_y = nullptr;
   // 1/L2 by edge (an enclosure for intervals), when the engine keeps it:
@@ -47,13 +48,8 @@ struct Geo {
   const U& root(Index f) const { return root_by_face[static_cast<size_t>(f)]; }
   // Apex of face(h) in frame(h).
   void apex_of(Index h, U& cx, U& cy) const {
-    if (apex_x) {
-      cx = (*apex_x)[static_cast<size_t>(h)];
-      cy = (*apex_y)[static_cast<size_t>(h)];
-      return;
-    }
-    cx = apex_x_of(h);
-    cy = apex_y_of(h);
+    cx = apex_x ? (*apex_x)[static_cast<size_t>(h)] : apex_x_of(h);
+    cy = apex_y ? (*apex_y)[static_cast<size_t>(h)] : apex_y_of(h);
   }
   U apex_x_of(Index h) const { return halve(sq(h) + sq(m.prev(h)) - sq(m.next(h))); }
   U apex_y_of(Index h) const { return halve(root(m.face(h))); }
