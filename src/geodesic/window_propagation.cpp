@@ -193,18 +193,13 @@ class Engine {
       else roots.push_back(interval_root(f));
     }
     root_h_.assign(std::move(roots));
-    // The apex of every face in the frame of each of its halfedges: its x by
-    // halfedge; its y is half the face's root, the same for the face's three
-    // halfedges, so it is read from root_h_ (a table of it by halfedge was
-    // 2.5 MB of fresh memory on armadillo in exact mode).
+    // The apex of a face in the frame of one of its halfedges is made where
+    // it is wanted (Geo::apex_x_of, apex_y_of: two sums of squared lengths,
+    // half the face's root), not kept in tables by halfedge: those were 5 MB
+    // of fresh memory on armadillo in exact mode, 2.5 MB in fast mode, which
+    // a solve in a new process pays for in page faults and zeroing, and the
+    // solve measured no slower without them.
     const size_t H = 2 * E;
-    {
-      Table<T> ax(H, in_arena());
-      for (Index h = 0; h < static_cast<Index>(H); ++h)
-        if (!m_.is_boundary(h)) ax[static_cast<size_t>(h)] = geo_.apex_x_of(h);
-      apex_x_.assign(std::move(ax));
-    }
-    geo_.apex_x = &apex_x_;
     geo_.inv_sq_by_edge = &inv_sq_;
     // Replays cross the same faces again and again: their apexes are kept
     // (the exact ones are rational arithmetic and radicals each time).
@@ -1015,7 +1010,7 @@ class Engine {
       // origin(g)) to C→B, and from C→A to C→X: dot cx² + cy² − cx·sp·L2,
       // cross cy·sp·L2.
       const Index g = sep_h_[static_cast<size_t>(v)];
-      const T& cx = apex_x_[static_cast<size_t>(g)];
+      const T cx = geo_.apex_x_of(g);
       const T cy = geo_.apex_y_of(g);
       const T xs = sep_sp_[static_cast<size_t>(v)] * geo_.sq(g);
       in = m_.prev(g), x = cx * cx + cy * cy - cx * xs, y = cy * xs;
@@ -1297,7 +1292,7 @@ class Engine {
     if (prune_) prune_dominated(h);
     if (batch_.empty()) return;
     const T& L2 = geo_.sq(h);
-    const T& cx = apex_x_[static_cast<size_t>(h)];
+    const T cx = geo_.apex_x_of(h);
     const T cy = geo_.apex_y_of(h);
     const Index C = m_.origin(m_.prev(h));
     const size_t Cs = static_cast<size_t>(C);
@@ -1468,7 +1463,7 @@ class Engine {
     const W& v = it.w.v;
     const T& L2 = geo_.sq(h);
     const T& p = it.o0 > 0 ? v.p0 : v.p1;
-    T dx = apex_x_[static_cast<size_t>(h)] - times_pos(p, L2), dy = geo_.apex_y_of(h);
+    T dx = geo_.apex_x_of(h) - times_pos(p, L2), dy = geo_.apex_y_of(h);
     return through(v, p, h) + flen(dx, dy, h);
   }
   // The same in doubles (exact mode's approximation of it: fast mode's
@@ -1477,7 +1472,7 @@ class Engine {
     const W& v = it.w.v;
     const double inv = N::approx(inv_sq(h)), px = N::approx(it.o0 > 0 ? v.p0 : v.p1) * N::approx(geo_.sq(h));
     return N::approx(v.sigma) + frame_length_times(N::approx(v.sx) - px, N::approx(v.sy), inv) +
-           frame_length_times(N::approx(apex_x_[static_cast<size_t>(h)]) - px, N::approx(geo_.apex_y_of(h)), inv);
+           frame_length_times(N::approx(geo_.apex_x_of(h)) - px, N::approx(geo_.apex_y_of(h)), inv);
   }
   // Whether the window's shortest way to C is surely no shorter than the separator's.
   bool no_shorter_to_apex(Index h, Item& it, const Sep& sep) {
@@ -1901,7 +1896,7 @@ class Engine {
   void offer_queries(Index h, const Window& w) {
     const W& v = w.v;
     const T& L2 = geo_.sq(h);
-    const T& cx = apex_x_[static_cast<size_t>(h)];
+    const T cx = geo_.apex_x_of(h);
     const T cy = geo_.apex_y_of(h);
     T p0x = v.p0 * L2, p1x = v.p1 * L2;
     for (const Query& q : queries_in(m_.face(h))) {
@@ -2146,7 +2141,6 @@ class Engine {
   Table<T> inv_sq_;  // by edge: 1/L2 (an enclosure in exact mode), for products instead of quotients
   Table<T> len_;
   PerElement<Expr> sqE_, rootE_, apexE_x_, apexE_y_;  // exact values (replays, paths), made on first use
-  PerElement<T> apex_x_;  // by halfedge: the apex's x in its frame (its y: Geo::apex_y_of)
   Table<char> have_len_;
   Table<std::optional<T>> dist_;
   Table<std::int32_t> dr_;

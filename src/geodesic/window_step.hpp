@@ -34,9 +34,8 @@ struct Geo {
   const PerElement<U>& sq_by_edge;    // squared edge lengths
   const PerElement<U>& root_by_face;  // √h_f = 4·area
 
-  // Apexes by halfedge, when the engine keeps them: the x for its own
-  // number type (the y is half the face's root, apex_y_of); both made on
-  // first use for replays, where the y is an expression.
+  // Apexes by halfedge, when the engine keeps them: replays' exact ones,
+  // made on first use (the engine's own are made where wanted).
   const PerElement<U>* apex_x = nullptr;
   const PerElement<U>* apex_y = nullptr;
   // 1/L2 by edge (an enclosure for intervals), when the engine keeps it:
