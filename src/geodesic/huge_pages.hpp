@@ -119,7 +119,11 @@ class HugeArena {
   }
 
  private:
-  static constexpr std::size_t kBlock = std::size_t(4) << 20;
+  // Only the huge pages a table touches are backed, so a block costs its
+  // touched pages, not its size: blocks large enough that a solve's tables
+  // lie end to end in one or two of them leave one partly used page per
+  // block, not one per 4 MB (2 MB less on armadillo).
+  static constexpr std::size_t kBlock = std::size_t(64) << 20;
   struct Block {
     void* p;
     std::size_t size;

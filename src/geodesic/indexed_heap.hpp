@@ -11,6 +11,7 @@
 // is half as deep as a binary one.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -26,12 +27,16 @@ class IndexedHeap {
   };
 
   /// Ids in [0, ids), none queued; its arrays in the arena when given one
-  /// (huge_pages.hpp; the heap then holds up to `ids` entries before it
-  /// grows, which leaves its old storage in the arena).
+  /// (huge_pages.hpp). The heap is reserved for 4096 + ids/64 entries: the
+  /// engine's queue holds few at once (at most 846 on armadillo's 312K ids,
+  /// 1651 at 208K faces), and a reserve for every id had put 4.9 MB of
+  /// mostly untouched room in the arena, whose touched ends each cost a
+  /// whole huge page. Past it the heap grows, which leaves its old storage
+  /// in the arena.
   void reset(std::size_t ids, HugeArena* arena = nullptr) {
     pos_ = Table<std::uint32_t>(ids, kAbsent, ArenaAllocator<std::uint32_t>(arena));
     heap_ = Table<Entry>(ArenaAllocator<Entry>(arena));
-    if (arena) heap_.reserve(ids);
+    if (arena) heap_.reserve(std::min<std::size_t>(ids, 4096 + ids / 64));
   }
   bool empty() const { return heap_.empty(); }
   const Entry& top() const { return heap_.front(); }
