@@ -16,6 +16,7 @@ add_executable(systole_tests
   test_window_step.cpp
   test_continuation_sector.cpp
   test_indexed_heap.cpp
+  test_window_records.cpp
 )
 # The engine's intervals rely on the FPU rounding mode (as in src/).
 set_source_files_properties(test_engine_interval.cpp test_window_comparison.cpp test_window_step.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-frounding-math>")

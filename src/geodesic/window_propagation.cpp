@@ -35,6 +35,7 @@
 #include "number_policies.hpp"
 #include "per_element.hpp"
 #include "window_comparison.hpp"
+#include "window_records.hpp"
 #include "window_step.hpp"
 
 namespace systole::geodesic {
@@ -88,17 +89,10 @@ class Engine {
   };
   // The tree of windows, kept compactly: enough to replay any window exactly
   // and to trace paths back. One record per window made (exact mode keeps
-  // them all), 12 bytes; what only roots need is in RootRec (at 28 bytes a
-  // record, the records alone were 0.6 KB per face at 832K faces).
-  struct Hist {
-    std::int32_t parent;  // -1 for a root
-    Index h;
-    // Roots of point sources: which of the face's edges.
-    std::int8_t k;
-    Side side;
-    End e0, e1;
-  };
-  static_assert(sizeof(Hist) == 12);
+  // them all), 8 bytes packed (window_records.hpp); what only roots need is
+  // in RootRec (at 28 bytes a record, the records alone were 0.6 KB per face
+  // at 832K faces).
+  using Hist = detail::WindowRecord;
   struct RootRec {
     std::int32_t hist;    // the root's record
     std::int32_t dr;      // distance record of σ
@@ -158,7 +152,8 @@ class Engine {
         st_(st),
         geo_{m_, sq_, root_h_},
         geoE_{m_, sqE_, rootE_},
-        geoB_{m_, sqB_, rootB_} {
+        geoB_{m_, sqB_, rootB_},
+        hist_(s.mesh().num_halfedges()) {
     const size_t E = static_cast<size_t>(m_.num_edges()), F = static_cast<size_t>(m_.num_faces());
     Table<T> sq(in_arena()), roots(in_arena());
     sq.reserve(E);
@@ -2185,7 +2180,7 @@ class Engine {
   std::vector<size_t> order_, rank_;  // the batch sorted by start, and each window's place
   std::vector<double> reach_;         // farthest end among the first r + 1 in that order
   std::vector<char> dead_;
-  detail::ChunkedVector<Hist, 19> hist_;  // (6 MB blocks: three whole huge pages)
+  detail::WindowRecords hist_;
   Table<RootRec> roots_rec_;
   Table<DR> drs_;
   std::unordered_map<std::int32_t, WE> exact_windows_;
