@@ -227,12 +227,16 @@ class Engine {
     // benchmark use (windows alive at once 0.15-0.7 V, distance records
     // 1.2-1.9 V, spawns 0.45-0.55 V), so they seldom outgrow it (a table
     // that does leaves its old storage in the arena).
-    reserve(pool_, V / 2 + 64);
-    reserve(free_, V / 2 + 64);
+    // (The arena is bump-allocated and only touched huge pages are backed:
+    // the list whose reserve is least filled goes last, so its untouched
+    // room ends the arena instead of sharing pages with a table after it —
+    // the window pool, 0.15 V of its 0.5 V on armadillo.)
     if (keep_history_) {  // (fast mode keeps no records unless asked for paths)
       reserve(drs_, 2 * V + 64);
       reserve(roots_rec_, 3 * V / 4 + 64);
     }
+    reserve(free_, V / 2 + 64);
+    reserve(pool_, V / 2 + 64);
   }
 
   void add_source(const SurfacePoint& given, int src) {
