@@ -1374,7 +1374,7 @@ class Engine {
         if (right && N::sure(v.p1 - sep.sp) == -1 && no_shorter_to_apex(h, it, sep)) right = false;
         if (left && N::sure(v.p0 - sep.sp) == 1 && no_shorter_to_apex(h, it, sep)) left = false;
       }
-      emit_children(h, it.w, split, left, right);
+      emit_children(h, cx, cy, it.w, split, left, right);
     }
   }
 
@@ -1916,7 +1916,8 @@ class Engine {
   }
 
   // The children of window w (on h) on the left (C–A) and right (C–B) edges.
-  void emit_children(Index h, const Window& w, bool split, bool left, bool right) {
+  // (cx, cy): the apex of h's face in frame(h), made once for the list.
+  void emit_children(Index h, const T& cx, const T& cy, const Window& w, bool split, bool left, bool right) {
     const W& v = w.v;
     auto zero = [] { return N::zero(); };
     auto one = [] { return N::one(); };
@@ -1926,7 +1927,7 @@ class Engine {
         End e0 = N::is_exact_zero(v.p0) ? kZero : kRayP0;  // ray through A
         End e1 = split ? kOne : kRayP1;                      // ray through C
         std::int32_t hr = new_hist({w.hist, g, -1, kLeft, e0, e1});
-        add_window(g, child_values<T>(geo_, v, h, kLeft, e0, e1, zero, one), w.src, hr, w.root);
+        add_window(g, child_values<T>(geo_, v, h, cx, cy, kLeft, e0, e1, zero, one), w.src, hr, w.root);
       }
     }
     if (right) {
@@ -1935,7 +1936,7 @@ class Engine {
         End e0 = split ? kZero : kRayP0;                 // ray through C
         End e1 = N::is_exact_one(v.p1) ? kOne : kRayP1;  // ray through B
         std::int32_t hr = new_hist({w.hist, g, -1, kRight, e0, e1});
-        add_window(g, child_values<T>(geo_, v, h, kRight, e0, e1, zero, one), w.src, hr, w.root);
+        add_window(g, child_values<T>(geo_, v, h, cx, cy, kRight, e0, e1, zero, one), w.src, hr, w.root);
       }
     }
   }

@@ -154,13 +154,13 @@ U affine(const U& a, const U& b, const U& p) {
   return p.inf() == p.sup() ? a + detail::scale(p.inf(), b) : a + b * p;
 }
 
-// The child of window w (on h) on its left (C–A) or right (C–B) edge.
+// The child of window w (on h) on its left (C–A) or right (C–B) edge;
+// (cx, cy) is the apex of h's face in frame(h) (Geo::apex_of), which the
+// engine makes once for the whole list.
 template <class U, class Z, class O>
-WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, Side side, End e0, End e1, Z zero,
-                             O one) {
+WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, const U& cx, const U& cy, Side side,
+                             End e0, End e1, Z zero, O one) {
   const U& L2 = geo.sq(h);
-  U cx, cy;
-  geo.apex_of(h, cx, cy);
   // On the right, the axis point p·L2 lands at (p(L2 − cx) + |CA|² − cx, ·)
   // (|C|² = L2·|CA|², frame(h) being the plane scaled by |h|): the shift
   // |CA|² − cx, wanted below twice.
@@ -245,6 +245,13 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
   c.p0 = end(e0);
   c.p1 = end(e1);
   return c;
+}
+template <class U, class Z, class O>
+WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, Side side, End e0, End e1, Z zero,
+                             O one) {
+  U cx, cy;
+  geo.apex_of(h, cx, cy);
+  return child_values(geo, w, h, cx, cy, side, e0, e1, zero, one);
 }
 
 }  // namespace systole::geodesic::detail
