@@ -1339,16 +1339,16 @@ class Engine {
         if (it.o0 <= 0 && it.o1 >= 0) {
           a = N::approx(it.to_apex);
         } else if constexpr (std::is_same_v<T, Interval>) {
-          a = bent_to_apex_approx(h, it);  // (any real way to C makes a sound separator)
+          a = bent_to_apex_approx(h, it, cx, cy);  // (any real way to C makes a sound separator)
         } else {
-          it.to_apex = bent_to_apex(h, it);
+          it.to_apex = bent_to_apex(h, it, cx, cy);
           a = N::approx(it.to_apex);
         }
         if (a < best) best = a, sep.item = static_cast<std::ptrdiff_t>(i);
       }
       Item& b = batch_[static_cast<size_t>(sep.item)];
       if constexpr (std::is_same_v<T, Interval>) {
-        if (!(b.o0 <= 0 && b.o1 >= 0)) b.to_apex = bent_to_apex(h, b), b.bent_made = true;
+        if (!(b.o0 <= 0 && b.o1 >= 0)) b.to_apex = bent_to_apex(h, b, cx, cy), b.bent_made = true;
       }
       sep.value = b.to_apex;
       const bool split = b.o0 <= 0 && b.o1 >= 0;
@@ -1371,8 +1371,8 @@ class Engine {
         // Rays reaching C–B are dropped when the window lies wholly left of s,
         // rays reaching C–A when it lies wholly right of s (signs the
         // intervals settle only: the rule is optional).
-        if (right && N::sure(v.p1 - sep.sp) == -1 && no_shorter_to_apex(h, it, sep)) right = false;
-        if (left && N::sure(v.p0 - sep.sp) == 1 && no_shorter_to_apex(h, it, sep)) left = false;
+        if (right && N::sure(v.p1 - sep.sp) == -1 && no_shorter_to_apex(h, it, sep, cx, cy)) right = false;
+        if (left && N::sure(v.p0 - sep.sp) == 1 && no_shorter_to_apex(h, it, sep, cx, cy)) left = false;
       }
       emit_children(h, cx, cy, it.w, split, left, right);
     }
@@ -1457,36 +1457,37 @@ class Engine {
   }
 
   // The shortest way to C (apex of h) through a window whose cone misses C:
-  // bent at the end of its interval nearest C (p0 when every ray passes right of C).
-  T bent_to_apex(Index h, const Item& it) {
+  // bent at the end of its interval nearest C (p0 when every ray passes right of C);
+  // (cx, cy) is C in frame(h), made once for the list.
+  T bent_to_apex(Index h, const Item& it, const T& cx, const T& cy) {
     const W& v = it.w.v;
     const T& L2 = geo_.sq(h);
     const T& p = it.o0 > 0 ? v.p0 : v.p1;
-    T dx = geo_.apex_x_of(h) - times_pos(p, L2), dy = geo_.apex_y_of(h);
-    return through(v, p, h) + flen(dx, dy, h);
+    T dx = cx - times_pos(p, L2);
+    return through(v, p, h) + flen(dx, cy, h);
   }
   // The same in doubles (exact mode's approximation of it: fast mode's
   // lengths on the values' approximations).
-  double bent_to_apex_approx(Index h, const Item& it) const {
+  double bent_to_apex_approx(Index h, const Item& it, const T& cx, const T& cy) const {
     const W& v = it.w.v;
     const double inv = N::approx(inv_sq(h)), px = N::approx(it.o0 > 0 ? v.p0 : v.p1) * N::approx(geo_.sq(h));
     return N::approx(v.sigma) + frame_length_times(N::approx(v.sx) - px, N::approx(v.sy), inv) +
-           frame_length_times(N::approx(geo_.apex_x_of(h)) - px, N::approx(geo_.apex_y_of(h)), inv);
+           frame_length_times(N::approx(cx) - px, N::approx(cy), inv);
   }
   // Whether the window's shortest way to C is surely no shorter than the separator's.
-  bool no_shorter_to_apex(Index h, Item& it, const Sep& sep) {
+  bool no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& cx, const T& cy) {
     if (!(it.o0 <= 0 && it.o1 >= 0)) {
       if constexpr (std::is_same_v<T, Interval>) {
         if (!it.bent_made) {
           // Answering no never costs more than a pruning missed, so the
           // intervals are made only where the doubles do not find this way
           // shorter than the separator's.
-          if (bent_to_apex_approx(h, it) < N::approx(sep.value)) return false;
-          it.to_apex = bent_to_apex(h, it);
+          if (bent_to_apex_approx(h, it, cx, cy) < N::approx(sep.value)) return false;
+          it.to_apex = bent_to_apex(h, it, cx, cy);
           it.bent_made = true;
         }
       } else if (sep.own) {
-        it.to_apex = bent_to_apex(h, it);
+        it.to_apex = bent_to_apex(h, it, cx, cy);
       }
     }
     int s = N::sure(it.to_apex - sep.value);
