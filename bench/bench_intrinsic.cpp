@@ -54,11 +54,11 @@ int main(int argc, char** argv) {
           v[0] = double(st.flips);
           v[1] = 100.0 * double(c.exact_decisions) / double(c.exact_decisions + c.interval_decisions);
           v[2] = double(t.max_normal_coordinate().bit_length());
-          std::fprintf(stderr, "  %s: %llu flips, %llu predicates by intervals, %llu exact, %llu lengths unfolded (%llu faces), %llu tightened, min angle %.3f -> %.3f\n",
+          std::fprintf(stderr, "  %s: %llu flips, %llu predicates by intervals, %llu exact, %llu lengths unfolded (%llu faces), %llu tightened, min angle %s -> %s\n",
                        name.c_str(), (unsigned long long)st.flips, (unsigned long long)c.interval_decisions,
                        (unsigned long long)c.exact_decisions, (unsigned long long)c.unfolded_lengths,
-                       (unsigned long long)c.faces_unfolded, (unsigned long long)c.tightened, st.min_angle_before,
-                       st.min_angle_after);
+                       (unsigned long long)c.faces_unfolded, (unsigned long long)c.tightened, geometry::degrees_text(st.min_angle_before).c_str(),
+                       geometry::degrees_text(st.min_angle_after).c_str());
         },
         0);
     bench::Result cg = bench::measure(

@@ -17,7 +17,7 @@ int main() {
   geometry::Surface fib = io::to_surface(builtin::make("fibonacci-torus", {{"n", "60"}}).input);
   intrinsic::IntrinsicTriangulation t(fib, /*per_input_edge_counts=*/true);
   intrinsic::DelaunayStats st = intrinsic::flip_to_delaunay(t);
-  std::cout << "T(60): " << st.flips << " flips, min angle " << st.min_angle_before << " -> " << st.min_angle_after
+  std::cout << "T(60): " << st.flips << " flips, min angle " << geometry::degrees_text(st.min_angle_before) << " -> " << geometry::degrees_text(st.min_angle_after)
             << " degrees\n";
   for (mesh::Index e = 0; e < t.mesh().num_edges(); ++e) {
     std::cout << "  edge " << e << ": squared length " << t.exact_squared_length(e).to_string() << ", crosses";

@@ -99,7 +99,7 @@ TEST(Cli, MakeWritesFilesThatInfoReads) {
   std::string none = (dir / "none.json").string();
   EXPECT_EQ(run("make polygon sides=7 -o " + none).code, 3);
   EXPECT_FALSE(fs::exists(none));
-  EXPECT_EQ(run("make polygon -o " + (dir / "p.off").string()).code, 3);  // intrinsic needs .json
+  EXPECT_EQ(run("make polygon -o " + (dir / "p.off").string()).code, 2);  // intrinsic needs .json: usage
   EXPECT_EQ(run("make nosuchkind -o " + none).code, 3);
   EXPECT_EQ(run("make polygon sides -o " + none).code, 2);
   EXPECT_EQ(run("make --list").code, 0);
@@ -162,9 +162,10 @@ TEST(Cli, DistanceWithinARadius) {
   ASSERT_EQ(f.code, 0) << f.out;
   EXPECT_EQ(nlohmann::json::parse(f.out)["reached_vertices"], 6);
   CliRun neg = run("distance builtin:grid --source v:0 --radius -1");
-  EXPECT_EQ(neg.code, 3);
-  EXPECT_NE(neg.out.find("radius -1"), std::string::npos) << neg.out;
-  EXPECT_EQ(run("distance builtin:grid --source v:0 --radius nan").code, 3);
+  EXPECT_EQ(neg.code, 2);  // every malformed option value is a usage error
+  EXPECT_NE(neg.out.find("radius \"-1\""), std::string::npos) << neg.out;
+  EXPECT_EQ(run("distance builtin:grid --source v:0 --radius nan").code, 2);
+  EXPECT_EQ(run("distance builtin:grid --source v:0 --radius ''").code, 2);
   EXPECT_EQ(run("distance builtin:grid --source v:0 --radius far").code, 2);  // not a number: usage
 }
 
@@ -176,7 +177,7 @@ TEST(Cli, FastModeNotesNeedles) {
   ASSERT_EQ(f.code, 0) << f.out;
   EXPECT_NE(f.out.find("systole: note: face 1 has a corner of 2.63e-05 degrees"), std::string::npos) << f.out;
   auto j = nlohmann::json::parse(f.out.substr(0, f.out.rfind("systole: note")));
-  ASSERT_TRUE(j.contains("warnings"));
+  ASSERT_EQ(j["warnings"].size(), 1u);  // fast mode is not certified, by choice: no warning for that
   EXPECT_NE(j["warnings"][0].get<std::string>().find("exact mode (the default) is unaffected"), std::string::npos);
   CliRun d = run("distance builtin:fibonacci-torus:n=15 --source v:0 --fast --json");
   ASSERT_EQ(d.code, 0) << d.out;
@@ -187,7 +188,7 @@ TEST(Cli, FastModeNotesNeedles) {
     CliRun q = run(quiet);
     ASSERT_EQ(q.code, 0) << q.out;
     EXPECT_EQ(q.out.find("note:"), std::string::npos) << quiet;
-    EXPECT_FALSE(nlohmann::json::parse(q.out).contains("warnings")) << quiet;
+    EXPECT_TRUE(nlohmann::json::parse(q.out)["warnings"].empty()) << quiet;
   }
 }
 
@@ -221,7 +222,7 @@ TEST(Cli, Trace) {
   EXPECT_EQ(j["end_face"], 0);
   EXPECT_EQ(j["edges_crossed"].size(), 6u);
   EXPECT_EQ(run("trace builtin:grid --from v:0 --direction 1,0 --length 1").code, 3);
-  EXPECT_EQ(run("trace builtin:grid --from f:0:1/3,1/3,1/3 --direction 1 --length 1").code, 3);
+  EXPECT_EQ(run("trace builtin:grid --from f:0:1/3,1/3,1/3 --direction 1 --length 1").code, 2);  // usage
 }
 
 TEST(Cli, Delaunay) {
@@ -233,7 +234,7 @@ TEST(Cli, Delaunay) {
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["delaunay"], true);
   EXPECT_GT(j["flips"].get<int>(), 0);
-  EXPECT_GE(j["min_angle_after"].get<double>(), j["min_angle_before"].get<double>());
+  EXPECT_GE(j["min_angle_after_degrees"][1].get<double>(), j["min_angle_before_degrees"][0].get<double>());
   // One polyline per intrinsic edge that is not an input edge.
   std::ifstream in(ov);
   std::string line;
@@ -272,7 +273,7 @@ TEST(Cli, Delaunay) {
   }
   // Nothing to draw for an intrinsic surface; a wrong overlay extension.
   EXPECT_EQ(run("delaunay builtin:fibonacci-torus:n=8 -o " + ov).code, 3);
-  EXPECT_EQ(run("delaunay " + systole::test::shared_mesh("fandisk.off") + " -o " + (dir / "x.ply").string()).code, 3);
+  EXPECT_EQ(run("delaunay " + systole::test::shared_mesh("fandisk.off") + " -o " + (dir / "x.ply").string()).code, 2);
   EXPECT_FALSE(fs::exists(dir / "x.ply"));
 }
 
@@ -306,9 +307,13 @@ TEST(Cli, DelaunayBadInputs) {
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("zero area"), std::string::npos) << r.out;
   // The geodesic commands refuse it the same way, and write no output.
-  r = run("distance " + flat + " --source v:0 -o " + (dir / "d.ply").string());
+  r = run("distance " + flat + " --source v:0");
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("face 0 has zero area"), std::string::npos) << r.out;
+  // An intrinsic surface has no positions for a PLY: refused before any work.
+  r = run("distance " + flat + " --source v:0 -o " + (dir / "d.ply").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("no vertex positions"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "d.ply"));
   EXPECT_EQ(run("path " + flat + " --from v:0 --to v:1").code, 3);
   // Lengths violating the triangle inequality: the reader names it.
@@ -320,10 +325,9 @@ TEST(Cli, DelaunayBadInputs) {
   // A needle of aspect ratio 4e121 (found by fuzz_geodesic: exact mode ran
   // for ever on infinite intervals): refused with the edge named, exit 3.
   std::string needle = write("needle.json", R"J({"triangles": [[0, 2, "~2"], [1, "~0", "~1"]], "lengths": ["1", "4e121", "sqrt(2)"]})J");
-  r = run("distance " + needle + " --source v:0 -o " + (dir / "n.ply").string());
+  r = run("distance " + needle + " --source v:0");
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(r.out.find("edge 1 has squared length"), std::string::npos) << r.out;
-  EXPECT_FALSE(fs::exists(dir / "n.ply"));
   // The window limit: exit 4, no output.
   r = run("distance builtin:icosphere:subdivisions=2 --source v:0 --max-windows 50 -o " + (dir / "w.ply").string());
   EXPECT_EQ(r.code, 4) << r.out;
@@ -351,7 +355,7 @@ TEST(Cli, Pictures) {
   r = run("path " + f + " --fast --from v:0 --to v:2158 --png " + (dir / "p.png").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(is_png(dir / "p.png"));
-  EXPECT_EQ(run("distance " + f + " --fast --source v:0 --png " + (dir / "d.jpg").string()).code, 3);
+  EXPECT_EQ(run("distance " + f + " --fast --source v:0 --png " + (dir / "d.jpg").string()).code, 2);
   EXPECT_EQ(run("delaunay builtin:fibonacci-torus:n=5 --png " + (dir / "t.png").string()).code, 3);
   EXPECT_FALSE(fs::exists(dir / "d.jpg"));
   EXPECT_FALSE(fs::exists(dir / "t.png"));

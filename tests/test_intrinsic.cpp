@@ -112,14 +112,16 @@ void expect_straight_through_strip(IntrinsicTriangulation& t, Index h) {
 void check_delaunay_on(const geometry::Surface& s, const std::string& label, bool full_checks) {
   IntrinsicTriangulation t(s);
   auto st = intrinsic::flip_to_delaunay(t);
-  std::cerr << label << ": " << st.flips << " flips, min angle " << st.min_angle_before << " -> "
-            << st.min_angle_after << " deg, " << st.seconds << " s, max n = " << t.max_normal_coordinate().to_string()
+  std::cerr << label << ": " << st.flips << " flips, min angle " << geometry::degrees_text(st.min_angle_before) << " -> "
+            << geometry::degrees_text(st.min_angle_after) << " deg, " << st.seconds << " s, max n = " << t.max_normal_coordinate().to_string()
             << "; predicates " << t.counters().interval_decisions << " by intervals, " << t.counters().exact_decisions
             << " exact; " << t.counters().unfolded_lengths << " lengths unfolded, " << t.counters().tightened << " tightened\n";
   Index bad = -1;
   EXPECT_TRUE(intrinsic::is_delaunay(t, &bad)) << label << ": edge " << bad;
   EXPECT_EQ(t.mesh().check_invariants(), "");
-  EXPECT_GE(st.min_angle_after, st.min_angle_before);
+  // Each Delaunay flip makes the quad's smallest angle no smaller.
+  EXPECT_GE(st.min_angle_after.hi, st.min_angle_before.lo);
+  EXPECT_LE(st.min_angle_after.lo, st.min_angle_after.hi);
   std::size_t checked = 0;
   for (Index e = 0; e < t.mesh().num_edges(); ++e) {
     if (t.shared(e)) continue;

@@ -247,7 +247,7 @@ TEST(Writers, AtomicAndRoundTrip) {
   }
   // Writing into a missing folder fails cleanly and leaves nothing behind.
   EXPECT_THROW(io::write_mesh((dir / "no/such/dir/t.off").string(), out), IoError);
-  EXPECT_THROW(io::write_mesh((dir / "t.xyz").string(), out), InvalidInput);
+  EXPECT_THROW(io::write_mesh((dir / "t.xyz").string(), out), UsageError);
   size_t files = 0;
   for (auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() && e.path().string().find(".tmp-") != std::string::npos;
   EXPECT_EQ(files, 0u);

@@ -189,14 +189,13 @@ TEST(SoupAnalysis, VertexIdOutOfRangeAndLargeFans) {
   EXPECT_EQ(r.repeated_vertex_faces, std::vector<Index>{n});
   EXPECT_EQ(r.edges, 2 * n);
   EXPECT_EQ(r.boundary_edges, n);
-  // The fan is a disc (41 - 80 + 40); the degenerate face, joined to it by no
-  // edge, is a component of its own whose vertices belong to the disc.
-  ASSERT_EQ(r.components.size(), 2u);
-  EXPECT_EQ(r.components[0].euler, 1);
+  // The fan is a disc (41 - 80 + 40); the degenerate face shares vertices
+  // (no edge) with it, so the space is one component, nonmanifold.
+  ASSERT_EQ(r.components.size(), 1u);
+  EXPECT_EQ(r.components[0].faces, n + 1);
+  EXPECT_EQ(r.components[0].vertices, n + 1);
   EXPECT_EQ(r.components[0].boundary_loops, 1);
-  EXPECT_TRUE(r.components[0].manifold);
-  EXPECT_EQ(r.components[1].faces, 1);
-  EXPECT_FALSE(r.components[1].manifold);
+  EXPECT_FALSE(r.components[0].manifold);
   fan.pop_back();
   HalfedgeMesh m = HalfedgeMesh::from_triangles(n + 1, fan);
   EXPECT_EQ(m.num_edges(), 2 * n);

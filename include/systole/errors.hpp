@@ -13,6 +13,14 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The command was asked for something contradictory or unsafe (an output
+/// that would overwrite an input, two options that exclude each other, an
+/// argument out of range). Nothing was computed or written. Exit 2.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// The input (file, parameter, surface) is malformed or unsuitable. Exit 3.
 class InvalidInput : public Error {
  public:

@@ -4,11 +4,13 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/intrinsic/common_subdivision.hpp"
 #include "systole/intrinsic/delaunay.hpp"
+#include "systole/io/output_files.hpp"
 #include "systole/io/render.hpp"
 #include "systole/io/writers.hpp"
 
@@ -39,11 +41,15 @@ Runner add_delaunay(CLI::App& app) {
     // The default surface has skinny triangles, so flipping has work to do.
     std::string spec = o->file.empty() ? std::string("builtin:fibonacci-torus:n=30") : o->file;
     if (o->file.empty()) std::cerr << "systole delaunay: no FILE given, using the built-in surface " << spec << "\n";
-    geometry::Surface s = io::to_surface(read_any(spec));
-    if ((!o->overlay.empty() || !o->subdivision.empty() || !o->png.empty()) && !s.embedded())
-      throw InvalidInput("an intrinsic surface has no vertex positions to draw: use --json (and --edges)");
-    if (!o->overlay.empty() && io::extension(o->overlay) != "obj")
-      throw InvalidInput(o->overlay + ": the overlay is written as .obj (triangles and polylines)");
+    io::OutputFiles outs;
+    protect_input(outs, spec);
+    outs.declare(o->overlay, "-o", {"obj"});
+    outs.declare(o->subdivision, "--subdivision", {"obj", "off", "ply"});
+    outs.declare(o->png, "--png", {"png"});
+    const io::Input in = read_any(spec);
+    geometry::Surface s = io::to_surface(in);
+    if ((!o->overlay.empty() || !o->subdivision.empty() || !o->png.empty()) && in.kind == io::Input::Kind::kIntrinsic)
+      throw InvalidInput("an intrinsic surface has no vertex positions to draw: use --json (and --edges); nothing was computed");
     exact::reset_decision_counters();
     intrinsic::IntrinsicTriangulation t(s, o->edges);
     std::function<void(std::uint64_t)> progress;
@@ -57,7 +63,6 @@ Runner add_delaunay(CLI::App& app) {
     for (Index e = 0; e < t.mesh().num_edges(); ++e) flipped += !t.shared(e);
     exact::Integer biggest = t.max_normal_coordinate();
 
-    if (!o->png.empty() && io::extension(o->png) != "png") throw InvalidInput(o->png + ": --png writes a .png file");
     if (!o->overlay.empty() || !o->png.empty()) {
       io::MeshOutput m = io::mesh_output(s);
       for (Index e = 0; e < t.mesh().num_edges(); ++e) {
@@ -67,8 +72,8 @@ Runner add_delaunay(CLI::App& app) {
         for (auto& q : c.points) line.push_back(q.position(s));
         m.polylines.push_back(std::move(line));
       }
-      if (!o->overlay.empty()) io::write_mesh(o->overlay, m);
-      if (!o->png.empty()) io::write_png(o->png, {m.positions, m.triangles, {}, m.polylines});
+      if (!o->overlay.empty()) outs.stage(o->overlay, io::mesh_bytes(o->overlay, m));
+      if (!o->png.empty()) outs.stage(o->png, io::png_bytes({m.positions, m.triangles, {}, m.polylines}));
     }
     std::size_t sub_triangles = 0, sub_vertices = 0;
     if (!o->subdivision.empty()) {
@@ -76,10 +81,11 @@ Runner add_delaunay(CLI::App& app) {
       io::MeshOutput m;
       for (size_t i = 0; i < cs.vertices.size(); ++i) m.positions.push_back(cs.position(s, i));
       m.triangles = cs.triangles;
-      io::write_mesh(o->subdivision, m);
+      outs.stage(o->subdivision, io::mesh_bytes(o->subdivision, m));
       sub_triangles = cs.triangles.size();
       sub_vertices = cs.vertices.size();
     }
+    outs.commit();
     const auto& c = t.counters();
     if (o->json) {
       nlohmann::ordered_json j;
@@ -90,8 +96,8 @@ Runner add_delaunay(CLI::App& app) {
       j["edges_not_in_input"] = flipped;
       j["largest_normal_coordinate"] = biggest.to_string();
       j["largest_normal_coordinate_bits"] = biggest.bit_length();
-      j["min_angle_before"] = st.min_angle_before;
-      j["min_angle_after"] = st.min_angle_after;
+      j["min_angle_before_degrees"] = geometry::degrees(st.min_angle_before);  // certified [lo, hi]
+      j["min_angle_after_degrees"] = geometry::degrees(st.min_angle_after);
       j["seconds"] = st.seconds;
       j["delaunay"] = ok;
       j["predicates"] = {{"by_intervals", c.interval_decisions}, {"exact", c.exact_decisions},
@@ -136,10 +142,11 @@ Runner add_delaunay(CLI::App& app) {
       std::cout << j.dump(1) << "\n";
     } else {
       std::cout << "intrinsic Delaunay triangulation of " << spec << "\n"
-                << "  " << st.flips << " flips in " << st.seconds << " s; " << flipped << " of " << s.mesh().num_edges()
+                << "  " << st.flips << " flips in " << seconds_text(st.seconds) << "; " << flipped << " of " << s.mesh().num_edges()
                 << " edges are not input edges\n"
                 << "  largest normal coordinate " << biggest.to_string() << " (" << biggest.bit_length() << " bits)\n"
-                << "  minimum angle " << st.min_angle_before << " -> " << st.min_angle_after << " degrees\n"
+                << "  minimum angle " << geometry::degrees_text(st.min_angle_before) << " -> "
+                << geometry::degrees_text(st.min_angle_after) << " degrees (certified)\n"
                 << "  predicates: " << c.interval_decisions << " settled by double intervals, " << c.exact_decisions
                 << " exactly; " << exact::decision_counters().probabilistic() << " probabilistic ties\n";
       if (!o->overlay.empty()) std::cout << "  wrote " << o->overlay << "\n";

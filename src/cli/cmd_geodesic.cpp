@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
@@ -13,6 +14,7 @@
 #include "systole/geodesic/intrinsic_delaunay.hpp"
 #include "systole/geodesic/trace.hpp"
 #include "systole/geometry/angles.hpp"
+#include "systole/io/output_files.hpp"
 #include "systole/io/render.hpp"
 #include "systole/io/writers.hpp"
 
@@ -23,29 +25,57 @@ namespace {
 struct Common {
   std::string file;
   bool exact = false, fast = false, json = false;
-  bool idt = false, no_idt = false;
+  bool idt = false, no_idt = false, require_certified = false;
   int digits = 17;
-  std::size_t max_windows = 0;
-  std::string out;
+  std::string max_windows = "0";
+  std::string out, png;
 };
 
 void add_common(CLI::App* sub, Common& c) {
   sub->add_option("FILE", c.file, "surface: mesh, intrinsic .json or builtin:KIND[:k=v,...]")->required();
-  sub->add_flag("--exact", c.exact, "certified exact computation (the default)");
-  sub->add_flag("--fast", c.fast, "double precision, same algorithm, no guarantee");
+  auto* exact = sub->add_flag("--exact", c.exact, "certified exact computation (the default)");
+  sub->add_flag("--fast", c.fast, "double precision, same algorithm, no guarantee")->excludes(exact);
   sub->add_option("--digits", c.digits, "correct digits printed for exact values (default 17)")->check(CLI::Range(1, 10000));
   sub->add_flag("--json", c.json, "print JSON on stdout");
+  sub->add_flag("--require-certified", c.require_certified,
+                "exit 4, writing nothing, when any decision was not certified (undecided or probabilistic ties)");
   sub->add_option("--max-windows", c.max_windows,
                   "stop with exit 4 after this many windows (default 0: no limit; needle triangles can need ~aspect-ratio many)");
-  sub->add_flag("--intrinsic-delaunay", c.idt,
-                "compute on the intrinsic Delaunay triangulation (vertex points only; paths are traced back on the input)");
-  sub->add_flag("--no-intrinsic-delaunay", c.no_idt, "compute on the input triangulation (the default: measured faster, README)");
+  auto* idt = sub->add_flag("--intrinsic-delaunay", c.idt,
+                            "compute on the intrinsic Delaunay triangulation (vertex points only; paths are traced back on the input)");
+  sub->add_flag("--no-intrinsic-delaunay", c.no_idt, "compute on the input triangulation (the default)")->excludes(idt);
 }
 
-// --png FILE: a picture needs vertex positions and a .png name.
-void check_png_target(const std::string& png, const geometry::Surface& s) {
-  if (!png.empty() && (!s.embedded() || io::extension(png) != "png"))
-    throw InvalidInput(png + ": --png needs a mesh with positions and a .png file name");
+// Outputs are checked before the input is read; an intrinsic surface has no
+// positions to write, which is known as soon as it is read.
+void check_positions(const io::Input& in, const Common& c) {
+  if (in.kind != io::Input::Kind::kIntrinsic) return;
+  for (const std::string* out : {&c.out, &c.png})
+    if (!out->empty())
+      throw InvalidInput(*out + ": an intrinsic surface has no vertex positions to write or draw; use --json (nothing was computed)");
+}
+
+Certification certification_of(const geodesic::Stats& st, geodesic::Mode mode) {
+  Certification c;
+  c.fast_mode = mode == geodesic::Mode::kFast;
+  c.undecided = st.undecided;
+  c.probabilistic = exact::decision_counters().probabilistic();
+  return c;
+}
+
+// Commits the outputs unless the run must be refused for being uncertified;
+// prints what was written. Returns the exit code.
+int conclude(io::OutputFiles& outs, const Certification& cert, const Common& c) {
+  int code = finish(cert, c.require_certified);
+  if (code != 0) {
+    std::cerr << "systole: --require-certified: nothing was written\n";
+    return code;
+  }
+  outs.commit();
+  if (!c.json)
+    for (const std::string* out : {&c.out, &c.png})
+      if (!out->empty()) std::cout << "  wrote " << *out << "\n";
+  return 0;
 }
 
 // Runs the engine on the input or on its intrinsic Delaunay triangulation.
@@ -53,7 +83,6 @@ struct Engine {
   std::unique_ptr<geodesic::DelaunayGeodesics> idt;
   geodesic::DistanceField run(const geometry::Surface& s, const Common& c, const std::vector<geometry::SurfacePoint>& src,
                               const geodesic::Options& o) {
-    if (c.idt && c.no_idt) throw InvalidInput("--intrinsic-delaunay and --no-intrinsic-delaunay exclude each other");
     if (!c.idt) return geodesic::vertex_distances(s, src, o);
     idt = std::make_unique<geodesic::DelaunayGeodesics>(s);
     return idt->solve(src, o);
@@ -65,8 +94,8 @@ struct Engine {
     }
     const auto& st = idt->delaunay_stats();
     j["triangulation"] = "intrinsic-delaunay";
-    j["delaunay"] = {{"flips", st.flips}, {"seconds", st.seconds}, {"min_angle_before", st.min_angle_before},
-                     {"min_angle_after", st.min_angle_after}};
+    j["delaunay"] = {{"flips", st.flips}, {"seconds", st.seconds}, {"min_angle_before_degrees", geometry::degrees(st.min_angle_before)},
+                     {"min_angle_after_degrees", geometry::degrees(st.min_angle_after)}};
   }
   std::string text() const {
     if (!idt) return "input triangulation";
@@ -75,10 +104,10 @@ struct Engine {
 };
 
 geodesic::Options options_of(const Common& c) {
-  if (c.exact && c.fast) throw InvalidInput("--exact and --fast exclude each other");
+  if (c.fast && c.require_certified) throw UsageError("--require-certified needs exact mode; fast mode certifies nothing");
   geodesic::Options o;
   o.mode = c.fast ? geodesic::Mode::kFast : geodesic::Mode::kExact;
-  o.max_windows = c.max_windows;
+  o.max_windows = parse_count(c.max_windows, "--max-windows");
   if (isatty(2))
     o.progress = [](std::size_t w, std::size_t v) { std::cerr << "\r  " << w << " windows, " << v << " vertices settled" << std::flush; };
   return o;
@@ -148,20 +177,26 @@ Runner add_distance(CLI::App& app) {
   auto* sub = app.add_subcommand("distance", "Geodesic distance from one or more sources to every vertex");
   auto c = std::make_shared<Common>();
   auto sources = std::make_shared<std::vector<std::string>>();
-  auto radius = std::make_shared<double>(std::numeric_limits<double>::infinity());
+  auto radius = std::make_shared<std::string>("inf");
   add_common(sub, *c);
   sub->add_option("--source", *sources, "source point: v:ID, e:ID:T or f:ID:B0,B1,B2 (repeatable)")->required();
   sub->add_option("--radius", *radius, "only vertices within this distance (>= 0) get their distance (others: null in JSON, inf in the PLY)");
   sub->add_option("-o,--output", c->out, "PLY with per-vertex properties distance and source");
-  auto png = std::make_shared<std::string>();
-  sub->add_option("--png", *png, "PNG picture of the distance field (blue near, red far)");
+  sub->add_option("--png", c->png, "PNG picture of the distance field (blue near, red far)");
   return [=]() {
-    geometry::Surface s = io::to_surface(read_any(c->file));
-    check_png_target(*png, s);
+    const double r = parse_nonnegative(*radius, "--radius", true);
+    geodesic::Options o = options_of(*c);
+    io::OutputFiles outs;
+    protect_input(outs, c->file);
+    outs.declare(c->out, "-o", {"ply"});
+    outs.declare(c->png, "--png", {"png"});
     std::vector<geometry::SurfacePoint> src;
     for (auto& spec : *sources) src.push_back(geometry::parse_surface_point(spec));
-    geodesic::Options o = options_of(*c);
-    o.radius = *radius;
+    const io::Input in = read_any(c->file);
+    geometry::Surface s = io::to_surface(in);
+    check_positions(in, *c);
+    for (auto& p : src) geometry::validate(p, s);
+    o.radius = r;
     o.exact_values = c->json;  // exact expressions only when digits are printed
     exact::reset_decision_counters();
     Engine eng;
@@ -170,17 +205,16 @@ Runner add_distance(CLI::App& app) {
     const std::string note = needle_note(s, o.mode);
     if (!note.empty()) std::cerr << "systole: note: " << note << "\n";
     if (!c->out.empty()) {
-      if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no vertex positions to write; use --json");
-      if (io::extension(c->out) != "ply") throw InvalidInput(c->out + ": distances are written as .ply (per-vertex properties)");
       io::MeshOutput m = io::mesh_output(s);
       std::vector<double> label(d.nearest_source.begin(), d.nearest_source.end());
       m.vertex_scalars = {{"distance", d.value}, {"source", label}};
-      io::write_mesh(c->out, m);
+      outs.stage(c->out, io::mesh_bytes(c->out, m));
     }
-    if (!png->empty()) {
+    if (!c->png.empty()) {
       io::MeshOutput m = io::mesh_output(s);
-      io::write_png(*png, {m.positions, m.triangles, d.value, {}});
+      outs.stage(c->png, io::png_bytes({m.positions, m.triangles, d.value, {}}));
     }
+    const Certification cert = certification_of(d.stats, o.mode);
     size_t reached = 0;
     double far = 0;
     for (double v : d.value)
@@ -199,19 +233,28 @@ Runner add_distance(CLI::App& app) {
       j["distance"] = dist;
       j["nearest_source"] = d.nearest_source;
       j["reached_vertices"] = reached;
-      if (!note.empty()) j["warnings"] = {note};
+      j["certification"] = cert.json();
+      auto warnings = nlohmann::ordered_json::array();
+      if (!cert.certified() && !cert.fast_mode) warnings.push_back(cert.text());
+      if (!note.empty()) warnings.push_back(note);
+      j["warnings"] = warnings;
       eng.report(j);
       j["stats"] = stats_json(d.stats);
+      auto written = nlohmann::ordered_json::array();
+      for (const std::string* out : {&c->out, &c->png})
+        if (!out->empty()) written.push_back(*out);
+      j["outputs"] = written;
       if (!c->out.empty()) j["output"] = c->out;
       std::cout << j.dump(1) << "\n";
     } else {
-      std::cout << "distances from " << sources->size() << " source(s) on " << c->file << " ("
+      std::cout << "distances from " << sources->size() << (sources->size() == 1 ? " source" : " sources") << " on " << c->file << " ("
                 << (o.mode == geodesic::Mode::kExact ? "exact" : "fast") << ")\n"
                 << "  reached " << reached << " of " << d.value.size() << " vertices, farthest " << far << "\n"
-                << "  " << d.stats.windows_created << " windows, " << d.stats.seconds << " s, on the " << eng.text() << "\n";
-      if (!c->out.empty()) std::cout << "  wrote " << c->out << "\n";
+                << "  " << d.stats.windows_created << (d.stats.windows_created == 1 ? " window, " : " windows, ")
+                << seconds_text(d.stats.seconds) << ", on the " << eng.text() << "\n"
+                << "  " << cert.text() << "\n";
     }
-    return 0;
+    return conclude(outs, cert, *c);
   };
 }
 
@@ -223,15 +266,19 @@ Runner add_path(CLI::App& app) {
   sub->add_option("--from", *from, "start: v:ID, e:ID:T or f:ID:B0,B1,B2")->required();
   sub->add_option("--to", *to, "end: v:ID, e:ID:T or f:ID:B0,B1,B2")->required();
   sub->add_option("-o,--output", c->out, "OBJ with the path as a polyline");
-  auto png = std::make_shared<std::string>();
-  sub->add_option("--png", *png, "PNG picture of the surface with the path drawn on it");
+  sub->add_option("--png", c->png, "PNG picture of the surface with the path drawn on it");
   return [=]() {
-    geometry::Surface s = io::to_surface(read_any(c->file));
-    check_png_target(*png, s);
+    geodesic::Options o = options_of(*c);
+    io::OutputFiles outs;
+    protect_input(outs, c->file);
+    outs.declare(c->out, "-o", {"obj"});
+    outs.declare(c->png, "--png", {"png"});
     geometry::SurfacePoint a = geometry::parse_surface_point(*from), b = geometry::parse_surface_point(*to);
+    const io::Input in = read_any(c->file);
+    geometry::Surface s = io::to_surface(in);
+    check_positions(in, *c);
     geometry::validate(a, s);
     geometry::validate(b, s);
-    geodesic::Options o = options_of(*c);
     o.query_points = {b};
     exact::reset_decision_counters();
     Engine eng;
@@ -240,22 +287,21 @@ Runner add_path(CLI::App& app) {
     const std::string note = needle_note(s, o.mode);
     if (!note.empty()) std::cerr << "systole: note: " << note << "\n";
     const geodesic::Path& p = d.query_paths[0];
-    if (!c->out.empty()) {
-      if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no positions for a polyline; use --json");
-      if (io::extension(c->out) != "obj") throw InvalidInput(c->out + ": paths are written as .obj polylines");
+    std::vector<std::array<double, 3>> line;
+    if (s.embedded())
+      for (auto& q : p.points) line.push_back(position_of(s, q));
+    if (!c->out.empty() && p.reachable()) {
       io::MeshOutput m;
-      std::vector<std::array<double, 3>> line;
-      for (auto& q : p.points) line.push_back(position_of(s, q));
-      if (p.reachable()) m.polylines.push_back(line);
-      io::write_mesh(c->out, m);
+      m.polylines.push_back(line);
+      outs.stage(c->out, io::mesh_bytes(c->out, m));
     }
-    if (!png->empty()) {
+    if (!c->png.empty() && p.reachable()) {
       io::MeshOutput m = io::mesh_output(s);
-      std::vector<std::array<double, 3>> line;
-      for (auto& q : p.points) line.push_back(position_of(s, q));
-      if (p.reachable()) m.polylines.push_back(line);
-      io::write_png(*png, {m.positions, m.triangles, {}, m.polylines});
+      m.polylines.push_back(line);
+      outs.stage(c->png, io::png_bytes({m.positions, m.triangles, {}, m.polylines}));
     }
+    const Certification cert = certification_of(d.stats, o.mode);
+    const std::string unreachable = *to + " cannot be reached from " + *from + ": they lie on different components of the surface";
     if (c->json) {
       nlohmann::ordered_json j;
       j["file"] = c->file;
@@ -263,8 +309,13 @@ Runner add_path(CLI::App& app) {
       j["from"] = *from;
       j["to"] = *to;
       j["reachable"] = p.reachable();
-      if (!note.empty()) j["warnings"] = {note};
-      j["length"] = value_text(p, o.mode, c->digits);
+      j["certification"] = cert.json();
+      auto warnings = nlohmann::ordered_json::array();
+      if (!p.reachable()) warnings.push_back(unreachable);
+      if (!cert.certified() && !cert.fast_mode) warnings.push_back(cert.text());
+      if (!note.empty()) warnings.push_back(note);
+      j["warnings"] = warnings;
+      j["length"] = p.reachable() ? value_text(p, o.mode, c->digits) : "unreachable";
       if (p.reachable() && o.mode == geodesic::Mode::kExact) {
         std::string ex = p.length.to_string();
         if (ex.size() <= 20000) j["length_exact"] = ex;
@@ -281,14 +332,24 @@ Runner add_path(CLI::App& app) {
       j["vertices_passed"] = p.vertices_passed;
       eng.report(j);
       j["stats"] = stats_json(d.stats);
+      auto written = nlohmann::ordered_json::array();
+      if (p.reachable())
+        for (const std::string* out : {&c->out, &c->png})
+          if (!out->empty()) written.push_back(*out);
+      j["outputs"] = written;
       std::cout << j.dump(1) << "\n";
-    } else {
+    } else if (p.reachable()) {
       std::cout << "path " << *from << " -> " << *to << " on " << c->file << "\n  length " << value_text(p, o.mode, c->digits)
-                << "\n  crosses " << p.edges_crossed.size() << " edges, bends at " << p.vertices_passed.size()
-                << " vertices (computed on the " << eng.text() << ")\n";
-      if (!c->out.empty()) std::cout << "  wrote " << c->out << "\n";
+                << "\n  crosses " << p.edges_crossed.size() << (p.edges_crossed.size() == 1 ? " edge" : " edges") << ", passes "
+                << p.vertices_passed.size() << (p.vertices_passed.size() == 1 ? " vertex" : " vertices") << " (computed on the "
+                << eng.text() << ")\n"
+                << "  " << cert.text() << "\n";
     }
-    return 0;
+    if (!p.reachable()) {
+      std::cerr << "systole: " << unreachable << " (nothing was written)\n";
+      return 3;
+    }
+    return conclude(outs, cert, *c);
   };
 }
 
@@ -296,23 +357,33 @@ Runner add_trace(CLI::App& app) {
   auto* sub = app.add_subcommand("trace", "Straightest geodesic from a face point in a direction, for a length");
   auto c = std::make_shared<Common>();
   auto from = std::make_shared<std::string>(), dir = std::make_shared<std::string>(), len = std::make_shared<std::string>();
+  auto max_crossings = std::make_shared<std::size_t>(geodesic::kDefaultMaxCrossings);
   sub->add_option("FILE", c->file, "surface: mesh, intrinsic .json or builtin:KIND[:k=v,...]")->required();
   sub->add_option("--from", *from, "start: f:ID:B0,B1,B2")->required();
   sub->add_option("--direction", *dir, "DX,DY in the frame of the face's first edge (exact expressions)")->required();
   sub->add_option("--length", *len, "length to travel (exact expression)")->required();
+  sub->add_option("--max-crossings", *max_crossings,
+                  "stop with exit 4 after crossing this many edges (default " + std::to_string(geodesic::kDefaultMaxCrossings) + ")")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--digits", c->digits, "correct digits printed (default 17)")->check(CLI::Range(1, 10000));
   sub->add_flag("--json", c->json, "print JSON on stdout");
   sub->add_option("-o,--output", c->out, "OBJ with the traced polyline");
   return [=]() {
-    geometry::Surface s = io::to_surface(read_any(c->file));
+    io::OutputFiles outs;
+    protect_input(outs, c->file);
+    outs.declare(c->out, "-o", {"obj"});
     auto comma = dir->find(',');
-    if (comma == std::string::npos) throw InvalidInput("--direction must be DX,DY");
+    if (comma == std::string::npos) throw UsageError("--direction " + quote(*dir) + ": expected DX,DY");
     exact::Expr dx = exact::parse_expr(dir->substr(0, comma)), dy = exact::parse_expr(dir->substr(comma + 1));
-    geodesic::TraceResult r = geodesic::trace_straightest(s, geometry::parse_surface_point(*from), dx, dy, exact::parse_expr(*len));
+    const exact::Expr length = exact::parse_expr(*len);
+    const geometry::SurfacePoint start = geometry::parse_surface_point(*from);
+    const io::Input in = read_any(c->file);
+    geometry::Surface s = io::to_surface(in);
+    check_positions(in, *c);
+    exact::reset_decision_counters();
+    geodesic::TraceResult r = geodesic::trace_straightest(s, start, dx, dy, length, *max_crossings);
     const char* why = r.end == geodesic::TraceResult::End::kLength ? "length" : r.end == geodesic::TraceResult::End::kBoundary ? "boundary" : "vertex";
     if (!c->out.empty()) {
-      if (!s.embedded()) throw InvalidInput(c->out + ": an intrinsic surface has no positions for a polyline; use --json");
-      if (io::extension(c->out) != "obj") throw InvalidInput(c->out + ": traces are written as .obj polylines");
       io::MeshOutput m;
       std::vector<std::array<double, 3>> line;
       for (size_t i = 0; i < r.points.size(); ++i) {
@@ -328,8 +399,10 @@ Runner add_trace(CLI::App& app) {
         }
       }
       m.polylines.push_back(line);
-      io::write_mesh(c->out, m);
+      outs.stage(c->out, io::mesh_bytes(c->out, m));
     }
+    Certification cert;
+    cert.probabilistic = exact::decision_counters().probabilistic();
     if (c->json) {
       nlohmann::ordered_json j;
       j["file"] = c->file;
@@ -342,12 +415,18 @@ Runner add_trace(CLI::App& app) {
         j["end_barycentric"] = {r.end_bary[0].decimal(c->digits), r.end_bary[1].decimal(c->digits), r.end_bary[2].decimal(c->digits)};
       }
       if (r.end == geodesic::TraceResult::End::kVertex) j["end_vertex"] = r.end_vertex;
+      j["certification"] = cert.json();
+      j["warnings"] = cert.certified() ? nlohmann::ordered_json::array() : nlohmann::ordered_json::array({cert.text()});
       std::cout << j.dump(1) << "\n";
     } else {
-      std::cout << "trace from " << *from << ": " << r.edges_crossed.size() << " edges crossed, stopped at the " << why
-                << " after length " << r.length.decimal(c->digits) << "\n";
+      const std::string where = r.end == geodesic::TraceResult::End::kLength  ? "after travelling the whole length"
+                                : r.end == geodesic::TraceResult::End::kVertex ? "at vertex " + std::to_string(r.end_vertex)
+                                                                               : "at the boundary";
+      std::cout << "trace from " << *from << ": crossed " << r.edges_crossed.size() << (r.edges_crossed.size() == 1 ? " edge" : " edges")
+                << ", stopped " << where << ", length " << r.length.decimal(c->digits) << "\n"
+                << "  " << cert.text() << "\n";
     }
-    return 0;
+    return conclude(outs, cert, *c);
   };
 }
 

@@ -1,9 +1,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "systole/builtin/surfaces.hpp"
 #include "systole/errors.hpp"
+#include "systole/io/output_files.hpp"
 #include "systole/io/writers.hpp"
 
 namespace systole::cli {
@@ -33,24 +35,23 @@ Runner add_make(CLI::App& app) {
     for (auto& s : *params) {
       auto eq = s.find('=');
       if (eq == std::string::npos || eq == 0) {
-        std::cerr << "systole make: parameter \"" << s << "\" must be name=value\n";
-        return 2;
+        throw UsageError("make: parameter " + quote(s) + " must be name=value");
       }
       p[s.substr(0, eq)] = s.substr(eq + 1);
     }
+    if (out->empty()) throw UsageError("make: -o FILE is required");
+    io::OutputFiles outs;
+    outs.declare(*out, "-o", {"json", "off", "obj", "ply"});
     builtin::Generated g = builtin::make(*kind, p);
-    if (out->empty()) {
-      std::cerr << "systole make: -o FILE is required\n";
-      return 2;
-    }
     std::string ext = io::extension(*out);
     if (g.input.kind == io::Input::Kind::kIntrinsic) {
-      if (ext != "json") throw InvalidInput(*out + ": " + *kind + " is an intrinsic surface; write it as .json");
-      io::write_intrinsic(*out, g.input.intrinsic);
+      if (ext != "json") throw UsageError(*out + ": " + *kind + " is an intrinsic surface; write it as .json");
+      outs.stage(*out, io::intrinsic_json(g.input.intrinsic));
     } else {
-      if (ext == "json") throw InvalidInput(*out + ": " + *kind + " is a mesh; write it as .off, .obj or .ply");
-      io::write_mesh(*out, io::mesh_output(g.input.mesh, g.input.soup));
+      if (ext == "json") throw UsageError(*out + ": " + *kind + " is a mesh; write it as .off, .obj or .ply");
+      outs.stage(*out, io::mesh_bytes(*out, io::mesh_output(g.input.mesh, g.input.soup)));
     }
+    outs.commit();
     if (*json) {
       nlohmann::ordered_json j;
       j["kind"] = *kind;

@@ -1,9 +1,12 @@
 // systole: exact geodesics and shortest nontrivial cycles on PL surfaces.
-// Exit codes (README): 0 ok, 2 usage, 3 invalid input (or unreadable input /
-// unwritable output), 4 numeric or resource limit, 1 internal error.
+// Exit codes (README): 0 ok, 2 usage (nothing computed or written), 3 invalid
+// input (or unreadable input / unwritable output; an unreachable path end),
+// 4 numeric or resource limit (or an uncertified answer with
+// --require-certified), 1 internal error.
 #include <iostream>
 #include <new>
 
+#include "cli_support.hpp"
 #include "commands.hpp"
 #include "systole/builtin/surfaces.hpp"
 #include "systole/errors.hpp"
@@ -19,7 +22,7 @@ io::Input read_any(const std::string& spec) {
 
 int main(int argc, char** argv) {
   using namespace systole;
-  CLI::App app{"systole: exact geodesics and shortest nontrivial cycles on piecewise-linear surfaces"};
+  CLI::App app{"systole: exact geodesics and shortest nontrivial cycles on piecewise-linear surfaces", "systole"};
   app.set_version_flag("--version", "systole 0.1.0");
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, cli::Runner>> cmds;
@@ -34,6 +37,38 @@ int main(int argc, char** argv) {
   reg(cli::add_path);
   reg(cli::add_trace);
   reg(cli::add_delaunay);
+  // `systole help [COMMAND]`, and a named unknown command, before CLI11
+  // (which would only say that a subcommand is required).
+  std::string names;
+  for (auto& [sub, run] : cmds) names += (names.empty() ? "" : ", ") + sub->get_name();
+  if (argc >= 2 && argv[1][0] != '-') {
+    const std::string first = argv[1];
+    if (first == "help") {
+      if (argc >= 3)
+        for (auto& [sub, run] : cmds)
+          if (sub->get_name() == argv[2]) {
+            std::cout << sub->help();
+            return 0;
+          }
+      if (argc >= 3) {
+        std::cerr << "systole: unknown command " << cli::quote(argv[2]) << "; the commands are " << names << "\n";
+        return 2;
+      }
+      std::cout << app.help();
+      return 0;
+    }
+    bool known = false;
+    for (auto& [sub, run] : cmds) known = known || sub->get_name() == first;
+    if (!known) {
+      std::cerr << "systole: unknown command " << cli::quote(first) << "; the commands are " << names
+                << " (systole help COMMAND tells more)\n";
+      return 2;
+    }
+  }
+  if (argc < 2) {
+    std::cerr << app.help() << "\nsystole: a command is required: " << names << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -43,6 +78,9 @@ int main(int argc, char** argv) {
   try {
     for (auto& [sub, run] : cmds)
       if (sub->parsed()) return run();
+    return 2;
+  } catch (const UsageError& e) {
+    std::cerr << "systole: " << e.what() << "\n";
     return 2;
   } catch (const NumericLimit& e) {
     std::cerr << "systole: numeric limit: " << e.what() << "\n";

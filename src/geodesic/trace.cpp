@@ -14,7 +14,8 @@ namespace {
 Expr cross(const Expr& ax, const Expr& ay, const Expr& bx, const Expr& by) { return ax * by - ay * bx; }
 }  // namespace
 
-TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const Expr& dx, const Expr& dy, const Expr& length) {
+TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const Expr& dx, const Expr& dy, const Expr& length,
+                              std::size_t max_crossings) {
   geometry::validate(start, s);
   if (start.kind != SurfacePoint::Kind::kFace) throw InvalidInput("trace: the start must be a face point f:ID:B0,B1,B2");
   if (exact::sign(dx) == 0 && exact::sign(dy) == 0) throw InvalidInput("trace: the direction is the zero vector");
@@ -39,7 +40,7 @@ TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const
   Index hs[3] = {h0, m.next(h0), m.prev(h0)};  // hs[k] runs c[k] → c[k+1]
   Index entry = mesh::kNone;
   Expr s_prev(0);  // ray parameter of the last crossing
-  for (int guard = 0; guard < 100000000; ++guard) {
+  for (;;) {
     // Exit edge: the edge k (not the entry) crossed by the ray with the
     // smallest positive parameter: P + s D = c[k] + t (c[k+1] - c[k]).
     int best = -1;
@@ -96,6 +97,10 @@ TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const
       r.points.push_back(e);
       return r;
     }
+    if (r.edges_crossed.size() >= max_crossings)
+      throw NumericLimit("trace: " + std::to_string(max_crossings) + " edges crossed before the length was travelled (" +
+                         Expr(exact::sqrt(best_s * best_s * d2 / u.scale2)).decimal(6) +
+                         " so far); allow more with --max-crossings N (each crossing is kept as an exact point)");
     r.points.push_back(edge_point(g, best_t));
     r.edges_crossed.push_back(m.edge(g));
     s_prev = best_s;
@@ -114,7 +119,6 @@ TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const
     hs[0] = t, hs[1] = m.next(t), hs[2] = m.prev(t);
     entry = t;
   }
-  throw NumericLimit("trace: too many faces crossed");
 }
 
 }  // namespace systole::geodesic

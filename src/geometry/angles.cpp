@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cfenv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -460,17 +464,65 @@ std::vector<AngleEnclosure> corner_angles(const Surface& s) {
       }
     }
     // atan2(y, x) for y > 0 increases with y and decreases with x, so the
-    // box's corners bound it; libm's atan2 is accurate to a few ulps, far
-    // inside the 1e-12 slack.
+    // box's corners bound it; libm's atan2 is accurate to an ulp or two, far
+    // inside a relative slack of 2e-15 (relative, so that needles' tiny
+    // angles keep their digits; the absolute term covers subnormal results).
     for (Index h = h0; h < h1; ++h) {
       const auto& [ylo, yhi, xlo, xhi] = box[static_cast<size_t>(h - h0)];
-      if (ylo > 0) out[static_cast<size_t>(h)] = {std::atan2(ylo, xhi) - 1e-12, std::atan2(yhi, xlo) + 1e-12};
+      if (ylo > 0)
+        out[static_cast<size_t>(h)] = {(std::max)(0.0, std::atan2(ylo, xhi) * (1 - 2e-15) - 1e-322),
+                                       std::atan2(yhi, xlo) * (1 + 2e-15) + 1e-322};
     }
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (Index h : exact_ones)
     out[static_cast<size_t>(h)] = exact::sign(s.heron16(m.face(h))) == 0 ? AngleEnclosure{nan, nan} : corner_angle(s, h);
   return out;
+}
+
+AngleEnclosure smallest_corner_angle(const Surface& s, const std::vector<AngleEnclosure>& corners) {
+  const auto& m = s.mesh();
+  AngleEnclosure least{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  for (Index h = 0; h < m.num_halfedges(); ++h) {
+    if (m.is_boundary(h)) continue;
+    const AngleEnclosure& a = corners[static_cast<size_t>(h)];
+    if (std::isnan(a.lo)) return {0, 0};  // a zero-area face: its corners are 0, 0 and π
+    least.lo = (std::min)(least.lo, a.lo);
+    least.hi = (std::min)(least.hi, a.hi);
+  }
+  return least;
+}
+
+std::array<double, 2> degrees(const AngleEnclosure& a) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  // kDeg and the product are each within half an ulp: two ulps outward cover both.
+  double lo = a.lo * kDeg, hi = a.hi * kDeg;
+  lo = std::nextafter(std::nextafter(lo, -INFINITY), -INFINITY);
+  hi = std::nextafter(std::nextafter(hi, INFINITY), INFINITY);
+  return {a.lo == 0 ? 0.0 : lo, hi};
+}
+
+std::string degrees_text(const AngleEnclosure& a) {
+  const std::array<double, 2> d = degrees(a);
+  if (!std::isfinite(d[1])) return "none";
+  if (d[1] == 0) return "0";
+  // Six digits when the whole enclosure rounds to them (with a margin for
+  // this check's own roundings), else the bounds, each rounded outward
+  // (glibc's printf honours the rounding mode).
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", 0.5 * (d[0] + d[1]));
+  const double m = std::strtod(buf, nullptr);
+  const double half = 0.49 * std::pow(10.0, std::floor(std::log10(std::fabs(m))) - 5);
+  if (m != 0 && d[0] > m - half && d[1] < m + half) return buf;
+  auto print = [](double x, int mode) {
+    char out[40];
+    const int old = std::fegetround();
+    std::fesetround(mode);
+    std::snprintf(out, sizeof out, "%.6g", x);
+    std::fesetround(old);
+    return std::string(out);
+  };
+  return "[" + print(d[0], FE_DOWNWARD) + ", " + print(d[1], FE_UPWARD) + "]";
 }
 
 std::vector<AngleEnclosure> cone_angles(const Surface& s, const std::vector<AngleEnclosure>& corners) {

@@ -1,5 +1,7 @@
 #include "systole/geometry/surface.hpp"
 
+#include "systole/exact/real_functions.hpp"
+
 #include <CGAL/Interval_nt.h>
 
 #include <stdexcept>
@@ -53,7 +55,14 @@ Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions)
 void Surface::keep_bounds() {
   sq_len_bounds_.clear();
   sq_len_bounds_.reserve(sq_len_.size());
-  for (const Expr& x : sq_len_) sq_len_bounds_.push_back({x.lo(), x.hi()});
+  for (const Expr& x : sq_len_) {
+    exact::Enclosure b{x.lo(), x.hi()};
+    // A derived length (an intrinsic edge unfolded across many faces) can
+    // carry a loose cached interval; the readers of these bounds (range
+    // checks, angle reports, the engine's filter) want them tight.
+    if (!(b.lo > 0 && b.hi - b.lo <= 0x1p-40 * b.lo)) b = exact::enclose(x, 64);
+    sq_len_bounds_.push_back(b);
+  }
 }
 
 Surface::Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths)

@@ -8,29 +8,19 @@
 
 namespace systole::intrinsic {
 
-double min_angle_degrees(const IntrinsicTriangulation& t) {
-  // The smallest angle has the largest cosine: one acos at the end.
-  const auto& m = t.mesh();
-  double best_cos = -1;
-  bool any = false;
-  for (Index h = 0; h < m.num_halfedges(); ++h) {
-    if (m.is_boundary(h)) continue;
-    auto mid = [&](Index g) {
-      Bounds b = t.squared_length_bounds(m.edge(g));
-      return 0.5 * (b.lo + b.hi);
-    };
-    double a = mid(h), b = mid(m.next(h)), c = mid(m.prev(h));
-    best_cos = std::max(best_cos, (b + c - a) / (2 * std::sqrt(b * c)));
-    any = true;
-  }
-  if (!any) return 0;
-  return std::acos(std::clamp(best_cos, -1.0, 1.0)) * 180 / std::numbers::pi;
+geometry::AngleEnclosure min_angle(IntrinsicTriangulation& t) {
+  // Only the squared lengths: each face's root is then √(16·area²) itself,
+  // which the angle enclosures need only where intervals do not settle.
+  std::vector<Expr> squared(static_cast<size_t>(t.mesh().num_edges()));
+  for (Index e = 0; e < t.mesh().num_edges(); ++e) squared[static_cast<size_t>(e)] = t.exact_squared_length(e);
+  const geometry::Surface s(t.mesh(), std::move(squared));
+  return geometry::smallest_corner_angle(s, geometry::corner_angles(s));
 }
 
 DelaunayStats flip_to_delaunay(IntrinsicTriangulation& t, const std::function<void(std::uint64_t)>& progress) {
   auto t0 = std::chrono::steady_clock::now();
   DelaunayStats st;
-  st.min_angle_before = min_angle_degrees(t);
+  st.min_angle_before = min_angle(t);
   const auto& m = t.mesh();
   std::vector<Index> stack;
   std::vector<char> queued(static_cast<size_t>(m.num_edges()), 1);
@@ -54,7 +44,7 @@ DelaunayStats flip_to_delaunay(IntrinsicTriangulation& t, const std::function<vo
     if (progress && ((t.flips() - start_flips) & 0xffff) == 0) progress(t.flips() - start_flips);
   }
   st.flips = t.flips() - start_flips;
-  st.min_angle_after = min_angle_degrees(t);
+  st.min_angle_after = min_angle(t);
   st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return st;
 }

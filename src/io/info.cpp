@@ -1,5 +1,6 @@
 #include "systole/io/info.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,13 @@
 namespace systole::io {
 
 namespace {
+std::string list(const std::vector<Index>& v, size_t limit = 20) {
+  std::string s;
+  for (size_t i = 0; i < v.size() && i < limit; ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  if (v.size() > limit) s += ", ... (" + std::to_string(v.size()) + " in all)";
+  return s;
+}
+
 constexpr double kDeg = 180.0 / M_PI;
 
 // Certified degrees: widen by one ulp each way for the conversion.
@@ -31,7 +39,11 @@ GeometryReport geometry_of(const geometry::Surface& s) {
   for (Index f = 0; f < m.num_faces(); ++f) {
     Index h = m.face_halfedge(f);
     if (std::isnan(corners[static_cast<size_t>(h)].lo)) {  // zero area, decided exactly
+      // Its corners are flat: 0, 0 and 180 degrees (collinear corners).
       g.degenerate_faces.push_back(f);
+      if (first || g.min_corner_deg[0] > 0) g.min_corner_deg[0] = g.min_corner_deg[1] = 0;
+      if (first || g.max_corner_deg[1] < 180) g.max_corner_deg[0] = g.max_corner_deg[1] = 180;
+      first = false;
       continue;
     }
     for (int k = 0; k < 3; ++k, h = m.next(h)) {
@@ -119,11 +131,16 @@ InfoReport info(const Input& in) {
     }
     r.geometry = geometry_of(s);
   } catch (const UnsupportedSurface& e) {
-    r.manifold = r.manifold && r.orientable;
+    // Manifoldness and orientability are reported apart: a Möbius strip is a
+    // manifold with boundary that the geodesic layers do not take.
     r.geometry_skipped = e.what();
-    if (in.kind == Input::Kind::kIntrinsic && r.problems.empty()) r.problems.push_back(e.what());
-    if (in.kind == Input::Kind::kIntrinsic) r.manifold = false;
+    const auto hint = r.geometry_skipped.find(" (run `systole info`");  // this is that report
+    if (hint != std::string::npos) r.geometry_skipped.erase(hint);
+    if (in.kind == Input::Kind::kIntrinsic && r.problems.empty()) r.problems.push_back(r.geometry_skipped);
+    if (in.kind == Input::Kind::kIntrinsic && r.orientable) r.manifold = false;
   }
+  if (r.geometry && !r.geometry->degenerate_faces.empty())
+    r.problems.push_back("zero-area faces: " + list(r.geometry->degenerate_faces));
   auto& c = exact::decision_counters();
   r.decisions = c.total();
   r.escalated = c.escalated();
@@ -131,14 +148,6 @@ InfoReport info(const Input& in) {
   return r;
 }
 
-namespace {
-std::string list(const std::vector<Index>& v, size_t limit = 20) {
-  std::string s;
-  for (size_t i = 0; i < v.size() && i < limit; ++i) s += (i ? ", " : "") + std::to_string(v[i]);
-  if (v.size() > limit) s += ", ... (" + std::to_string(v.size()) + " in all)";
-  return s;
-}
-}  // namespace
 
 std::string info_text(const InfoReport& r) {
   std::ostringstream o;
@@ -157,7 +166,9 @@ std::string info_text(const InfoReport& r) {
   o << "  orientable: " << (r.orientable ? "yes" : "no") << ", manifold: " << (r.manifold ? "yes" : "no") << "\n";
   if (r.reoriented_faces) o << "  faces with inconsistent orientation (would be flipped): " << r.reoriented_faces << "\n";
   for (auto& p : r.problems) o << "  PROBLEM: " << p << "\n";
-  if (!r.isolated_vertices.empty()) o << "  isolated vertices: " << list(r.isolated_vertices) << "\n";
+  if (!r.isolated_vertices.empty())
+    o << "  " << r.isolated_vertices.size() << (r.isolated_vertices.size() == 1 ? " isolated vertex: " : " isolated vertices: ")
+      << list(r.isolated_vertices) << "\n";
   if (!r.duplicate_vertices.empty()) {
     o << "  duplicate vertices (equal coordinates): " << r.duplicate_vertices.size() << " groups, e.g. ";
     o << list(r.duplicate_vertices[0]) << "\n";
@@ -166,7 +177,6 @@ std::string info_text(const InfoReport& r) {
   if (r.geometry) {
     const auto& g = *r.geometry;
     o << "  area " << g.area << "\n";
-    if (!g.degenerate_faces.empty()) o << "  PROBLEM: zero-area faces: " << list(g.degenerate_faces) << "\n";
     o << "  corner angles (degrees): min in [" << g.min_corner_deg[0] << ", " << g.min_corner_deg[1] << "], max in ["
       << g.max_corner_deg[0] << ", " << g.max_corner_deg[1] << "]\n";
     if (g.min_cone_vertex != mesh::kNone)
@@ -209,7 +219,15 @@ std::string info_json(const InfoReport& r) {
     comps.push_back(cj);
   }
   j["components"] = comps;
-  if (r.components.size() == 1 && r.components[0].manifold) j["genus"] = r.components[0].genus;
+  // The genus of the whole surface: the sum over its components (each
+  // orientable, or each nonorientable); null when a component has none.
+  j["genus"] = nullptr;
+  if (std::all_of(r.components.begin(), r.components.end(), [&](const auto& c) { return c.manifold && c.orientable == r.components[0].orientable; }) &&
+      !r.components.empty()) {
+    long total = 0;
+    for (auto& c : r.components) total += c.genus;
+    j["genus"] = total;
+  }
   j["problems"] = r.problems;
   j["isolated_vertices"] = r.isolated_vertices;
   j["duplicate_vertices"] = r.duplicate_vertices;

@@ -38,7 +38,7 @@ std::array<unsigned char, 3> colormap(double t) {
 }
 }  // namespace
 
-void write_png(const std::string& path, const RenderScene& sc, const RenderOptions& opt) {
+std::string png_bytes(const RenderScene& sc, const RenderOptions& opt) {
   const int W = opt.width, H = opt.height;
   const double az = opt.azimuth_degrees * M_PI / 180, el = opt.elevation_degrees * M_PI / 180;
   Camera cam;
@@ -127,8 +127,12 @@ void write_png(const std::string& path, const RenderScene& sc, const RenderOptio
     }
   std::string bytes;
   auto sink = [](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<char*>(data), size); };
-  if (!stbi_write_png_to_func(sink, &bytes, W, H, 3, img.data(), W * 3)) throw IoError(path + ": could not encode the PNG");
-  write_file_atomic(path, bytes);
+  if (!stbi_write_png_to_func(sink, &bytes, W, H, 3, img.data(), W * 3)) throw IoError("could not encode the PNG");
+  return bytes;
+}
+
+void write_png(const std::string& path, const RenderScene& scene, const RenderOptions& opt) {
+  write_file_atomic(path, png_bytes(scene, opt));
 }
 
 }  // namespace systole::io

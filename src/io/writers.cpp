@@ -13,52 +13,20 @@
 
 namespace systole::io {
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  std::string tmpl = path + ".tmp-" + std::string(6, 'X');  // mkstemp pattern
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  int fd = mkstemp(name.data());
-  if (fd < 0) throw IoError(path + ": cannot create a temporary file next to it: " + std::strerror(errno));
-  // mkstemp creates 0600; give the file the mode a plain open() would.
-  mode_t um = ::umask(0);
-  ::umask(um);
-  ::fchmod(fd, 0666 & ~um);
-  size_t done = 0;
-  while (done < content.size()) {
-    ssize_t w = ::write(fd, content.data() + done, content.size() - done);
-    if (w <= 0) {
-      int err = errno;
-      ::close(fd);
-      std::remove(name.data());
-      throw IoError(path + ": write failed: " + std::strerror(err));
-    }
-    done += static_cast<size_t>(w);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    std::remove(name.data());
-    throw IoError(path + ": could not finish writing");
-  }
-  if (std::rename(name.data(), path.c_str()) != 0) {
-    int err = errno;
-    std::remove(name.data());
-    throw IoError(path + ": cannot rename the temporary file into place: " + std::strerror(err));
-  }
-}
-
 namespace {
 std::string num(double d) { return exact::double_text(d); }
 
 void put_le(std::string& out, const void* p, size_t n) { out.append(static_cast<const char*>(p), n); }
 }  // namespace
 
-void write_mesh(const std::string& path, const MeshOutput& m) {
+std::string mesh_bytes(const std::string& path, const MeshOutput& m) {
   std::string ext = extension(path);
   std::ostringstream o;
   if (ext == "off") {
     o << "OFF\n" << m.positions.size() << " " << m.triangles.size() << " 0\n";
     for (auto& p : m.positions) o << num(p[0]) << " " << num(p[1]) << " " << num(p[2]) << "\n";
     for (auto& t : m.triangles) o << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
-    write_file_atomic(path, o.str());
+    return o.str();
   } else if (ext == "obj") {
     o << "# written by systole\n";
     for (auto& p : m.positions) o << "v " << num(p[0]) << " " << num(p[1]) << " " << num(p[2]) << "\n";
@@ -71,7 +39,7 @@ void write_mesh(const std::string& path, const MeshOutput& m) {
       o << "\n";
       base += line.size();
     }
-    write_file_atomic(path, o.str());
+    return o.str();
   } else if (ext == "ply") {
     for (auto& [name, values] : m.vertex_scalars)
       if (values.size() != m.positions.size())
@@ -91,11 +59,12 @@ void write_mesh(const std::string& path, const MeshOutput& m) {
       put_le(out, &n, 1);
       for (Index i : t) put_le(out, &i, 4);
     }
-    write_file_atomic(path, out);
-  } else {
-    throw InvalidInput(path + ": cannot write format \"." + ext + "\" (use .off, .obj or .ply)");
+    return out;
   }
+  throw UsageError(path + ": cannot write format \"." + ext + "\" (use .off, .obj or .ply)");
 }
+
+void write_mesh(const std::string& path, const MeshOutput& m) { write_file_atomic(path, mesh_bytes(path, m)); }
 
 MeshOutput mesh_output(const MeshData& m, const mesh::TriangleSoup& soup) {
   MeshOutput out;

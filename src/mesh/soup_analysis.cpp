@@ -116,6 +116,17 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
   }
   r.edges = static_cast<Index>(edge_side.size());
   std::sort(r.nonmanifold_edges.begin(), r.nonmanifold_edges.end());
+  {
+    // A component is a connected piece of the space: faces that share only a
+    // vertex (a bowtie) are one component, nonmanifold at that vertex.
+    std::vector<Index> first_face(static_cast<size_t>(V), kNone);
+    for (size_t f = 0; f < F; ++f)
+      for (Index v : T[f]) {
+        Index& g = first_face[static_cast<size_t>(v)];
+        if (g == kNone) g = static_cast<Index>(f);
+        else comp.unite(g, static_cast<Index>(f));
+      }
+  }
   std::vector<int> parity;
   std::vector<char> comp_orientable(F, 1);
   for (Index f : detail::orientation_parity(adj, parity)) comp_orientable[static_cast<size_t>(comp.find(f))] = 0;

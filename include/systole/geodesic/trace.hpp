@@ -10,6 +10,9 @@
 
 namespace systole::geodesic {
 
+/// The default bound on the edges a trace may cross.
+inline constexpr std::size_t kDefaultMaxCrossings = 100000;
+
 struct TraceResult {
   /// Start, one point per edge crossed (exact parameter), end.
   std::vector<PathPoint> points;
@@ -27,6 +30,9 @@ struct TraceResult {
 /// frame of face_halfedge(start face): dx along its first edge
 /// (origin → tip), dy to the left of it; the direction need not be
 /// normalised. Stops after `length`, at the boundary, or exactly at a vertex.
-TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const Expr& dx, const Expr& dy, const Expr& length);
+/// Every crossing is kept (an exact point each), so the work is bounded:
+/// more than `max_crossings` edges crossed throws NumericLimit.
+TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const Expr& dx, const Expr& dy, const Expr& length,
+                              std::size_t max_crossings = kDefaultMaxCrossings);
 
 }  // namespace systole::geodesic

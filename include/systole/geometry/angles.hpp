@@ -7,8 +7,9 @@
 // equal to the cone angle, so "angle sum = 2πk" is "the product is a
 // positive real", an exact sign test on field elements.
 #pragma once
-#include <vector>
+#include <array>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "systole/geometry/surface.hpp"
@@ -30,6 +31,14 @@ AngleEnclosure cone_angle(const Surface& s, Index v);
 /// squared lengths (width about 2e-12) where they bound the corner, else as
 /// corner_angle. No expression is built for the common case.
 std::vector<AngleEnclosure> corner_angles(const Surface& s);
+/// The smallest corner angle, certified: [least lower bound, least upper
+/// bound] over corner_angles (0 when a face has zero area; +inf without faces).
+AngleEnclosure smallest_corner_angle(const Surface& s, const std::vector<AngleEnclosure>& corners);
+/// An enclosure in degrees, widened for the conversion.
+std::array<double, 2> degrees(const AngleEnclosure& a);
+/// Degrees for people: "45" when the whole enclosure rounds to those 6
+/// significant digits, else "[lo, hi]", each rounded outward.
+std::string degrees_text(const AngleEnclosure& a);
 /// cone_angle of every vertex from corner_angles (certified sums).
 std::vector<AngleEnclosure> cone_angles(const Surface& s, const std::vector<AngleEnclosure>& corners);
 

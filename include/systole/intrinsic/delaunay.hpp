@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "systole/geometry/angles.hpp"
 #include "systole/intrinsic/intrinsic_triangulation.hpp"
 
 namespace systole::intrinsic {
@@ -20,7 +21,9 @@ namespace systole::intrinsic {
 struct DelaunayStats {
   std::uint64_t flips = 0;
   std::uint64_t edges_tested = 0;
-  double min_angle_before = 0, min_angle_after = 0;  // degrees
+  /// Smallest corner angle before and after, certified (radians; see
+  /// geometry::degrees_text).
+  geometry::AngleEnclosure min_angle_before, min_angle_after;
   double seconds = 0;
 };
 
@@ -32,7 +35,7 @@ DelaunayStats flip_to_delaunay(IntrinsicTriangulation& t, const std::function<vo
 /// false and, if `offending` is given, one edge that is not.
 bool is_delaunay(IntrinsicTriangulation& t, Index* offending = nullptr);
 
-/// Smallest corner angle in degrees (double precision, for reports).
-double min_angle_degrees(const IntrinsicTriangulation& t);
+/// Smallest corner angle, certified (computes every exact length).
+geometry::AngleEnclosure min_angle(IntrinsicTriangulation& t);
 
 }  // namespace systole::intrinsic

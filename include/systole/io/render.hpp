@@ -27,5 +27,7 @@ struct RenderOptions {
 
 /// Renders and writes the PNG atomically. Throws IoError naming the file.
 void write_png(const std::string& path, const RenderScene& scene, const RenderOptions& opt = {});
+/// The PNG file's bytes, for io::OutputFiles.
+std::string png_bytes(const RenderScene& scene, const RenderOptions& opt = {});
 
 }  // namespace systole::io

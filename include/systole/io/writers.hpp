@@ -11,7 +11,9 @@
 
 namespace systole::io {
 
-/// Writes `content` to `path` atomically. Throws IoError naming the file.
+/// Writes `content` to `path` atomically (through a symlink: its target is
+/// replaced). Throws IoError naming the file. For several outputs of one
+/// command that must appear together, see io::OutputFiles.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 struct MeshOutput {
@@ -26,6 +28,8 @@ struct MeshOutput {
 /// Format by extension: .off, .obj, .ply (binary little-endian). Text
 /// formats print the shortest decimal that reads back as the same double.
 void write_mesh(const std::string& path, const MeshOutput& m);
+/// The bytes write_mesh would write (format by the extension of `path`).
+std::string mesh_bytes(const std::string& path, const MeshOutput& m);
 
 /// Exact positions rounded to nearest doubles.
 MeshOutput mesh_output(const MeshData& m, const mesh::TriangleSoup& soup);
