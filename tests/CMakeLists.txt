@@ -17,7 +17,11 @@ add_executable(systole_tests
   test_continuation_sector.cpp
   test_indexed_heap.cpp
   test_window_records.cpp
+  io/test_output_files.cpp
+  cli/test_outputs.cpp
+  cli/test_reliability.cpp
 )
+target_include_directories(systole_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The engine's intervals rely on the FPU rounding mode (as in src/).
 set_source_files_properties(test_engine_interval.cpp test_window_comparison.cpp test_window_step.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-frounding-math>")
 target_link_libraries(systole_tests PRIVATE systole GTest::gtest GTest::gtest_main mpfr)

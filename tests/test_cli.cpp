@@ -10,31 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/cli_run.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct CliRun {
-  int code;
-  std::string out;
-};
-// Runs the CLI with stdout captured (stderr into a file, appended to out).
-CliRun run(const std::string& args) {
-  auto dir = fs::temp_directory_path();
-  std::string err = (dir / ("systole-cli-err-" + std::to_string(::getpid()))).string();
-  std::string cmd = std::string(SYSTOLE_CLI) + " " + args + " 2>" + err;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  int status = pclose(p);
-  std::ifstream e(err);
-  std::string errs((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
-  fs::remove(err);
-  return {WEXITSTATUS(status), out + errs};
-}
+using systole::test::CliRun;
+CliRun run(const std::string& args) { return systole::test::run_cli(args); }
 }  // namespace
 
 TEST(Cli, InfoDefaultSurfaceIsGenusTwo) {

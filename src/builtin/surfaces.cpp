@@ -41,6 +41,14 @@ long int_param(const std::string& kind, const Params& p, const std::string& name
   return v;
 }
 
+// Sizes are checked before anything is allocated: a mistyped parameter
+// must end in a message, not in running out of memory.
+void check_face_budget(const std::string& kind, long faces) {
+  if (faces > kFaceBudget)
+    throw InvalidInput(kind + ": these parameters make " + std::to_string(faces) + " faces, more than the built-in surfaces' budget of " +
+                       std::to_string(kFaceBudget));
+}
+
 double real_param(const std::string& kind, const Params& p, const std::string& name) {
   std::string why;
   auto q = exact::parse_rational(p.at(name), &why);
@@ -340,9 +348,10 @@ Generated make(const std::string& kind, const Params& given) {
     d.path = "builtin:polygon";
     g.input = io::input_from_intrinsic(d);
   } else if (kind == "torus") {
-    MeshData m = torus_of_revolution(real_param(kind, p, "R"), real_param(kind, p, "r"),
-                                     static_cast<int>(int_param(kind, p, "around", 3, 100000)),
-                                     static_cast<int>(int_param(kind, p, "tube", 3, 100000)));
+    const long around = int_param(kind, p, "around", 3, 100000), tube = int_param(kind, p, "tube", 3, 100000);
+    check_face_budget(kind, 2 * around * tube);
+    MeshData m = torus_of_revolution(real_param(kind, p, "R"), real_param(kind, p, "r"), static_cast<int>(around),
+                                     static_cast<int>(tube));
     known["genus"] = "1";
     known["euler_characteristic"] = "0";
     g.input = io::input_from_mesh(m);
@@ -363,6 +372,7 @@ Generated make(const std::string& kind, const Params& given) {
     g.input = io::input_from_mesh(m);
   } else if (kind == "grid") {
     int nx = static_cast<int>(int_param(kind, p, "nx", 1, 100000)), ny = static_cast<int>(int_param(kind, p, "ny", 1, 100000));
+    check_face_budget(kind, 2L * nx * ny);
     std::string why;
     auto slope = exact::parse_rational(p["slope"], &why);
     if (!slope) bad(kind, "slope=\"" + p["slope"] + "\": " + why);

@@ -16,7 +16,7 @@ std::string quote(const std::string& text) {
 }
 
 void protect_input(io::OutputFiles& outputs, const std::string& spec) {
-  if (!builtin::is_builtin_spec(spec)) outputs.protect_input(spec);
+  if (!builtin::is_builtin_spec(spec)) outputs.protect_input(io::split_format(spec).second);
 }
 
 double parse_nonnegative(const std::string& text, const std::string& option, bool allow_inf) {

@@ -18,6 +18,9 @@ Runner add_path(CLI::App& app);
 Runner add_trace(CLI::App& app);
 Runner add_delaunay(CLI::App& app);
 
+/// GMP and FLINT allocators that end in "out of memory", exit 4.
+void install_out_of_memory_handlers();
+
 /// A FILE argument: a path, or builtin:KIND[:k=v,...].
 io::Input read_any(const std::string& spec);
 

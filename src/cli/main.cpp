@@ -22,6 +22,7 @@ io::Input read_any(const std::string& spec) {
 
 int main(int argc, char** argv) {
   using namespace systole;
+  cli::install_out_of_memory_handlers();
   CLI::App app{"systole: exact geodesics and shortest nontrivial cycles on piecewise-linear surfaces", "systole"};
   app.set_version_flag("--version", "systole 0.1.0");
   app.require_subcommand(1);

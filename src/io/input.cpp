@@ -26,11 +26,37 @@ std::string extension(const std::string& path) {
   return e;
 }
 
-MeshData read_mesh(const std::string& path) {
-  std::string ext = extension(path);
+namespace {
+bool known_format(const std::string& f) { return f == "off" || f == "obj" || f == "ply" || f == "stl" || f == "json"; }
+
+// Editors on some systems start text files with a UTF-8 byte order mark.
+void strip_byte_order_mark(std::string& text) {
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+}
+
+std::string unknown_format(const std::string& path, const std::string& ext, const char* accepted) {
+  const std::string what = ext.empty() ? "has no extension" : "has the unknown extension \"." + ext + "\"";
+  return path + ": " + what + "; systole reads " + accepted + " files (name the format with a prefix for other names, e.g. off:" +
+         path + ")";
+}
+}  // namespace
+
+std::pair<std::string, std::string> split_format(const std::string& spec) {
+  const auto colon = spec.find(':');
+  if (colon != std::string::npos && colon >= 3 && colon <= 4) {
+    std::string f = spec.substr(0, colon);
+    std::transform(f.begin(), f.end(), f.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (known_format(f)) return {f, spec.substr(colon + 1)};
+  }
+  return {extension(spec), spec};
+}
+
+MeshData read_mesh(const std::string& spec) {
+  const auto [ext, path] = split_format(spec);
   if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
-    throw InvalidInput(path + ": unknown mesh format \"." + ext + "\" (use .off, .obj, .ply or .stl)");
+    throw InvalidInput(unknown_format(path, ext, ".off, .obj, .ply or .stl mesh"));
   std::string bytes = read_file(path);
+  if (ext != "stl") strip_byte_order_mark(bytes);  // (a binary STL's header is 80 arbitrary bytes)
   if (ext == "off") return read_off(bytes, path);
   if (ext == "obj") return read_obj(bytes, path);
   if (ext == "ply") return read_ply(bytes, path);
@@ -55,11 +81,15 @@ Input input_from_intrinsic(IntrinsicData d) {
   return in;
 }
 
-Input read_input(const std::string& path) {
-  std::string ext = extension(path);
-  if (ext == "json") return input_from_intrinsic(read_intrinsic(path));
-  if (ext == "off" || ext == "obj" || ext == "ply" || ext == "stl") return input_from_mesh(read_mesh(path));
-  throw InvalidInput(path + ": unknown file format \"." + ext + "\" (use .off, .obj, .ply, .stl or .json)");
+Input read_input(const std::string& spec) {
+  const auto [ext, path] = split_format(spec);
+  if (ext == "json") {
+    std::string text = read_file(path);
+    strip_byte_order_mark(text);
+    return input_from_intrinsic(parse_intrinsic(text, path));
+  }
+  if (ext == "off" || ext == "obj" || ext == "ply" || ext == "stl") return input_from_mesh(read_mesh(spec));
+  throw InvalidInput(unknown_format(path, ext, ".off, .obj, .ply, .stl (meshes) or .json (intrinsic)"));
 }
 
 geometry::Surface to_surface(const Input& in) {

@@ -19,17 +19,24 @@
 namespace systole::io {
 
 namespace {
-
-// Temporaries alive in this process, for the signal handler. Fixed slots of
-// plain chars: a handler may only call async-signal-safe functions (unlink).
 constexpr int kSlots = 64;
 char g_temporaries[kSlots][PATH_MAX];
 std::atomic<bool> g_used[kSlots];
+}  // namespace
+
+void remove_temporaries_now() noexcept {
+  for (int i = 0; i < kSlots; ++i)
+    if (g_used[i].load()) ::unlink(g_temporaries[i]);
+}
+
+namespace {
+
+// Temporaries alive in this process, for the signal handler. Fixed slots of
+// plain chars: a handler may only call async-signal-safe functions (unlink).
 std::atomic<bool> g_handlers_installed{false};
 
 extern "C" void remove_temporaries_and_reraise(int sig) {
-  for (int i = 0; i < kSlots; ++i)
-    if (g_used[i].load()) ::unlink(g_temporaries[i]);
+  remove_temporaries_now();
   ::signal(sig, SIG_DFL);
   ::raise(sig);
 }

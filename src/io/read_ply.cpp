@@ -59,14 +59,15 @@ class Body {
     if (format_ == 0) {
       ascii_text_ = bytes.substr(start);
       lines_ = std::make_unique<detail::Lines>(ascii_text_, false);
+      header_lines_ = static_cast<long>(std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(start), '\n'));
     }
   }
   // Value as a rational (exact for floats), with a description for errors.
   exact::Rational value(Type t, const std::string& what) {
     if (format_ == 0) {
       std::string_view tok = token(what);
-      if (is_float(t)) return detail::number(tok, path_, lines_->line(), what.c_str());
-      return exact::Rational(detail::integer(tok, path_, lines_->line(), what.c_str()));
+      if (is_float(t)) return detail::number(tok, path_, body_line(), what.c_str());
+      return exact::Rational(detail::integer(tok, path_, body_line(), what.c_str()));
     }
     size_t n = type_size(t);
     if (pos_ + n > b_.size()) fail(path_, 0, "binary data ends inside " + what);
@@ -102,7 +103,9 @@ class Body {
     if (q.get_den() != 1 || !q.get_num().fits_slong_p()) fail(path_, line(), what + " is not an integer");
     return q.get_num().get_si();
   }
-  long line() const { return format_ == 0 ? lines_->line() : 0; }
+  long line() const { return format_ == 0 ? body_line() : 0; }
+  // Lines of the file, not of the body.
+  long body_line() const { return header_lines_ + lines_->line(); }
   bool trailing() {
     if (format_ != 0) return pos_ < b_.size();
     return !pending_.empty() || lines_->next(pending_);
@@ -111,7 +114,7 @@ class Body {
  private:
   std::string_view token(const std::string& what) {
     while (pending_.empty()) {
-      if (!lines_->next(pending_)) fail(path_, lines_->line(), "file ends inside " + what);
+      if (!lines_->next(pending_)) fail(path_, body_line(), "file ends inside " + what);
       std::reverse(pending_.begin(), pending_.end());
     }
     std::string_view t = pending_.back();
@@ -124,6 +127,7 @@ class Body {
   const std::string& path_;
   std::string ascii_text_;
   std::unique_ptr<detail::Lines> lines_;
+  long header_lines_ = 0;
   std::vector<std::string_view> pending_;
 };
 }  // namespace

@@ -17,6 +17,10 @@ struct KindInfo {
   std::string summary;
   std::vector<std::pair<std::string, std::string>> params;  // name, default
 };
+/// The most faces a built-in surface may have (make() refuses more, before
+/// allocating anything): 4M faces take a few GB in the exact geodesic engine.
+inline constexpr long kFaceBudget = 4000000;
+
 /// Every built-in kind with its parameters and defaults.
 const std::vector<KindInfo>& kinds();
 

@@ -1,6 +1,7 @@
 // Reading any supported input and turning it into a Surface.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "systole/geometry/surface.hpp"
@@ -23,8 +24,13 @@ struct Input {
 };
 
 /// Reads a file, format by extension: .off .obj .ply .stl (meshes), .json
-/// (intrinsic). Throws InvalidInput / IoError naming file and line.
-Input read_input(const std::string& path);
+/// (intrinsic); a prefix names the format of any other name
+/// ("off:/dev/stdin"). Throws InvalidInput / IoError naming file and line.
+Input read_input(const std::string& spec);
+
+/// A FILE argument as (format, path): "off:/dev/stdin" -> ("off",
+/// "/dev/stdin"); "a.PLY" -> ("ply", "a.PLY").
+std::pair<std::string, std::string> split_format(const std::string& spec);
 Input input_from_mesh(MeshData m);
 Input input_from_intrinsic(IntrinsicData d);
 

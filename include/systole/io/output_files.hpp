@@ -61,6 +61,10 @@ class OutputFiles {
   std::vector<Identity> output_ids_;
 };
 
+/// Removes every staged temporary of this process now (async-signal-safe),
+/// for a process about to end abnormally.
+void remove_temporaries_now() noexcept;
+
 /// The file a path finally names: symlinks followed (also a dangling last
 /// link, whose target may not exist yet). Throws IoError on a loop.
 std::string resolve_symlinks(const std::string& path);
