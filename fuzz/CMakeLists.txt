@@ -5,7 +5,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SYSTOLE_BUILD_FUZZ needs clang (libFuzzer)")
 endif()
-foreach(target off obj ply stl intrinsic expr surface_point intrinsic_delaunay geodesic)
+foreach(target off obj ply stl intrinsic expr surface_point intrinsic_delaunay geodesic output_paths)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE systole)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
