@@ -8,30 +8,21 @@
 #include <sstream>
 
 #include "support/cli_run.hpp"
+#include "support/files.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using systole::test::run_cli;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using systole::test::any_temporary;
+using systole::test::slurp;
 
 // A small torus mesh written by `systole make`, in the given format.
 fs::path make_torus(const fs::path& dir, const std::string& name) {
   const fs::path p = dir / name;
   EXPECT_EQ(run_cli("make torus -o " + p.string()).code, 0);
   return p;
-}
-
-bool any_temporary(const fs::path& dir) {
-  for (auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
-  return false;
 }
 }  // namespace
 

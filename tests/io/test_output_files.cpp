@@ -9,18 +9,13 @@
 
 #include "systole/errors.hpp"
 #include "systole/io/output_files.hpp"
+#include "support/files.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using systole::io::OutputFiles;
 
-namespace {
-bool any_temporary(const fs::path& dir) {
-  for (auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
-  return false;
-}
-}  // namespace
+using systole::test::any_temporary;
 
 TEST(OutputFiles, NothingIsVisibleBeforeCommit) {
   const fs::path dir = systole::test::temp_dir("output-files");
