@@ -20,6 +20,7 @@ add_executable(systole_tests
   io/test_output_files.cpp
   cli/test_outputs.cpp
   cli/test_reliability.cpp
+  geodesic/test_all_vertices_stop.cpp
 )
 target_include_directories(systole_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The engine's intervals rely on the FPU rounding mode (as in src/).

@@ -290,6 +290,13 @@ class Engine {
     // Point queries need the whole propagation (their faces may be reached late).
     const bool stop_at_targets = !opt.targets.empty() && opt.query_points.empty();
     bool targets_settled = false;
+    // Without targets or queries, every vertex the sources can reach is a
+    // target: the run stops once all are certified final, which on needle
+    // triangulations comes long before the front dies out (a one-vertex
+    // torus: at once).
+    const bool stop_at_all = opt.targets.empty() && opt.query_points.empty();
+    const std::size_t reachable = stop_at_all ? reachable_vertices() : 0;
+    bool all_settled = false;
     // Events are taken in the order of their approximate keys up to
     // stop_key; an early stop (radius, targets) is then certified, or
     // stop_key raised (finish_early).
@@ -308,6 +315,7 @@ class Engine {
               is_target[static_cast<size_t>(v)] = 0;
               if (--targets_left == 0 && stop_at_targets) targets_settled = true, stop_key = (std::min)(stop_key, ev.key);
             }
+            if (stop_at_all && settled_count == reachable) all_settled = true, stop_key = (std::min)(stop_key, ev.key);
           }
           if (pseudo_[static_cast<size_t>(v)] || is_source_[static_cast<size_t>(v)]) spawn(v);
           continue;
@@ -322,7 +330,7 @@ class Engine {
       }
       if (queue_.empty()) return;  // the whole front: every distance is final
       double more;
-      if (finish_early(opt, targets_settled, more)) return;
+      if (finish_early(opt, targets_settled ? Stop::kTargets : all_settled ? Stop::kAllVertices : Stop::kRadius, more)) return;
       stop_key = (std::max)(more, queue_.top().key);  // at least one more event
     }
   }
@@ -336,12 +344,14 @@ class Engine {
   // the radius — must all be final; then the others that are not final, or
   // surely beyond the radius, are forgotten (+inf). Else false, with the key
   // to go on to.
-  bool finish_early(const Options& opt, bool by_targets, double& more) {
+  enum class Stop { kRadius, kTargets, kAllVertices };
+  bool finish_early(const Options& opt, Stop why, double& more) {
     [[maybe_unused]] RoundingFor<N> mode;
+    const bool by_targets = why == Stop::kTargets;
     const double L = remaining_lower_bound();
     double need = -std::numeric_limits<double>::infinity();  // the largest upper bound that must be final
     auto consider = [&](const std::optional<T>& d) {
-      if (d && (by_targets || lower_of(*d) <= opt.radius)) need = (std::max)(need, upper_of(*d));
+      if (d && (why != Stop::kRadius || lower_of(*d) <= opt.radius)) need = (std::max)(need, upper_of(*d));
     };
     if (by_targets) {
       for (Index v : opt.targets) consider(dist_[static_cast<size_t>(v)]);
@@ -369,6 +379,38 @@ class Engine {
         qlabel_[i] = -1;
       }
     return true;
+  }
+  // Vertices in the components of the sources (over faces glued along edges).
+  std::size_t reachable_vertices() const {
+    std::vector<char> face_seen(static_cast<size_t>(m_.num_faces()), 0), vertex_seen(static_cast<size_t>(m_.num_vertices()), 0);
+    std::vector<Index> stack;
+    auto push_face = [&](Index f) {
+      if (f != mesh::kNone && !face_seen[static_cast<size_t>(f)]) face_seen[static_cast<size_t>(f)] = 1, stack.push_back(f);
+    };
+    for (const SurfacePoint& p : sources_) {
+      if (p.kind == SurfacePoint::Kind::kVertex) {
+        vertex_seen[static_cast<size_t>(p.element)] = 1;
+        for (Index h : m_.outgoing(p.element))
+          if (!m_.is_boundary(h)) push_face(m_.face(h));
+      } else if (p.kind == SurfacePoint::Kind::kEdge) {
+        const Index h = mesh::HalfedgeMesh::halfedge(p.element);
+        for (Index g : {h, mesh::HalfedgeMesh::twin(h)})
+          if (!m_.is_boundary(g)) push_face(m_.face(g));
+      } else {
+        push_face(p.element);
+      }
+    }
+    while (!stack.empty()) {
+      const Index f = stack.back();
+      stack.pop_back();
+      Index h = m_.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = m_.next(h)) {
+        vertex_seen[static_cast<size_t>(m_.origin(h))] = 1;
+        const Index t = mesh::HalfedgeMesh::twin(h);
+        if (!m_.is_boundary(t)) push_face(m_.face(t));
+      }
+    }
+    return static_cast<std::size_t>(std::count(vertex_seen.begin(), vertex_seen.end(), 1));
   }
   // Certified ends of a value (fast mode: the double itself).
   static double lower_of(const T& x) {
