@@ -197,6 +197,26 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
     zero_method = Method::kModular;
   }
   if (z == detail::ZeroTest::kZero) return record({0, zero_method, cap});
+  // Still undecided at the cap, and no exact verdict: before refining a value
+  // only believed non-zero to the hard cap, or giving up, the exact test once more with
+  // elements up to field_max_terms_last_resort terms. (Ties of long geodesics
+  // across many faces' roots need them; the modular test, whose root of a
+  // square need not be the positive one, can take such ties for non-zero.
+  // A caller trying a proof of its own, which falls back when it fails, is
+  // spared the cost.)
+  if (z == detail::ZeroTest::kNonzero && zero_method == Method::kModular) {  // a belief: refine a little first
+    d = refine(n, 2 * cap, 4 * cap);
+    if (d.sign != 2) return record(d);
+  }
+  if ((z == detail::ZeroTest::kUnknown || zero_method == Method::kModular) && certified_only_depth == 0) {
+    detail::ExactZeroLimits wide = limits;
+    wide.field_max_terms = (std::max)(limits.field_max_terms, opt.field_max_terms_last_resort);
+    bool wide_eliminated = false;
+    const detail::ZeroTest exact = wide.field_max_terms > limits.field_max_terms ? detail::exact_zero_test(n, wide, &wide_eliminated)
+                                                                                : detail::ZeroTest::kUnknown;
+    if (exact == detail::ZeroTest::kZero) return record({0, wide_eliminated ? Method::kTower : Method::kField, cap});
+    if (exact == detail::ZeroTest::kNonzero) z = exact;
+  }
   if (z == detail::ZeroTest::kNonzero) {
     d = refine(n, 2 * cap, opt.hard_cap_bits);
     if (d.sign != 2) return record(d);

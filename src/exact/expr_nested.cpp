@@ -19,6 +19,7 @@
 // the expression, so the number of eliminations and the graph size are
 // bounded; past them the next stage takes over.
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -106,14 +107,91 @@ bool split(const std::vector<const Node*>& order, const Node* s, Split& out) {
   out = val.at(order.back());
   return true;
 }
+// The graph with node s replaced by `by` (every other node as it was).
+Expr substitute(const std::vector<const Node*>& order, const Node* s, const Expr& by) {
+  std::unordered_map<const Node*, Expr> val;
+  std::unordered_set<const Node*> changed;
+  val.reserve(order.size());
+  for (const Node* n : order) {
+    if (n == s) {
+      val[n] = by;
+      changed.insert(n);
+      continue;
+    }
+    const bool a = n->a && changed.count(n->a), b = n->b && changed.count(n->b);
+    if (!a && !b) {
+      val[n] = Expr(n);
+      continue;
+    }
+    const Expr& x = val.at(n->a);
+    switch (n->op) {
+      case Op::kRational: break;
+      case Op::kAdd: val[n] = x + val.at(n->b); break;
+      case Op::kSub: val[n] = x - val.at(n->b); break;
+      case Op::kMul: val[n] = x * val.at(n->b); break;
+      case Op::kDiv: val[n] = x / val.at(n->b); break;
+      case Op::kNeg: val[n] = -x; break;
+      case Op::kSqrt: val[n] = exact::sqrt(x); break;
+    }
+    changed.insert(n);
+  }
+  return val.at(order.back());
+}
+
+// |a| when the radicand of s is a square that the graph spells out: a·a, or
+// a·a + b·b with b exactly zero (either over a positive rational: |a|/√r). Distances to a point on an edge's line are
+// made so (the other coordinate is zero), and the modular test, whose roots
+// of a square need not be the positive one, would take their ties for
+// non-zero.
+std::optional<Expr> root_of_square(const Node* s, const ExactZeroLimits& lim) {
+  const Node* A = s->a;
+  // √(B / r), r rational (a squared length in the frame of an edge): √B / √r.
+  const Node* divisor = nullptr;
+  if (A->op == Op::kDiv && A->b->op == Op::kRational && sgn(*A->b->q) > 0) divisor = A->b, A = A->a;
+  auto square_of = [](const Node* n) -> const Node* { return n->op == Op::kMul && n->a == n->b ? n->a : nullptr; };
+  const Node* a = square_of(A);
+  if (!a && A->op == Op::kAdd) {
+    const Node *x = square_of(A->a), *y = square_of(A->b);
+    if (x && y) {
+      ExactZeroLimits sub = lim;
+      sub.nested_max_eliminations = 0;  // a cheap check: the field test only
+      if (exact_zero_test(y, sub, nullptr) == ZeroTest::kZero) a = x;
+      else if (exact_zero_test(x, sub, nullptr) == ZeroTest::kZero) a = y;
+    }
+  }
+  if (!a) return std::nullopt;
+  // (These signs are the test's own: the caller's decision counts stay as they were.)
+  const DecisionCounters counted = decision_counters();
+  struct Restore {
+    const DecisionCounters& c;
+    ~Restore() { decision_counters() = c; }
+  } restore{counted};
+  try {
+    const int sign = decide_sign(Expr(a)).sign;
+    const Expr magnitude = sign >= 0 ? Expr(a) : -Expr(a);
+    return divisor ? magnitude / exact::sqrt(Expr(divisor)) : magnitude;
+  } catch (const NumericLimit&) {
+    return std::nullopt;
+  }
+}
 }  // namespace
 
 ZeroTest exact_zero_test(const Node* root, const ExactZeroLimits& lim, bool* eliminated) {
   const Node* stopped_at = nullptr;
   ZeroTest z = multiquadratic_zero_test(root, lim.field_max_base, lim.field_max_terms, &stopped_at);
-  if (z != ZeroTest::kUnknown || !stopped_at || lim.nested_max_eliminations <= 0) return z;
+  if (z != ZeroTest::kUnknown || !stopped_at) return z;
   std::vector<const Node*> order = topological_order(root);
   if (order.size() > lim.nested_max_nodes) return ZeroTest::kUnknown;
+  // Roots of spelled-out squares go first, and cost no elimination: the
+  // graph does not grow, and each such step removes a nested root.
+  for (const Node* n : order)
+    if (nested_root(n))
+      if (const std::optional<Expr> r = root_of_square(n, lim)) {
+        if (eliminated) *eliminated = true;
+        const Expr x = substitute(order, n, *r);
+        return exact_zero_test(x.node(), lim, eliminated);
+      }
+  if (lim.nested_max_eliminations <= 0) return z;
   // Each elimination can double the graph: few nested roots only. (Sums of
   // many angles' sines — cone angles of regular polygons glued, a dozen
   // nested roots in Q(√3) — are Calcium's: it finds their small field.)
