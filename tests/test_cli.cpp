@@ -314,7 +314,7 @@ TEST(Cli, DelaunayBadInputs) {
   // The window limit: exit 4, no output.
   r = run("distance builtin:icosphere:subdivisions=2 --source v:0 --max-windows 50 -o " + (dir / "w.ply").string());
   EXPECT_EQ(r.code, 4) << r.out;
-  EXPECT_NE(r.out.find("window limit"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("window budget of 50 windows"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "w.ply"));
   EXPECT_EQ(run("distance builtin:icosphere:subdivisions=2 --source v:0 --max-windows 1000000").code, 0);
 }

@@ -27,7 +27,7 @@ struct Common {
   bool exact = false, fast = false, json = false;
   bool idt = false, no_idt = false, require_certified = false;
   int digits = 17;
-  std::string max_windows = "0";
+  std::string max_windows = "auto";
   std::string out, png;
 };
 
@@ -40,7 +40,8 @@ void add_common(CLI::App* sub, Common& c) {
   sub->add_flag("--require-certified", c.require_certified,
                 "exit 4, writing nothing, when any decision was not certified (undecided or probabilistic ties)");
   sub->add_option("--max-windows", c.max_windows,
-                  "stop with exit 4 after this many windows (default 0: no limit; needle triangles can need ~aspect-ratio many)");
+                  "stop with exit 4 after this many windows (default auto: 10^7 + 1000 per face; 0: no limit; "
+                  "needle triangles can need ~aspect-ratio many)");
   auto* idt = sub->add_flag("--intrinsic-delaunay", c.idt,
                             "compute on the intrinsic Delaunay triangulation (vertex points only; paths are traced back on the input)");
   sub->add_flag("--no-intrinsic-delaunay", c.no_idt, "compute on the input triangulation (the default)")->excludes(idt);
@@ -107,7 +108,7 @@ geodesic::Options options_of(const Common& c) {
   if (c.fast && c.require_certified) throw UsageError("--require-certified needs exact mode; fast mode certifies nothing");
   geodesic::Options o;
   o.mode = c.fast ? geodesic::Mode::kFast : geodesic::Mode::kExact;
-  o.max_windows = parse_count(c.max_windows, "--max-windows");
+  if (c.max_windows != "auto") o.max_windows = parse_count(c.max_windows, "--max-windows");
   if (isatty(2))
     o.progress = [](std::size_t w, std::size_t v) { std::cerr << "\r  " << w << " windows, " << v << " vertices settled" << std::flush; };
   return o;
@@ -197,6 +198,7 @@ Runner add_distance(CLI::App& app) {
     check_positions(in, *c);
     for (auto& p : src) geometry::validate(p, s);
     o.radius = r;
+    if (c->max_windows == "auto") o.max_windows = geodesic::default_window_budget(s);
     o.exact_values = c->json;  // exact expressions only when digits are printed
     exact::reset_decision_counters();
     Engine eng;
@@ -280,6 +282,7 @@ Runner add_path(CLI::App& app) {
     geometry::validate(a, s);
     geometry::validate(b, s);
     o.query_points = {b};
+    if (c->max_windows == "auto") o.max_windows = geodesic::default_window_budget(s);
     exact::reset_decision_counters();
     Engine eng;
     geodesic::DistanceField d = eng.run(s, *c, {a}, o);

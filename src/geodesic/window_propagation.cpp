@@ -1298,8 +1298,11 @@ class Engine {
     }
     head_[static_cast<size_t>(g)] = id;
     if (max_windows_ && st_.windows_created >= max_windows_)
-      throw NumericLimit("more than " + std::to_string(max_windows_) +
-                         " windows (the window limit): shortest paths cross the surface's edges that many times");
+      throw NumericLimit("the window budget of " + std::to_string(max_windows_) +
+                         " windows was reached: shortest paths cross edges about as often as the triangles' aspect ratio, "
+                         "so needle triangles need very many; try the intrinsic Delaunay triangulation "
+                         "(--intrinsic-delaunay: it helps unless the needles are intrinsic, as on a thin cone) "
+                         "or raise the budget (--max-windows N, 0 for none)");
     if (key < list_key_[static_cast<size_t>(g)]) {
       list_key_[static_cast<size_t>(g)] = key;
       queue_.set(key, event_id(g, false));
@@ -2303,6 +2306,10 @@ std::string DistanceField::digits(Index v, int n) const {
   double d = value[static_cast<size_t>(v)];
   if (!std::isfinite(d)) return "inf";
   return exact::double_text(d);
+}
+
+std::size_t default_window_budget(const Surface& s) {
+  return 10000000 + 1000 * static_cast<std::size_t>(s.mesh().num_faces());
 }
 
 GeodesicSolver::GeodesicSolver(const Surface& s) : s_(s) {

@@ -146,6 +146,24 @@ TEST(CliReliability, WorkIsBounded) {
   EXPECT_NE(r.out.find("2000 edges crossed"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--max-crossings"), std::string::npos) << r.out;
   EXPECT_EQ(run_cli("trace builtin:flat-torus --from f:0:1/3,1/3,1/3 --direction 1,0 --length 1 --max-crossings 0").code, 2);
+  // A needle cone (an icosahedron with a vertex moved to z = 5e7): fast mode
+  // made 249M windows; the default budget (10^7 + 1000 per face) stops it.
+  {
+    const fs::path dir = systole::test::temp_dir("needle-cone");
+    const fs::path ico = dir / "ico.off";
+    ASSERT_EQ(run_cli("make icosphere subdivisions=0 -o " + ico.string()).code, 0);
+    std::ifstream in(ico);
+    std::string text, line;
+    for (int n = 0; std::getline(in, line); ++n) {
+      if (n == 2) line = line.substr(0, line.rfind(' ')) + " 5e7";  // the first vertex's z
+      text += line + "\n";
+    }
+    const fs::path cone = write(dir, "cone.off", text);
+    r = run_cli("distance " + cone.string() + " --source v:1 --fast");
+    EXPECT_EQ(r.code, 4) << r.out;
+    EXPECT_NE(r.out.find("window budget of 10020000 windows"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--max-windows"), std::string::npos) << r.out;
+  }
   // Built-in sizes beyond the face budget are refused up front.
   for (const char* spec : {"builtin:grid:nx=100000,ny=100000", "builtin:torus:around=100000,tube=100000"}) {
     r = run_cli(std::string("info ") + spec);

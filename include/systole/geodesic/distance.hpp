@@ -96,9 +96,14 @@ struct Options {
   bool pseudo_source_sectors = true;
   /// Stop with NumericLimit once more windows than this have been made
   /// (0: no limit). Skinny triangles make shortest paths cross an edge many
-  /// times — about as often as the aspect ratio — and each crossing is a window.
+  /// times — about as often as the aspect ratio — and each crossing is a
+  /// window. default_window_budget() is the command line's default.
   std::size_t max_windows = 0;
 };
+
+/// 10^7 + 1000 windows per face: 40 times the most per face on the shared
+/// real meshes (26), and about a second of fast mode at the floor.
+std::size_t default_window_budget(const Surface& s);
 
 /// A point of a traced path: a vertex, or a point on an edge at parameter t
 /// (from origin(2e) to tip(2e)), or a source/query point inside a face.
