@@ -199,7 +199,8 @@ Runner add_distance(CLI::App& app) {
     for (auto& p : src) geometry::validate(p, s);
     o.radius = r;
     if (c->max_windows == "auto") o.max_windows = geodesic::default_window_budget(s);
-    o.exact_values = c->json;  // exact expressions only when digits are printed
+    o.exact_values = false;
+    o.digits = c->json ? c->digits : 0;  // digits only when they are printed
     exact::reset_decision_counters();
     Engine eng;
     geodesic::DistanceField d = eng.run(s, *c, src, o);
@@ -282,6 +283,7 @@ Runner add_path(CLI::App& app) {
     geometry::validate(a, s);
     geometry::validate(b, s);
     o.query_points = {b};
+    o.exact_values = false;  // the path's own length is exact; the vertices' distances are not printed
     if (c->max_windows == "auto") o.max_windows = geodesic::default_window_budget(s);
     exact::reset_decision_counters();
     Engine eng;

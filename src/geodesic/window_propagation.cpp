@@ -497,6 +497,16 @@ class Engine {
   // as discs, so widths grow only by rounding, ~1e-13 after hundreds of
   // windows); otherwise the distance record is replayed in balls, and as an
   // exact expression when the balls lost too much.
+  // n correct digits of the distance at v: from its record replayed in balls,
+  // or, when those are not accurate enough, from its exact expression.
+  std::string vertex_digits(Index v, int n) {
+    if constexpr (std::is_same_v<T, Interval>) {
+      ToNearest near;
+      const std::string text = ball_dr(dr_[static_cast<size_t>(v)]).decimal(n);
+      if (!text.empty()) return text;
+    }
+    return exact_vertex(v).decimal(n);
+  }
   double value(Index v, double& lo, double& hi) {
     if constexpr (std::is_same_v<T, Interval>) {
       const T& d = *dist_[static_cast<size_t>(v)];
@@ -2283,6 +2293,10 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
         out.lower[v] = en.lo, out.upper[v] = en.hi;
       } else {
         out.value[v] = e.value(static_cast<Index>(v), out.lower[v], out.upper[v]);
+        if (opt.digits > 0) {
+          if (out.digit_text.empty()) out.digit_text.assign(V, std::string()), out.digit_count = opt.digits;
+          out.digit_text[v] = e.vertex_digits(static_cast<Index>(v), opt.digits);
+        }
       }
     }
   }
@@ -2303,6 +2317,8 @@ PathPoint edge_point(Index h, const Expr& t) {
 std::string DistanceField::digits(Index v, int n) const {
   if (mode != Mode::kFast && static_cast<size_t>(v) < exact.size() && exact[static_cast<size_t>(v)])
     return exact[static_cast<size_t>(v)]->decimal(n);
+  if (n == digit_count && static_cast<size_t>(v) < digit_text.size() && !digit_text[static_cast<size_t>(v)].empty())
+    return digit_text[static_cast<size_t>(v)];
   double d = value[static_cast<size_t>(v)];
   if (!std::isfinite(d)) return "inf";
   return exact::double_text(d);

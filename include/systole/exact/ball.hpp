@@ -5,6 +5,8 @@
 #pragma once
 #include <arb.h>
 
+#include <string>
+
 #include "systole/exact/expr.hpp"
 #include "systole/exact/real_functions.hpp"
 
@@ -64,6 +66,9 @@ class Ball {
   int sign() const { return arb_is_positive(b_) ? 1 : arb_is_negative(b_) ? -1 : 2; }
   /// Outward-rounded double bounds.
   Enclosure bounds() const { return bounds_of(b_); }
+  /// `digits` correct significant digits, as Expr::decimal prints them, or ""
+  /// when the ball is not accurate enough for them.
+  std::string decimal(int digits) const;
 
  private:
   template <class F>

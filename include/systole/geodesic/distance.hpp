@@ -73,6 +73,11 @@ struct Options {
   /// (DistanceField::exact, left empty when off). Off, distances are still
   /// certified doubles (value, lower, upper).
   bool exact_values = true;
+  /// Exact modes without exact_values: also give every vertex distance as
+  /// this many correct digits (DistanceField::digits), from a replay of its
+  /// record in 192-bit balls where that is accurate enough, else from its
+  /// exact expression (0: none). Far cheaper than exact_values for reports.
+  int digits = 0;
   /// The list rules (pairwise domination, trimming, one angle one split).
   /// They never change a distance; off only to cross-check that they don't.
   bool prune = true;
@@ -166,6 +171,9 @@ struct DistanceField {
   Stats stats;
   /// Certified digits of the distance at v (exact mode), "inf" if unreachable.
   std::string digits(Index v, int n) const;
+  /// Per vertex: Options::digits correct digits ("" when unreachable or not asked for).
+  std::vector<std::string> digit_text;
+  int digit_count = 0;
   /// Per query point (Options::query_points): distance and shortest path.
   std::vector<Path> query_paths;
   /// Shortest paths to the vertices asked for in Options::targets (same order).
