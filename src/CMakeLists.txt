@@ -48,7 +48,7 @@ add_library(systole::systole ALIAS systole)
 # adds -frounding-math for GCC. The geodesic engine runs whole stretches with
 # the rounding upward (unprotected intervals), so it matters there most.
 set_source_files_properties(exact/expr.cpp geometry/surface.cpp geometry/angles.cpp
-  intrinsic/intrinsic_triangulation.cpp geodesic/window_propagation.cpp
+  intrinsic/intrinsic_triangulation.cpp intrinsic/delaunay.cpp geodesic/window_propagation.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-frounding-math>")
 target_include_directories(systole PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -230,6 +230,12 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
 }  // namespace
 
 Decision decide_sign(const Expr& x) { return decide_sign_from(x, false); }
+
+std::optional<Rational> as_rational(const Expr& x) {
+  if (x.is_rational()) return x.rational();
+  const FilterOptions& opt = filter_options();
+  return detail::multiquadratic_rational(x.node(), opt.field_max_base, opt.field_max_terms);
+}
 Decision decide_sign_of_suspected_tie(const Expr& x) { return decide_sign_from(x, true); }
 
 Decision decide_compare(const Expr& a, const Expr& b) {

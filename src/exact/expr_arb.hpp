@@ -2,6 +2,7 @@
 #pragma once
 #include <arb.h>
 
+#include <optional>
 #include <vector>
 
 #include "expr_node.hpp"
@@ -28,6 +29,8 @@ ZeroTest modular_zero_test(const Node* root, int primes);
 /// not rational in the field (a truly nested radical), if that is why.
 ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms,
                                   const Node** nested_at = nullptr);
+/// The value as a rational, when the same field arithmetic shows it is one.
+std::optional<Rational> multiquadratic_rational(const Node* root, int max_base, std::size_t max_terms);
 
 /// The exact zero test (expr_nested.cpp): the multiquadratic field test, with
 /// truly nested square roots eliminated first by squaring, one at a time.

@@ -6,6 +6,7 @@
 // all its coordinates are. Unlike Calcium it never factors an integer (the
 // base comes from gcds), which is what made Calcium slow on mesh ties.
 #include <algorithm>
+#include <optional>
 #include <cstdint>
 #include <unordered_map>
 #include <unordered_set>
@@ -168,7 +169,10 @@ struct Field {
 // Q(√h_f) frames are rational) joins the radicands, and the evaluation
 // restarts over the larger base (one round per level of such nesting: what
 // depends on a newly found root waits for the next round).
-ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms, const Node** nested_at) {
+namespace {
+// The value of root in the smallest multiquadratic field found, or nullopt
+// (unknown: too many radicals or terms, a truly nested root, a quotient by 0).
+std::optional<Elem> field_value(const Node* root, int max_base, std::size_t max_terms, const Node** nested_at) {
   std::vector<const Node*> order = topological_order(root);
   std::vector<mpz_class> radicands;
   for (const Node* n : order)
@@ -176,7 +180,7 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
   std::unordered_map<const Node*, Rational> rational_radicand;  // nested square roots found to be of rationals
   for (int round = 0; round < 16; ++round) {
     Field F{coprime_base(radicands, static_cast<std::size_t>((std::min)(max_base, 31))), max_terms};
-    if (F.base.size() > static_cast<std::size_t>(max_base) || F.base.size() > 31) return ZeroTest::kUnknown;
+    if (F.base.size() > static_cast<std::size_t>(max_base) || F.base.size() > 31) return std::nullopt;
     std::unordered_map<const Node*, Elem> val;
     val.reserve(order.size());
     std::unordered_set<const Node*> waiting;  // depends on a root found this round
@@ -193,7 +197,7 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
         case Op::kSub: r = F.add(val[n->a], val[n->b], true); break;
         case Op::kMul: r = F.mul(val[n->a], val[n->b]); break;
         case Op::kDiv:
-          if (val[n->b].empty()) return ZeroTest::kUnknown;  // division by zero: not ours to judge
+          if (val[n->b].empty()) return std::nullopt;  // division by zero: not ours to judge
           r = F.div(val[n->a], val[n->b]);
           break;
         case Op::kNeg: r = Field::neg(val[n->a]); break;
@@ -209,11 +213,11 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
               const Elem& x = val[n->a];
               if (x.t.size() > 1 || (x.t.size() == 1 && x.t[0].first != 0)) {  // truly nested
                 if (nested_at) *nested_at = n;
-                return ZeroTest::kUnknown;
+                return std::nullopt;
               }
               q = x.empty() ? Rational(0) : Rational(x.t[0].second, x.den);
               q.canonicalize();
-              if (sgn(q) < 0) return ZeroTest::kUnknown;
+              if (sgn(q) < 0) return std::nullopt;
               rational_radicand.emplace(n, q);
               radicands.push_back(q.get_num() * q.get_den());
               restart = true;
@@ -231,12 +235,30 @@ ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t ma
           break;
         }
       }
-      if (F.overflow) return ZeroTest::kUnknown;
+      if (F.overflow) return std::nullopt;
       val[n] = std::move(r);
     }
-    if (!restart) return val[root].empty() ? ZeroTest::kZero : ZeroTest::kNonzero;
+    if (!restart) return std::move(val[root]);
   }
-  return ZeroTest::kUnknown;
+  return std::nullopt;
 }
+}  // namespace
+
+ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms, const Node** nested_at) {
+  const std::optional<Elem> v = field_value(root, max_base, max_terms, nested_at);
+  if (!v) return ZeroTest::kUnknown;
+  return v->empty() ? ZeroTest::kZero : ZeroTest::kNonzero;
+}
+
+std::optional<Rational> multiquadratic_rational(const Node* root, int max_base, std::size_t max_terms) {
+  const std::optional<Elem> v = field_value(root, max_base, max_terms, nullptr);
+  if (!v) return std::nullopt;
+  if (v->empty()) return Rational(0);
+  if (v->t.size() != 1 || v->t[0].first != 0) return std::nullopt;  // irrational
+  Rational q(v->t[0].second, v->den);
+  q.canonicalize();
+  return q;
+}
+
 
 }  // namespace systole::exact::detail

@@ -467,11 +467,15 @@ std::vector<AngleEnclosure> corner_angles(const Surface& s) {
     // box's corners bound it; libm's atan2 is accurate to an ulp or two, far
     // inside a relative slack of 2e-15 (relative, so that needles' tiny
     // angles keep their digits; the absolute term covers subnormal results).
+    // A box too wide to give the angle to 1e-9 (a needle's y, from 4ab − x²
+    // cancelling in doubles) is left to the exact enclosure.
     for (Index h = h0; h < h1; ++h) {
       const auto& [ylo, yhi, xlo, xhi] = box[static_cast<size_t>(h - h0)];
-      if (ylo > 0)
-        out[static_cast<size_t>(h)] = {(std::max)(0.0, std::atan2(ylo, xhi) * (1 - 2e-15) - 1e-322),
-                                       std::atan2(yhi, xlo) * (1 + 2e-15) + 1e-322};
+      if (!(ylo > 0)) continue;
+      const AngleEnclosure a{(std::max)(0.0, std::atan2(ylo, xhi) * (1 - 2e-15) - 1e-322),
+                             std::atan2(yhi, xlo) * (1 + 2e-15) + 1e-322};
+      if (a.hi - a.lo <= 1e-9 * a.hi) out[static_cast<size_t>(h)] = a;
+      else if (!m.is_boundary(h)) exact_ones.push_back(h);
     }
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -154,9 +154,17 @@ void Surface::set_sqrt_heron16(std::vector<Expr> roots) {
   for (Index f = 0; f < mesh_.num_faces(); ++f) {
     const Expr& r = roots[static_cast<size_t>(f)];
     Expr h = heron16(f);
-    // r² must enclose h: compare double enclosures (cheap, certified).
-    double lo = r.lo() * r.lo(), hi = r.hi() * r.hi();
-    if (r.hi() < 0 || hi * (1 + 1e-9) < h.lo() || lo > h.hi() * (1 + 1e-9) + 1e-300)
+    // r² must enclose h: compare double enclosures (cheap, certified), made
+    // tight first where the cached ones are loose (a root laid out through
+    // a long strip of input faces).
+    auto tight = [](const Expr& x) {
+      exact::Enclosure b{x.lo(), x.hi()};
+      if (!(b.lo > 0 && b.hi - b.lo <= 0x1p-40 * b.lo)) b = exact::enclose(x, 64);
+      return b;
+    };
+    const exact::Enclosure R = tight(r), H = tight(h);
+    double lo = R.lo * R.lo, hi = R.hi * R.hi;
+    if (R.hi < 0 || hi * (1 + 1e-9) < H.lo || (R.lo > 0 && lo > H.hi * (1 + 1e-9) + 1e-300))
       throw std::logic_error("set_sqrt_heron16: root of face " + std::to_string(f) + " does not match its lengths");
   }
   sqrt_h16_ = std::move(roots);

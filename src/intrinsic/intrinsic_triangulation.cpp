@@ -82,16 +82,20 @@ IntrinsicTriangulation::IntrinsicTriangulation(const Surface& input, bool per_in
   if (Index f = input.first_zero_area_face(); f != mesh::kNone)
     throw UnsupportedSurface("face " + std::to_string(f) +
                              " has zero area: an intrinsic triangulation needs non-degenerate triangles");
-  // A rational metric (rational squared lengths and areas: flat lattice
-  // surfaces, planar meshes) stays rational under flips, so new lengths can
-  // be made exactly by the flip formula; otherwise they are left to the
-  // unfolding, when a decision needs them.
-  rational_metric_ = true;
-  for (Index e = 0; e < m.num_edges() && rational_metric_; ++e) rational_metric_ = input.squared_length(e).is_rational();
-  for (Index f = 0; f < m.num_faces() && rational_metric_; ++f) {
+  // A flat lattice metric — rational squared lengths, every face's 16·area²
+  // in one square class r·Q² (r = 1: planar lattices; r = 3: hexagonal
+  // tori) — keeps both under flips, so new lengths are made exactly by the
+  // flip formula (flip()); otherwise they are left to the unfolding, when a
+  // decision needs them.
+  lattice_metric_ = true;
+  for (Index e = 0; e < m.num_edges() && lattice_metric_; ++e) lattice_metric_ = input.squared_length(e).is_rational();
+  if (lattice_metric_ && m.num_faces() > 0) {
+    const Expr h0 = input.heron16(0);
     exact::Rational root;
-    const Expr h = input.heron16(f);
-    rational_metric_ = h.is_rational() && exact::rational_sqrt(h.rational(), &root);
+    for (Index f = 0; f < m.num_faces() && lattice_metric_; ++f) {
+      const Expr h = input.heron16(f);
+      lattice_metric_ = h0.is_rational() && h.is_rational() && exact::rational_sqrt(exact::Rational(h0.rational() * h.rational()), &root);
+    }
   }
   const auto E = static_cast<size_t>(m.num_edges());
   n_.assign(E, Integer(0));
@@ -366,24 +370,30 @@ void IntrinsicTriangulation::flip(Index e) {
   Bounds q[5];
   for (int j = 0; j < 5; ++j) q[j] = len2_[static_cast<size_t>(ids[j])];
   std::optional<Expr> exact_new;
-  if (rational_metric_) {
-    bool rational = true;
+  {
+    // Rational sides (a lattice metric): the new diagonal is |kl|² = ((c − b − d + f)² + h_A + h_B
+    // + 2√(h_A·h_B)) / (4a), rational exactly when h_A·h_B is a rational
+    // square — both faces' areas in one √r·Q, as on every flat lattice
+    // surface (hexagonal tori: multiples of √3). Then it is the number the
+    // unfolding gives, with no nesting, so it is kept.
+    const exact::Rational* x[5];
+    bool rational = lattice_metric_;
     for (int j = 0; j < 5 && rational; ++j) {
-      const auto& x = exact_[static_cast<size_t>(ids[j])];
-      rational = x && x->is_rational();
+      const auto& v = exact_[static_cast<size_t>(ids[j])];
+      rational = v && v->is_rational();
+      if (rational) x[j] = &v->rational();
     }
     if (rational) {
-      // The flip formula is exact; when it folds to a rational (flat lattice
-      // quads: both √h are rational) it is the same number the unfolding
-      // gives, with no nesting, so it is kept.
-      Expr a = *exact_[static_cast<size_t>(ids[0])], b = *exact_[static_cast<size_t>(ids[1])],
-           c = *exact_[static_cast<size_t>(ids[2])], d = *exact_[static_cast<size_t>(ids[3])],
-           f = *exact_[static_cast<size_t>(ids[4])];
-      Expr dx = c - b - d + f;
-      Expr dy = exact::sqrt(heron16(a, b, c)) + exact::sqrt(heron16(a, d, f));
-      Expr v = (dx * dx + dy * dy) / (Expr(4) * a);
-      if (v.is_rational()) {
-        exact_new = v;
+      const exact::Rational &a = *x[0], &b = *x[1], &c = *x[2], &d = *x[3], &f = *x[4];
+      auto heron = [](const exact::Rational& p, const exact::Rational& q, const exact::Rational& r) {
+        const exact::Rational t = p + q - r;
+        return exact::Rational(4 * p * q - t * t);
+      };
+      const exact::Rational hA = heron(a, b, c), hB = heron(a, d, f);
+      exact::Rational root;
+      if (exact::rational_sqrt(exact::Rational(hA * hB), &root)) {
+        const exact::Rational dx = c - b - d + f;
+        exact_new = Expr(exact::Rational((dx * dx + hA + hB + 2 * root) / (4 * a)));
         ++counters_.rational_lengths;
       }
     }

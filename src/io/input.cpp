@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
 
 namespace systole::io {
 
@@ -110,8 +111,15 @@ geometry::Surface to_surface(const Input& in) {
     throw UnsupportedSurface(what + ": " + e.what());
   }
   geometry::Surface s;
+  // Squared lengths written as sums over square roots that are rational
+  // ((1292·√3)² + 5473²) are made rational: predicates on rational lengths
+  // are decided in Q, and flips of such lengths stay rational.
+  std::vector<exact::Expr> squared = in.intrinsic.squared_lengths;
+  for (exact::Expr& x : squared)
+    if (!x.is_rational())
+      if (const std::optional<exact::Rational> q = exact::as_rational(x)) x = exact::Expr(*q);
   try {
-    s = geometry::Surface(std::move(m), in.intrinsic.squared_lengths);
+    s = geometry::Surface(std::move(m), std::move(squared));
   } catch (const UnsupportedSurface&) {
     throw;
   } catch (const InvalidInput& e) {

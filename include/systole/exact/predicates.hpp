@@ -2,6 +2,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "systole/exact/expr.hpp"
@@ -76,6 +77,10 @@ inline int sign(const Expr& x) { return decide_sign(x).sign; }
 /// the exact zero test runs before any refinement, which cannot settle a
 /// zero. A non-zero value costs that test more.
 Decision decide_sign_of_suspected_tie(const Expr& x);
+/// x as a rational when it is one and exact arithmetic in the field of its
+/// square roots of rationals shows it (e.g. (1292·√3)² + 5473²); nullopt
+/// otherwise (irrational, or out of the field test's reach).
+std::optional<Rational> as_rational(const Expr& x);
 /// Certified sign of a - b.
 Decision decide_compare(const Expr& a, const Expr& b);
 inline int compare(const Expr& a, const Expr& b) { return decide_compare(a, b).sign; }

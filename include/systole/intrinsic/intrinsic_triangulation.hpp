@@ -191,7 +191,7 @@ class IntrinsicTriangulation {
   std::vector<Index> in_out_;
   std::vector<std::int32_t> in_index_;   // position of each input halfedge in its vertex's list
   std::uint64_t flips_ = 0;
-  bool rational_metric_ = false;
+  bool lattice_metric_ = false;  // rational lengths, areas in one √r·Q (constructor)
   std::unique_ptr<std::vector<PerInput>> per_input_;
   mutable Counters counters_;
 };
