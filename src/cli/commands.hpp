@@ -18,6 +18,10 @@ Runner add_path(CLI::App& app);
 Runner add_trace(CLI::App& app);
 Runner add_delaunay(CLI::App& app);
 
+/// The whole command line: parses argv, runs the subcommand, maps errors to
+/// exit codes (README, "Exit codes"). main() and the CLI fuzz target call it.
+int run(int argc, char** argv);
+
 /// GMP and FLINT allocators that end in "out of memory", exit 4.
 void install_out_of_memory_handlers();
 

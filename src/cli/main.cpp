@@ -20,9 +20,8 @@ io::Input read_any(const std::string& spec) {
 
 }  // namespace systole::cli
 
-int main(int argc, char** argv) {
+int systole::cli::run(int argc, char** argv) {
   using namespace systole;
-  cli::install_out_of_memory_handlers();
   CLI::App app{"systole: exact geodesics and shortest nontrivial cycles on piecewise-linear surfaces", "systole"};
   app.set_version_flag("--version", "systole 0.1.0");
   app.require_subcommand(1);
@@ -97,3 +96,10 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+#ifndef SYSTOLE_NO_MAIN  // (the CLI fuzz target has libFuzzer's main)
+int main(int argc, char** argv) {
+  systole::cli::install_out_of_memory_handlers();
+  return systole::cli::run(argc, argv);
+}
+#endif
