@@ -109,8 +109,12 @@ geodesic::Options options_of(const Common& c) {
   geodesic::Options o;
   o.mode = c.fast ? geodesic::Mode::kFast : geodesic::Mode::kExact;
   if (c.max_windows != "auto") o.max_windows = parse_count(c.max_windows, "--max-windows");
-  if (isatty(2))
+  if (isatty(2)) {
     o.progress = [](std::size_t w, std::size_t v) { std::cerr << "\r  " << w << " windows, " << v << " vertices settled" << std::flush; };
+    o.phase_progress = [](const char* what, std::size_t done, std::size_t all) {
+      std::cerr << "\r  " << what << ": " << done << " of " << all << " vertices          " << std::flush;
+    };
+  }
   return o;
 }
 

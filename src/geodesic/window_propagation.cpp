@@ -2283,7 +2283,12 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   out.upper = out.value;
   if (opt.mode != Mode::kFast) {
     if (opt.exact_values) out.exact.assign(V, std::nullopt);
+    const char* phase = opt.exact_values ? "exact values" : opt.digits > 0 ? "certified digits" : "certified bounds";
     for (size_t v = 0; v < V; ++v) {
+      if (opt.phase_progress && (v & 1023) == 0) {
+        ToNearest n;
+        opt.phase_progress(phase, v, V);
+      }
       if (!e.reached(static_cast<Index>(v))) continue;
       if (opt.exact_values) {
         ToNearest n;

@@ -67,6 +67,9 @@ struct Options {
   std::vector<Index> targets;
   /// Called now and then with (windows processed, vertices settled).
   std::function<void(std::size_t, std::size_t)> progress;
+  /// Called now and then after the propagation, with (what is being done,
+  /// items done, items in all): the exact values or digits of the vertices.
+  std::function<void(const char*, std::size_t, std::size_t)> phase_progress;
   /// Surface points whose distance (and shortest path) is wanted as well.
   std::vector<SurfacePoint> query_points;
   /// Exact modes: also build every vertex distance as an exact expression
