@@ -4,8 +4,16 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace systole {
+
+/// A user's text for a message: quoted, and cut to about 80 characters (an
+/// error must not echo a 100 KB argument or a million-digit number).
+inline std::string quote_input(std::string_view text) {
+  if (text.size() <= 80) return "\"" + std::string(text) + "\"";
+  return "\"" + std::string(text.substr(0, 60)) + "...\" (" + std::to_string(text.size()) + " characters)";
+}
 
 /// Base of every error systole throws on purpose.
 class Error : public std::runtime_error {

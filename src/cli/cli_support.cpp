@@ -10,10 +10,7 @@
 
 namespace systole::cli {
 
-std::string quote(const std::string& text) {
-  if (text.size() <= 80) return "\"" + text + "\"";
-  return "\"" + text.substr(0, 60) + "…\" (" + std::to_string(text.size()) + " characters)";
-}
+std::string quote(const std::string& text) { return quote_input(text); }
 
 void protect_input(io::OutputFiles& outputs, const std::string& spec) {
   if (!builtin::is_builtin_spec(spec)) outputs.protect_input(io::split_format(spec).second);

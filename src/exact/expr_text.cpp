@@ -119,8 +119,7 @@ class Parser {
 
  private:
   [[noreturn]] void error(const std::string& what) const {
-    throw InvalidInput("expression \"" + std::string(s_) + "\": " + what + " at character " +
-                       std::to_string(i_ + 1));
+    throw InvalidInput("expression " + quote_input(s_) + ": " + what + " at character " + std::to_string(i_ + 1));
   }
   void skip() {
     while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;

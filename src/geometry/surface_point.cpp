@@ -37,23 +37,17 @@ std::string SurfacePoint::to_string() const {
 }
 
 namespace {
-// At most ~80 characters of the user's text in a message.
-std::string shown(const std::string& text) {
-  if (text.size() <= 80) return "\"" + text + "\"";
-  return "\"" + text.substr(0, 60) + "...\" (" + std::to_string(text.size()) + " characters)";
-}
-
 Index parse_id(const std::string& s, const std::string& spec) {
   if (s.empty() || s.size() > 10 || s.find_first_not_of("0123456789") != std::string::npos)
-    throw InvalidInput("surface point " + shown(spec) + ": " + shown(s) + " is not an element id");
+    throw InvalidInput("surface point " + quote_input(spec) + ": " + quote_input(s) + " is not an element id");
   long v = std::stol(s);
-  if (v > 2147483647L) throw InvalidInput("surface point " + shown(spec) + ": id too large");
+  if (v > 2147483647L) throw InvalidInput("surface point " + quote_input(spec) + ": id too large");
   return static_cast<Index>(v);
 }
 Rational parse_q(const std::string& s, const std::string& spec) {
   std::string why;
   auto q = exact::parse_rational(s, &why);
-  if (!q) throw InvalidInput("surface point " + shown(spec) + ": " + shown(s) + ": " + why);
+  if (!q) throw InvalidInput("surface point " + quote_input(spec) + ": " + quote_input(s) + ": " + why);
   return *q;
 }
 }  // namespace
@@ -61,17 +55,17 @@ Rational parse_q(const std::string& s, const std::string& spec) {
 SurfacePoint parse_surface_point(const std::string& spec) {
   auto c1 = spec.find(':');
   if (c1 == std::string::npos || c1 == 0)
-    throw InvalidInput("surface point " + shown(spec) + ": expected v:ID, e:ID:T or f:ID:B0,B1,B2");
+    throw InvalidInput("surface point " + quote_input(spec) + ": expected v:ID, e:ID:T or f:ID:B0,B1,B2");
   std::string kind = spec.substr(0, c1);
   auto c2 = spec.find(':', c1 + 1);
   std::string id = spec.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1);
   std::string rest = c2 == std::string::npos ? "" : spec.substr(c2 + 1);
   if (kind == "v") {
-    if (c2 != std::string::npos) throw InvalidInput("surface point " + shown(spec) + ": a vertex takes no parameter");
+    if (c2 != std::string::npos) throw InvalidInput("surface point " + quote_input(spec) + ": a vertex takes no parameter");
     return SurfacePoint::vertex(parse_id(id, spec));
   }
   if (kind == "e") {
-    if (rest.empty()) throw InvalidInput("surface point " + shown(spec) + ": an edge point needs e:ID:T");
+    if (rest.empty()) throw InvalidInput("surface point " + quote_input(spec) + ": an edge point needs e:ID:T");
     return SurfacePoint::on_edge(parse_id(id, spec), parse_q(rest, spec));
   }
   if (kind == "f") {
@@ -80,13 +74,13 @@ SurfacePoint parse_surface_point(const std::string& spec) {
     for (int i = 0; i < 3; ++i) {
       size_t comma = rest.find(',', pos);
       if ((i < 2) != (comma != std::string::npos))
-        throw InvalidInput("surface point " + shown(spec) + ": a face point needs three barycentrics f:ID:B0,B1,B2");
+        throw InvalidInput("surface point " + quote_input(spec) + ": a face point needs three barycentrics f:ID:B0,B1,B2");
       b[static_cast<size_t>(i)] = parse_q(rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos), spec);
       pos = comma + 1;
     }
     return SurfacePoint::in_face(parse_id(id, spec), b);
   }
-  throw InvalidInput("surface point " + shown(spec) + ": unknown kind " + shown(kind) + " (use v, e or f)");
+  throw InvalidInput("surface point " + quote_input(spec) + ": unknown kind " + quote_input(kind) + " (use v, e or f)");
 }
 
 void validate(const SurfacePoint& p, const Surface& s) {

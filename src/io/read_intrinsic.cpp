@@ -13,6 +13,11 @@
 #include "systole/io/mesh_data.hpp"
 
 namespace systole::io {
+
+namespace {
+// The JSON library's messages quote the offending token whole.
+std::string cut(const std::string& message) { return message.size() <= 200 ? message : message.substr(0, 160) + "... (cut)"; }
+}  // namespace
 using detail::fail;
 using nlohmann::json;
 
@@ -56,9 +61,9 @@ IntrinsicData parse_intrinsic(const std::string& text, const std::string& path) 
     // Turn the byte offset into a line number.
     long line = 1;
     for (size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n';
-    fail(path, line, std::string("invalid JSON: ") + e.what());
+    fail(path, line, "invalid JSON: " + cut(e.what()));
   } catch (const json::exception& e) {  // e.g. a number too large for a double
-    fail(path, 0, std::string("invalid JSON: ") + e.what());
+    fail(path, 0, "invalid JSON: " + cut(e.what()));
   }
   if (!doc.is_object()) fail(path, 0, "expected a JSON object with \"triangles\" and \"lengths\"");
   IntrinsicData d;

@@ -200,6 +200,20 @@ TEST(CliReliability, MessagesAndExitCodes) {
   r = run_cli("distance builtin:torus --source v:" + std::string(100000, '7'));
   EXPECT_EQ(r.code, 3) << r.out.substr(0, 200);
   EXPECT_LT(r.out.size(), 400u) << r.out.substr(0, 400);
+  // ... as are a million-digit JSON integer and a 100 KB length expression.
+  {
+    const fs::path d = systole::test::temp_dir("long-inputs");
+    const fs::path big = write(d, "bigint.json", R"({"triangles":[[0,1,"~2"],[2,"~0","~1"]],"lengths":[)" + std::string(1000000, '7') +
+                                                  R"(,"1","1"]})");
+    r = run_cli("info " + big.string());
+    EXPECT_EQ(r.code, 3);
+    EXPECT_LT(r.out.size(), 400u) << r.out.substr(0, 400);
+    const fs::path str = write(d, "bigstr.json", R"({"triangles":[[0,1,"~2"],[2,"~0","~1"]],"lengths":[")" + std::string(100000, '7') +
+                                                   R"(x","1","1"]})");
+    r = run_cli("info " + str.string());
+    EXPECT_EQ(r.code, 3);
+    EXPECT_LT(r.out.size(), 400u) << r.out.substr(0, 400);
+  }
   // An unreachable end: said in words, exit 3, no file.
   const fs::path dir = systole::test::temp_dir("messages");
   const fs::path two = write(dir, "two.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n");
