@@ -17,15 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_common.hpp"
+
 #include "../src/cli/commands.hpp"
 
 namespace {
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using systole::fuzz::slurp;
 
 const char kMesh[] = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 

@@ -5,6 +5,8 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "systole/errors.hpp"
@@ -12,6 +14,14 @@
 #include "systole/io/input.hpp"
 
 namespace systole::fuzz {
+
+/// A file's bytes ("" when it cannot be read).
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 template <class F>
 int run(const uint8_t* data, size_t size, F parse) {
   if (size > 4096) return 0;  // keep each case fast; structure, not volume, is what breaks parsers

@@ -14,17 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_common.hpp"
+
 #include "systole/errors.hpp"
 #include "systole/io/input.hpp"
 #include "systole/io/output_files.hpp"
 
 namespace {
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using systole::fuzz::slurp;
 
 const std::string& scratch() {
   static const std::string dir = [] {

@@ -32,6 +32,19 @@ namespace systole::exact::detail {
 namespace {
 bool is_zero(const Expr& e) { return e.is_rational() && sgn(e.rational()) == 0; }
 
+// While one lives, signs decided are not counted: the caller's decision
+// counts stay as they were.
+class KeepDecisionCounters {
+ public:
+  KeepDecisionCounters() : saved_(decision_counters()) {}
+  ~KeepDecisionCounters() { decision_counters() = saved_; }
+  KeepDecisionCounters(const KeepDecisionCounters&) = delete;
+  KeepDecisionCounters& operator=(const KeepDecisionCounters&) = delete;
+
+ private:
+  DecisionCounters saved_;
+};
+
 bool nested_root(const Node* n) { return n->op == Op::kSqrt && n->a->op != Op::kRational; }
 
 // A nested root of the graph inside no other's radicand (prefer `hint`, the
@@ -160,12 +173,7 @@ std::optional<Expr> root_of_square(const Node* s, const ExactZeroLimits& lim) {
     }
   }
   if (!a) return std::nullopt;
-  // (These signs are the test's own: the caller's decision counts stay as they were.)
-  const DecisionCounters counted = decision_counters();
-  struct Restore {
-    const DecisionCounters& c;
-    ~Restore() { decision_counters() = c; }
-  } restore{counted};
+  const KeepDecisionCounters keep;  // these signs are the test's own
   try {
     const int sign = decide_sign(Expr(a)).sign;
     const Expr magnitude = sign >= 0 ? Expr(a) : -Expr(a);
@@ -219,12 +227,7 @@ ZeroTest exact_zero_test(const Node* root, const ExactZeroLimits& lim, bool* eli
   ZeroTest zn = exact_zero_test(norm.node(), next, eliminated);
   if (zn != ZeroTest::kZero) return zn;  // p² ≠ q²A: x ≠ 0 (or unknown)
   // p² = q²A: x = 0 unless p and q have the same non-zero sign.
-  // (These signs are the test's own: the caller's decision counts stay as they were.)
-  const DecisionCounters counted = decision_counters();
-  struct Restore {
-    const DecisionCounters& c;
-    ~Restore() { decision_counters() = c; }
-  } restore{counted};
+  const KeepDecisionCounters keep;  // these signs are the test's own
   try {
     const int sp = decide_sign(x.p).sign, sq = decide_sign(x.q).sign;
     return (sp != 0 && sp == sq) ? ZeroTest::kNonzero : ZeroTest::kZero;
