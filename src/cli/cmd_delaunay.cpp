@@ -142,9 +142,10 @@ Runner add_delaunay(CLI::App& app) {
       std::cout << j.dump(1) << "\n";
     } else {
       std::cout << "intrinsic Delaunay triangulation of " << spec << "\n"
-                << "  " << st.flips << " flips in " << seconds_text(st.seconds) << "; " << flipped << " of " << s.mesh().num_edges()
-                << " edges are not input edges\n"
-                << "  largest normal coordinate " << biggest.to_string() << " (" << biggest.bit_length() << " bits)\n"
+                << "  " << st.flips << (st.flips == 1 ? " flip in " : " flips in ") << seconds_text(st.seconds) << "; " << flipped
+                << " of " << s.mesh().num_edges() << " edges are not input edges\n"
+                << "  largest normal coordinate " << biggest.to_string() << " (" << biggest.bit_length()
+                << (biggest.bit_length() == 1 ? " bit)\n" : " bits)\n")
                 << "  minimum angle " << geometry::degrees_text(st.min_angle_before) << " -> "
                 << geometry::degrees_text(st.min_angle_after) << " degrees (certified)\n"
                 << "  predicates: " << c.interval_decisions << " settled by double intervals, " << c.exact_decisions
