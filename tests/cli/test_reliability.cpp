@@ -228,8 +228,8 @@ TEST(CliReliability, MessagesAndExitCodes) {
   r = run_cli("distance builtin:flat-torus --source v:0");
   EXPECT_EQ(r.out.find("e-0"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1 source on"), std::string::npos) << r.out;
-  r = run_cli("delaunay builtin:fibonacci-torus:n=3");
-  EXPECT_EQ(r.out.find("1 bits"), std::string::npos) << r.out;
+  r = run_cli("delaunay builtin:grid:nx=3,ny=3,slope=1");  // 9 flips, largest normal coordinate 1
+  EXPECT_NE(r.out.find("largest normal coordinate 1 (1 bit)"), std::string::npos) << r.out;
   // Files without an extension: what is accepted, and how to name the format.
   const fs::path bare = write(dir, "mesh", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   r = run_cli("info " + bare.string());
