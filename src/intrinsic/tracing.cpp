@@ -137,9 +137,19 @@ CornerFrame corner_frame(const IntrinsicTriangulation& t, Index a) {
   const std::int64_t d = static_cast<std::int64_t>(s.mesh().outgoing(c).size());
   StripBuilder fan(s, cf.csa.start);
   std::int64_t turns = ((start_index(t, bh) - start_index(t, a)) % d + d) % d;
+  // b along an input boundary halfedge: its own face is the outside, so the
+  // fan stops one face short, in the face whose last side is b's edge, and
+  // b's tip is that face's corner 2 (the origin of prev, whose twin is b's).
+  const bool b_on_boundary = cf.csb.crossed.empty() && s.mesh().is_boundary(cf.csb.start);
+  if (b_on_boundary) --turns;
   for (std::int64_t k = 0; k < turns; ++k) fan.cross(fan.cur(2));
-  if (fan.cur(0) != cf.csb.start) throw std::logic_error("intrinsic tracing: fan at a corner is inconsistent");
-  cf.Qb = run_strip(fan, cf.csb);
+  if (b_on_boundary) {
+    if (HM::twin(fan.cur(2)) != cf.csb.start) throw std::logic_error("intrinsic tracing: fan at a boundary corner is inconsistent");
+    cf.Qb = fan.corner(2);
+  } else {
+    if (fan.cur(0) != cf.csb.start) throw std::logic_error("intrinsic tracing: fan at a corner is inconsistent");
+    cf.Qb = run_strip(fan, cf.csb);
+  }
   StripBuilder probe(s, cf.csa.start);
   cf.Qa = run_strip(probe, cf.csa);
   return cf;
