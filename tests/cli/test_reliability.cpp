@@ -3,6 +3,9 @@
 // exit codes (docs/cli.md, "Exit codes").
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -178,6 +181,25 @@ TEST(CliReliability, WorkIsBounded) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(json_of(r)["certification"]["certified"], true);
 }
+
+#ifndef __SANITIZE_ADDRESS__  // (ASan reserves terabytes of address space: no ulimit -v under it)
+TEST(CliReliability, OutOfMemoryInsideGmpIsExitFour) {
+  // A product of 400 factors 10^99999 needs a 133M-bit integer, more than a
+  // 60 MB address space holds: GMP's own allocator aborted (exit 134).
+  const fs::path dir = systole::test::temp_dir("oom");
+  std::string product = "1e99999";
+  for (int i = 1; i < 400; ++i) product += "*1e99999";
+  const fs::path f = write(dir, "huge.json", R"({"triangles":[[0,1,"~2"],[2,"~0","~1"]],"lengths":[")" + product + R"(","1","1"]})");
+  const std::string err = (dir / "err.txt").string();
+  const std::string cmd = "bash -c 'ulimit -v 60000; exec " + std::string(SYSTOLE_CLI) + " info " + f.string() + "' >/dev/null 2>" + err;
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  std::ifstream in(err);
+  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(WEXITSTATUS(status), 4) << message;
+  EXPECT_NE(message.find("out of memory"), std::string::npos) << message;
+}
+#endif
 
 TEST(CliReliability, MessagesAndExitCodes) {
   CliRun r = run_cli("bogus");
