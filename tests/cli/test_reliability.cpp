@@ -184,14 +184,15 @@ TEST(CliReliability, WorkIsBounded) {
 
 #ifndef __SANITIZE_ADDRESS__  // (ASan reserves terabytes of address space: no ulimit -v under it)
 TEST(CliReliability, OutOfMemoryInsideGmpIsExitFour) {
-  // A product of 400 factors 10^99999 needs a 133M-bit integer, more than a
-  // 60 MB address space holds: GMP's own allocator aborted (exit 134).
+  // A length of 40 factors 10^99999 (a 13M-bit integer, with its square and
+  // enclosures) needs more than a 40 MB address space holds: GMP's own
+  // allocator aborted (exit 134).
   const fs::path dir = systole::test::temp_dir("oom");
   std::string product = "1e99999";
-  for (int i = 1; i < 400; ++i) product += "*1e99999";
+  for (int i = 1; i < 40; ++i) product += "*1e99999";
   const fs::path f = write(dir, "huge.json", R"({"triangles":[[0,1,"~2"],[2,"~0","~1"]],"lengths":[")" + product + R"(","1","1"]})");
   const std::string err = (dir / "err.txt").string();
-  const std::string cmd = "bash -c 'ulimit -v 60000; exec " + std::string(SYSTOLE_CLI) + " info " + f.string() + "' >/dev/null 2>" + err;
+  const std::string cmd = "bash -c 'ulimit -v 40000; exec " + std::string(SYSTOLE_CLI) + " info " + f.string() + "' >/dev/null 2>" + err;
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   std::ifstream in(err);
