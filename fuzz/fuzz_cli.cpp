@@ -3,7 +3,8 @@
 // symlink to it and a hard link to it. Oracles: the exit code is one of the
 // documented ones, the inputs keep their bytes, and no staged temporary is
 // left behind. Arguments with long digit runs are skipped, so that sizes
-// stay small and each run is quick.
+// stay small and each run is quick. Run it with -close_fd_mask=3: the
+// commands' reports and messages are not wanted (libFuzzer keeps its own).
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -37,9 +38,6 @@ void setup_once() {
   (void)!::symlink("in.off", "link.off");
   (void)!::link("in.off", "hard.off");
   ::mkdir("sub", 0755);
-  const int null = ::open("/dev/null", O_WRONLY);  // the commands' reports
-  ::dup2(null, 1);
-  ::dup2(null, 2);
 }
 
 bool temporaries_left() {
