@@ -14,16 +14,27 @@
 #include "systole/errors.hpp"
 #include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
+#include "systole/geometry/angles.hpp"
 #include "systole/io/input.hpp"
 #include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace systole;
+  using mesh::Index;
   return fuzz::run_intrinsic(data, size, 40, [](const geometry::Surface& s, size_t faces) {
     geodesic::GeodesicSolver solver(s);
     const auto& m = s.mesh();
+    // Fast mode promises nothing on needles (a corner below 0.01°, where the
+    // CLI says so): doubles were measured off by 1.5e-8 relative on a cone of
+    // height 5e7, enough to break the oracles' 1e-9. There exact mode is
+    // checked instead, on surfaces of up to 24 faces.
+    const std::vector<geometry::AngleEnclosure> corners = geometry::corner_angles(s);
+    bool needle = false;
+    for (Index h = 0; h < m.num_halfedges(); ++h)
+      needle = needle || (!m.is_boundary(h) && corners[static_cast<size_t>(h)].hi < 0.01 * M_PI / 180);
     for (geodesic::Mode mode : {geodesic::Mode::kFast, geodesic::Mode::kExact}) {
-      if (mode == geodesic::Mode::kExact && faces > 12) continue;
+      if (mode == geodesic::Mode::kFast && needle) continue;
+      if (mode == geodesic::Mode::kExact && faces > (needle ? 24u : 12u)) continue;
       geodesic::Options on, off;
       on.mode = off.mode = mode;
       // needles make shortest paths cross edges ~aspect-ratio times: a
@@ -53,7 +64,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       ro.radius = finite[finite.size() / 2];
       auto r = solver.solve({geometry::SurfacePoint::vertex(0)}, ro);
       for (mesh::Index v = 0; v < m.num_vertices(); ++v) {
-        const double full = a.value[static_cast<size_t>(v)], got = r.value[static_cast<size_t>(v)];
+        const size_t i = static_cast<size_t>(v);
+        const double full = a.value[i], got = r.value[i];
+        if (mode == geodesic::Mode::kExact) {
+          // Certified: the enclosures of both runs overlap, a vertex surely
+          // within is given, and one given is not surely beyond (a vertex
+          // within its enclosure's width of the radius may be, Options::radius).
+          if (std::isfinite(got) && (r.lower[i] > a.upper[i] || a.lower[i] > r.upper[i])) std::abort();
+          if (a.upper[i] < ro.radius && !std::isfinite(got)) std::abort();
+          if (std::isfinite(got) && r.lower[i] > ro.radius) std::abort();
+          continue;
+        }
         if (std::isfinite(got) && std::fabs(got - full) > 1e-12 * (1 + full)) std::abort();  // a tentative value
         if (full < ro.radius * (1 - 1e-9) && !std::isfinite(got)) std::abort();           // a vertex within, missing
         if (full > ro.radius * (1 + 1e-9) + 1e-300 && std::isfinite(got)) std::abort();   // a vertex beyond, given

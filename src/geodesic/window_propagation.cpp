@@ -328,7 +328,10 @@ class Engine {
           opt.progress(st_.windows_processed, settled_count);
         }
       }
-      if (queue_.empty()) return;  // the whole front: every distance is final
+      if (queue_.empty()) {  // the whole front: every distance is final; those surely beyond the radius go
+        if (std::isfinite(opt.radius)) forget_unless_final(opt, std::numeric_limits<double>::infinity());
+        return;
+      }
       double more;
       if (finish_early(opt, targets_settled ? Stop::kTargets : all_settled ? Stop::kAllVertices : Stop::kRadius, more)) return;
       stop_key = (std::max)(more, queue_.top().key);  // at least one more event
@@ -366,9 +369,24 @@ class Engine {
       more = need + (std::isfinite(step) ? step : std::numeric_limits<double>::infinity());
       return false;
     }
+    forget_unless_final(opt, L);
+    return true;
+  }
+  // Forgets (+inf) the distances not certified final below L, or surely
+  // beyond the radius.
+  void forget_unless_final(const Options& opt, double L) {
+    [[maybe_unused]] RoundingFor<N> mode;
     auto keep = [&](const std::optional<T>& d) { return upper_of(*d) <= L && lower_of(*d) <= opt.radius; };
+    // A distance whose carried interval straddles the radius (needles widen
+    // them) is decided on the tight bounds it is reported with.
+    auto beyond = [&](size_t v) {
+      if (!(upper_of(*dist_[v]) > opt.radius)) return false;
+      double lo = 0, hi = 0;
+      value(static_cast<Index>(v), lo, hi);
+      return lo > opt.radius;
+    };
     for (size_t v = 0; v < dist_.size(); ++v)
-      if (dist_[v] && !keep(dist_[v])) {
+      if (dist_[v] && (!keep(dist_[v]) || beyond(v))) {
         dist_[v].reset();
         dist_approx_[v] = std::numeric_limits<double>::infinity();
         label_[v] = -1;
@@ -378,7 +396,6 @@ class Engine {
         qdist_[i].reset();
         qlabel_[i] = -1;
       }
-    return true;
   }
   // Vertices in the components of the sources (over faces glued along edges).
   std::size_t reachable_vertices() const {
