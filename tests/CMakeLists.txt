@@ -25,6 +25,7 @@ add_executable(systole_tests
   geodesic/test_digits.cpp
   intrinsic/test_lattice_flips.cpp
   intrinsic/test_boundary_corners.cpp
+  geodesic/test_radius_needles.cpp
 )
 target_include_directories(systole_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The engine's intervals rely on the FPU rounding mode (as in src/).
