@@ -55,9 +55,9 @@ struct Options {
   Mode mode = Mode::kExact;
   /// Stop once every vertex and query point within this distance (>= 0)
   /// has its final distance. Only final distances are given: those farther
-  /// than the radius are +inf (unreachable), except that one within the
-  /// width of its enclosure of the radius may be given (its distance is
-  /// final). The stop is certified: the work left must be provably no
+  /// than the radius are +inf (unreachable), except that one whose reported
+  /// enclosure [lower, upper] contains the radius may be given (its distance
+  /// is final). The stop is certified: the work left must be provably no
   /// shorter than the distances given (a certified lower bound over the
   /// windows and vertices left, in exact mode).
   double radius = std::numeric_limits<double>::infinity();
