@@ -150,7 +150,7 @@ TEST(CliReliability, WorkIsBounded) {
   EXPECT_NE(r.out.find("--max-crossings"), std::string::npos) << r.out;
   EXPECT_EQ(run_cli("trace builtin:flat-torus --from f:0:1/3,1/3,1/3 --direction 1,0 --length 1 --max-crossings 0").code, 2);
   // A needle cone (an icosahedron with a vertex moved to z = 5e7): fast mode
-  // made 249M windows; the default budget (10^7 + 1000 per face) stops it.
+  // needs 249M windows; the default budget (10^7 + 1000 per face) stops it.
   {
     const fs::path dir = systole::test::temp_dir("needle-cone");
     const fs::path ico = dir / "ico.off";
@@ -174,7 +174,7 @@ TEST(CliReliability, WorkIsBounded) {
     EXPECT_NE(r.out.find("budget"), std::string::npos) << r.out;
   }
   // The hexagonal torus: its iDT has an edge of squared length 1, which the
-  // range check must read as 1 (it read a loose interval).
+  // range check must read as 1, not as the loose interval the expression carries.
   const fs::path dir = systole::test::temp_dir("hex");
   const fs::path hex = write(dir, "hex.json", R"({"triangles":[["0","1","~2"],["2","~0","~1"]],"squared_lengths":["129","337","883"]})");
   r = run_cli("distance " + hex.string() + " --source v:0 --intrinsic-delaunay --json");
@@ -185,8 +185,8 @@ TEST(CliReliability, WorkIsBounded) {
 #ifndef __SANITIZE_ADDRESS__  // (ASan reserves terabytes of address space: no ulimit -v under it)
 TEST(CliReliability, OutOfMemoryInsideGmpIsExitFour) {
   // A length of 40 factors 10^99999 (a 13M-bit integer, with its square and
-  // enclosures) needs more than a 40 MB address space holds: GMP's own
-  // allocator aborted (exit 134).
+  // enclosures) needs more than a 40 MB address space holds; GMP's own
+  // allocator would abort (exit 134).
   const fs::path dir = systole::test::temp_dir("oom");
   std::string product = "1e99999";
   for (int i = 1; i < 40; ++i) product += "*1e99999";

@@ -1,8 +1,8 @@
 // Ties whose nested roots are roots of squares the graph spells out — the
 // distance √(x² + y²) to a point whose y is exactly zero, √(x·x) — are
 // proven exactly, however many such roots they hold. (The modular test,
-// whose root of a square need not be the positive one, took them for
-// non-zero, and they were left undecided.)
+// whose root of a square need not be the positive one, would take them for
+// non-zero and leave them undecided.)
 #include <gtest/gtest.h>
 
 #include "systole/exact/expr.hpp"

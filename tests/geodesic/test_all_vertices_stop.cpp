@@ -10,7 +10,7 @@ using namespace systole;
 
 TEST(AllVerticesStop, OneVertexTorusEndsAtOnce) {
   // T(40): aspect ratio ~1e16; its only vertex is the source, final at once.
-  // Before the stop, a run went on for minutes (a shortest path crosses an
+  // Without the stop, a run goes on for minutes (a shortest path crosses an
   // edge about as often as the aspect ratio).
   const geometry::Surface s = io::to_surface(builtin::make("fibonacci-torus", {{"n", "40"}}).input);
   for (geodesic::Mode mode : {geodesic::Mode::kExact, geodesic::Mode::kFast}) {
