@@ -21,7 +21,7 @@ Runner add_delaunay(CLI::App& app) {
   auto* sub = app.add_subcommand("delaunay", "Flip to the intrinsic Delaunay triangulation (exact predicates, normal coordinates)");
   struct Opts {
     std::string file, overlay, subdivision, png;
-    bool json = false, edges = false;
+    bool json = false, edges = false, require_certified = false;
     std::uint64_t limit = 100000;
     int digits = 17;
   };
@@ -31,6 +31,8 @@ Runner add_delaunay(CLI::App& app) {
   sub->add_option("--subdivision", o->subdivision, "mesh file (.obj .off .ply): the common subdivision, triangulated");
   sub->add_option("--png", o->png, "PNG picture of the input with the intrinsic edges drawn on it (dark red)");
   sub->add_flag("--json", o->json, "print JSON on stdout");
+  sub->add_flag("--require-certified", o->require_certified,
+                "exit 4, writing nothing, when a flip was decided by a probabilistic tie");
   sub->add_flag("--edges", o->edges,
                 "list every intrinsic edge: ends, normal coordinate, length, crossings per input edge, input edges crossed");
   sub->add_option("--crossing-limit", o->limit,
@@ -85,6 +87,13 @@ Runner add_delaunay(CLI::App& app) {
       sub_triangles = cs.triangles.size();
       sub_vertices = cs.vertices.size();
     }
+    Certification cert;
+    cert.probabilistic = exact::decision_counters().probabilistic();
+    const int code = finish(cert, o->require_certified);
+    if (code != 0) {
+      std::cerr << "systole: --require-certified: nothing was written\n";
+      return code;
+    }
     outs.commit();
     const auto& c = t.counters();
     if (o->json) {
@@ -104,6 +113,8 @@ Runner add_delaunay(CLI::App& app) {
                          {"lengths_unfolded", c.unfolded_lengths}, {"faces_unfolded", c.faces_unfolded},
                          {"rational_lengths", c.rational_lengths}, {"intervals_tightened", c.tightened},
                          {"probabilistic_ties", exact::decision_counters().probabilistic()}};
+      j["certification"] = cert.json();
+      j["warnings"] = cert.certified() ? nlohmann::ordered_json::array() : nlohmann::ordered_json::array({cert.text()});
       if (o->edges) {
         auto arr = nlohmann::ordered_json::array();
         for (Index e = 0; e < t.mesh().num_edges(); ++e) {
@@ -149,7 +160,8 @@ Runner add_delaunay(CLI::App& app) {
                 << "  minimum angle " << geometry::degrees_text(st.min_angle_before) << " -> "
                 << geometry::degrees_text(st.min_angle_after) << " degrees (certified)\n"
                 << "  predicates: " << c.interval_decisions << " settled by double intervals, " << c.exact_decisions
-                << " exactly; " << exact::decision_counters().probabilistic() << " probabilistic ties\n";
+                << " exactly; " << exact::decision_counters().probabilistic() << " probabilistic ties\n"
+                << "  " << cert.text() << "\n";
       if (!o->overlay.empty()) std::cout << "  wrote " << o->overlay << "\n";
       if (!o->png.empty()) std::cout << "  wrote " << o->png << "\n";
       if (!o->subdivision.empty())

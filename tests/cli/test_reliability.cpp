@@ -28,7 +28,8 @@ fs::path write(const fs::path& dir, const std::string& name, const std::string& 
 
 TEST(CliReliability, EveryGeodesicCommandReportsItsCertification) {
   for (const char* args : {"distance builtin:torus --source v:0 --json", "path builtin:torus --from v:0 --to v:40 --json",
-                           "trace builtin:flat-torus --from f:0:1/2,1/4,1/4 --direction 1,0 --length 3 --json"}) {
+                           "trace builtin:flat-torus --from f:0:1/2,1/4,1/4 --direction 1,0 --length 3 --json",
+                           "delaunay builtin:fibonacci-torus:n=20 --json"}) {
     CliRun r = run_cli(args);
     ASSERT_EQ(r.code, 0) << args << "\n" << r.out;
     const auto j = json_of(r);
@@ -46,6 +47,7 @@ TEST(CliReliability, EveryGeodesicCommandReportsItsCertification) {
   EXPECT_EQ(json_of(f)["certification"]["certified"], false);
   EXPECT_EQ(run_cli("distance builtin:torus --source v:0 --fast --require-certified").code, 2);
   EXPECT_EQ(run_cli("distance builtin:torus --source v:0 --require-certified").code, 0);
+  EXPECT_EQ(run_cli("delaunay builtin:torus --require-certified").code, 0);
 }
 
 TEST(CliReliability, DelaunayMinimumAnglesAreCertifiedAtEveryMagnitude) {
