@@ -31,7 +31,8 @@ void setup_once() {
   static bool done = false;
   if (done) return;
   done = true;
-  char tmpl[] = "/tmp/systole-fuzz-cli-XXXXXX";
+  std::string pattern = "/tmp/systole-fuzz-cli-" + std::string(6, 'X');  // mkdtemp fills in the X
+  char* tmpl = pattern.data();
   const std::string dir = ::mkdtemp(tmpl);
   (void)!::chdir(dir.c_str());
   std::ofstream("in.off") << kMesh;

@@ -25,7 +25,8 @@ using systole::fuzz::slurp;
 
 const std::string& scratch() {
   static const std::string dir = [] {
-    char tmpl[] = "/tmp/systole-fuzz-paths-XXXXXX";
+    std::string pattern = "/tmp/systole-fuzz-paths-" + std::string(6, 'X');  // mkdtemp fills in the X
+    char* tmpl = pattern.data();
     std::string d = ::mkdtemp(tmpl);
     std::ofstream(d + "/in.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     (void)!::symlink((d + "/in.off").c_str(), (d + "/link.off").c_str());

@@ -10,8 +10,6 @@
 
 namespace systole::cli {
 
-std::string quote(const std::string& text) { return quote_input(text); }
-
 void protect_input(io::OutputFiles& outputs, const std::string& spec) {
   if (!builtin::is_builtin_spec(spec)) outputs.protect_input(io::split_format(spec).second);
 }
@@ -26,13 +24,13 @@ double parse_nonnegative(const std::string& text, const std::string& option, boo
   }
   const bool ok = !text.empty() && used == text.size() && !std::isnan(x) && x >= 0 && (allow_inf || std::isfinite(x));
   if (!ok)
-    throw UsageError(option + " " + quote(text) + ": expected a number >= 0" + (allow_inf ? " (or inf)" : ""));
+    throw UsageError(option + " " + quote_input(text) + ": expected a number >= 0" + (allow_inf ? " (or inf)" : ""));
   return x;
 }
 
 std::size_t parse_count(const std::string& text, const std::string& option) {
   const bool digits = !text.empty() && text.size() <= 19 && text.find_first_not_of("0123456789") == std::string::npos;
-  if (!digits) throw UsageError(option + " " + quote(text) + ": expected a whole number >= 0 (at most 19 digits)");
+  if (!digits) throw UsageError(option + " " + quote_input(text) + ": expected a whole number >= 0 (at most 19 digits)");
   return static_cast<std::size_t>(std::stoull(text));
 }
 

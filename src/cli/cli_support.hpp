@@ -10,9 +10,6 @@
 
 namespace systole::cli {
 
-/// At most ~80 characters of a user's input, for messages.
-std::string quote(const std::string& text);
-
 /// Protects a FILE argument (a path; builtin:KIND[:k=v,...] names no file)
 /// from being overwritten by the command's outputs.
 void protect_input(io::OutputFiles& outputs, const std::string& spec);

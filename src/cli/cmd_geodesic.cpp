@@ -382,7 +382,7 @@ Runner add_trace(CLI::App& app) {
     protect_input(outs, c->file);
     outs.declare(c->out, "-o", {"obj"});
     auto comma = dir->find(',');
-    if (comma == std::string::npos) throw UsageError("--direction " + quote(*dir) + ": expected DX,DY");
+    if (comma == std::string::npos) throw UsageError("--direction " + quote_input(*dir) + ": expected DX,DY");
     exact::Expr dx = exact::parse_expr(dir->substr(0, comma)), dy = exact::parse_expr(dir->substr(comma + 1));
     const exact::Expr length = exact::parse_expr(*len);
     const geometry::SurfacePoint start = geometry::parse_surface_point(*from);

@@ -35,7 +35,7 @@ Runner add_make(CLI::App& app) {
     for (auto& s : *params) {
       auto eq = s.find('=');
       if (eq == std::string::npos || eq == 0) {
-        throw UsageError("make: parameter " + quote(s) + " must be name=value");
+        throw UsageError("make: parameter " + quote_input(s) + " must be name=value");
       }
       p[s.substr(0, eq)] = s.substr(eq + 1);
     }

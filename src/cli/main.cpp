@@ -51,7 +51,7 @@ int systole::cli::run(int argc, char** argv) {
             return 0;
           }
       if (argc >= 3) {
-        std::cerr << "systole: unknown command " << cli::quote(argv[2]) << "; the commands are " << names << "\n";
+        std::cerr << "systole: unknown command " << quote_input(argv[2]) << "; the commands are " << names << "\n";
         return 2;
       }
       std::cout << app.help();
@@ -60,7 +60,7 @@ int systole::cli::run(int argc, char** argv) {
     bool known = false;
     for (auto& [sub, run] : cmds) known = known || sub->get_name() == first;
     if (!known) {
-      std::cerr << "systole: unknown command " << cli::quote(first) << "; the commands are " << names
+      std::cerr << "systole: unknown command " << quote_input(first) << "; the commands are " << names
                 << " (systole help COMMAND tells more)\n";
       return 2;
     }

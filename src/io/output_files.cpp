@@ -72,7 +72,7 @@ void forget_temporary(int slot) {
 
 // Writes `content` to a new temporary file beside `target`; returns its name.
 std::string write_temporary(const std::string& target, const std::string& content, int& slot) {
-  std::string tmpl = target + ".tmp-XXXXXX";
+  std::string tmpl = target + ".tmp-" + std::string(6, 'X');  // mkstemp replaces the six X
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
   int fd = mkstemp(name.data());

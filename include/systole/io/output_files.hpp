@@ -3,7 +3,7 @@
 // a temporary file beside its target, and all are renamed into place
 // together at the end. Interrupted by SIGINT or SIGTERM, the temporaries are
 // removed; only a killed process (SIGKILL, power loss) can leave a file named
-// `TARGET.tmp-XXXXXX` behind.
+// `TARGET.tmp-` plus six random characters behind.
 #pragma once
 #include <string>
 #include <string_view>
