@@ -174,7 +174,7 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
   // Nested square roots are first eliminated by squaring (expr_nested.cpp).
   detail::ZeroTest z = detail::ZeroTest::kUnknown;
   bool eliminated = false;
-  const detail::ExactZeroLimits limits{opt.field_max_base, opt.field_max_terms, opt.nested_max_eliminations,
+  const detail::ExactZeroLimits limits{{opt.field_max_base, opt.field_max_terms, opt.field_max_bits}, opt.nested_max_eliminations,
                                        opt.nested_max_nodes};
   if (zero_first) {
     z = detail::exact_zero_test(n, limits, &eliminated);
@@ -210,9 +210,9 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
   }
   if ((z == detail::ZeroTest::kUnknown || zero_method == Method::kModular) && certified_only_depth == 0) {
     detail::ExactZeroLimits wide = limits;
-    wide.field_max_terms = (std::max)(limits.field_max_terms, opt.field_max_terms_last_resort);
+    wide.field.max_terms = (std::max)(limits.field.max_terms, opt.field_max_terms_last_resort);
     bool wide_eliminated = false;
-    const detail::ZeroTest exact = wide.field_max_terms > limits.field_max_terms ? detail::exact_zero_test(n, wide, &wide_eliminated)
+    const detail::ZeroTest exact = wide.field.max_terms > limits.field.max_terms ? detail::exact_zero_test(n, wide, &wide_eliminated)
                                                                                 : detail::ZeroTest::kUnknown;
     if (exact == detail::ZeroTest::kZero) return record({0, wide_eliminated ? Method::kTower : Method::kField, cap});
     if (exact == detail::ZeroTest::kNonzero) z = exact;
@@ -234,7 +234,7 @@ Decision decide_sign(const Expr& x) { return decide_sign_from(x, false); }
 std::optional<Rational> as_rational(const Expr& x) {
   if (x.is_rational()) return x.rational();
   const FilterOptions& opt = filter_options();
-  return detail::multiquadratic_rational(x.node(), opt.field_max_base, opt.field_max_terms);
+  return detail::multiquadratic_rational(x.node(), {opt.field_max_base, opt.field_max_terms, opt.field_max_bits});
 }
 Decision decide_sign_of_suspected_tie(const Expr& x) { return decide_sign_from(x, true); }
 

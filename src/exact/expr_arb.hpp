@@ -22,23 +22,28 @@ const arb_struct* eval_arb(const Node* root, slong prec);
 enum class ZeroTest { kZero, kNonzero, kUnknown };
 ZeroTest calcium_zero_test(const Node* root, int max_radicals, int max_nested);
 ZeroTest modular_zero_test(const Node* root, int primes);
+/// How far the multiquadratic field test goes: radicals in the base, terms of
+/// an element, bits of a coefficient (numerator and denominator).
+struct FieldLimits {
+  int max_base;
+  std::size_t max_terms;
+  std::size_t max_bits;
+};
 /// Exact arithmetic in the multiquadratic field Q(√b_1..√b_k) over a coprime
-/// base of the graph's radicands (square roots of rationals only, k ≤
-/// max_base): a proof either way, no factoring. kUnknown when out of reach.
+/// base of the graph's radicands (square roots of rationals only, within
+/// `limits`): a proof either way, no factoring. kUnknown when out of reach.
 /// `nested_at`, when given, receives the first square root whose radicand is
 /// not rational in the field (a truly nested radical), if that is why.
-ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms,
-                                  const Node** nested_at = nullptr);
+ZeroTest multiquadratic_zero_test(const Node* root, const FieldLimits& limits, const Node** nested_at = nullptr);
 /// The value as a rational, when the same field arithmetic shows it is one.
-std::optional<Rational> multiquadratic_rational(const Node* root, int max_base, std::size_t max_terms);
+std::optional<Rational> multiquadratic_rational(const Node* root, const FieldLimits& limits);
 
 /// The exact zero test (expr_nested.cpp): the multiquadratic field test, with
 /// truly nested square roots eliminated first by squaring, one at a time.
 /// `eliminated` is set when a nested root was eliminated. The limits are
 /// FilterOptions' (predicates.hpp).
 struct ExactZeroLimits {
-  int field_max_base;
-  std::size_t field_max_terms;
+  FieldLimits field;
   int nested_max_eliminations;
   std::size_t nested_max_nodes;
 };

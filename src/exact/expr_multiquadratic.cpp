@@ -32,11 +32,11 @@ struct Elem {
 struct Field {
   std::vector<mpz_class> base;
   std::size_t max_terms;
+  // Coefficients beyond this size (numerator and denominator bits) give up:
+  // deep unfoldings' coefficients grow by each frame's bits.
+  std::size_t max_bits;
   bool overflow = false;
 
-  // Coefficients beyond this size make exact arithmetic slower than the
-  // modular test (deep unfoldings): give up, the next stage takes over.
-  static constexpr std::size_t kMaxBits = 8192;
   // Drops zero terms, divides out the common content (when `content`: sums
   // over a least common denominator rarely have any, products often), checks
   // the limits.
@@ -61,7 +61,7 @@ struct Field {
     if (r.t.size() > max_terms) overflow = true;
     const std::size_t den_bits = mpz_sizeinbase(r.den.get_mpz_t(), 2);
     for (const auto& x : r.t)
-      if (mpz_sizeinbase(x.second.get_mpz_t(), 2) + den_bits > kMaxBits) {
+      if (mpz_sizeinbase(x.second.get_mpz_t(), 2) + den_bits > max_bits) {
         overflow = true;
         return;
       }
@@ -172,14 +172,15 @@ struct Field {
 namespace {
 // The value of root in the smallest multiquadratic field found, or nullopt
 // (unknown: too many radicals or terms, a truly nested root, a quotient by 0).
-std::optional<Elem> field_value(const Node* root, int max_base, std::size_t max_terms, const Node** nested_at) {
+std::optional<Elem> field_value(const Node* root, const FieldLimits& lim, const Node** nested_at) {
+  const int max_base = lim.max_base;
   std::vector<const Node*> order = topological_order(root);
   std::vector<mpz_class> radicands;
   for (const Node* n : order)
     if (n->op == Op::kSqrt && n->a->op == Op::kRational) radicands.push_back((*n->a->q).get_num() * (*n->a->q).get_den());
   std::unordered_map<const Node*, Rational> rational_radicand;  // nested square roots found to be of rationals
   for (int round = 0; round < 16; ++round) {
-    Field F{coprime_base(radicands, static_cast<std::size_t>((std::min)(max_base, 31))), max_terms};
+    Field F{coprime_base(radicands, static_cast<std::size_t>((std::min)(max_base, 31))), lim.max_terms, lim.max_bits};
     if (F.base.size() > static_cast<std::size_t>(max_base) || F.base.size() > 31) return std::nullopt;
     std::unordered_map<const Node*, Elem> val;
     val.reserve(order.size());
@@ -244,14 +245,14 @@ std::optional<Elem> field_value(const Node* root, int max_base, std::size_t max_
 }
 }  // namespace
 
-ZeroTest multiquadratic_zero_test(const Node* root, int max_base, std::size_t max_terms, const Node** nested_at) {
-  const std::optional<Elem> v = field_value(root, max_base, max_terms, nested_at);
+ZeroTest multiquadratic_zero_test(const Node* root, const FieldLimits& lim, const Node** nested_at) {
+  const std::optional<Elem> v = field_value(root, lim, nested_at);
   if (!v) return ZeroTest::kUnknown;
   return v->empty() ? ZeroTest::kZero : ZeroTest::kNonzero;
 }
 
-std::optional<Rational> multiquadratic_rational(const Node* root, int max_base, std::size_t max_terms) {
-  const std::optional<Elem> v = field_value(root, max_base, max_terms, nullptr);
+std::optional<Rational> multiquadratic_rational(const Node* root, const FieldLimits& lim) {
+  const std::optional<Elem> v = field_value(root, lim, nullptr);
   if (!v) return std::nullopt;
   if (v->empty()) return Rational(0);
   if (v->t.size() != 1 || v->t[0].first != 0) return std::nullopt;  // irrational

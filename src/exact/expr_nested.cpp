@@ -186,7 +186,7 @@ std::optional<Expr> root_of_square(const Node* s, const ExactZeroLimits& lim) {
 
 ZeroTest exact_zero_test(const Node* root, const ExactZeroLimits& lim, bool* eliminated) {
   const Node* stopped_at = nullptr;
-  ZeroTest z = multiquadratic_zero_test(root, lim.field_max_base, lim.field_max_terms, &stopped_at);
+  ZeroTest z = multiquadratic_zero_test(root, lim.field, &stopped_at);
   if (z != ZeroTest::kUnknown || !stopped_at) return z;
   std::vector<const Node*> order = topological_order(root);
   if (order.size() > lim.nested_max_nodes) return ZeroTest::kUnknown;

@@ -86,6 +86,11 @@ class Engine {
     std::int32_t hist;
     std::int32_t next;   // next window of the same list (-1: last)
     std::int32_t root;   // which spawn (or point source) it descends from: same root, same σ
+    std::uint32_t crossed;  // edges its geodesics cross from the root to its edge (1 on a root's)
+    // Its last steps turning round one vertex: +k after k left children in a
+    // row (round the origin of its halfedge), -k after k right ones (round
+    // the tip); 0 on a root's.
+    std::int32_t turn;
   };
   // The tree of windows, kept compactly: enough to replay any window exactly
   // and to trace paths back. One record per window made (exact mode keeps
@@ -155,6 +160,11 @@ class Engine {
         geoB_{m_, sqB_, rootB_},
         hist_(s.mesh().num_halfedges()) {
     const size_t E = static_cast<size_t>(m_.num_edges()), F = static_cast<size_t>(m_.num_faces());
+    turn_limit_.assign(static_cast<size_t>(m_.num_vertices()), 0);
+    for (Index h = 0; h < m_.num_halfedges(); ++h)  // corners, then no limit at boundary vertices
+      if (!m_.is_boundary(h)) ++turn_limit_[static_cast<size_t>(m_.origin(h))];
+    for (Index h = 0; h < m_.num_halfedges(); ++h)
+      if (m_.is_boundary(h)) turn_limit_[static_cast<size_t>(m_.origin(h))] = UINT32_MAX;
     Table<T> sq(in_arena()), roots(in_arena());
     sq.reserve(E);
     for (Index e = 0; e < m_.num_edges(); ++e) {
@@ -1002,7 +1012,7 @@ class Engine {
         point_ways_.push_back({m_.origin(h), h, L2 - sx, -sy});
       if (!m_.is_boundary(g)) {
         std::int32_t hr = new_root({-1, g, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, -1 - src, new_dr({DR::kAtSource}), h0);
-        add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0);  // root 0: σ = 0
+        add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0, 1, 0);  // root 0: σ = 0
       }
     }
   }
@@ -1043,7 +1053,7 @@ class Engine {
       if (sector) sector_ends(k, g, sx, sy, p0, p1);
       if (p0 != 0 || p1 != 1) ++st_.spawn_windows_narrowed;
       std::int32_t hr = new_root({-1, g, -1, kRoot, p0 == 0 ? kZero : kRayP0, p1 == 1 ? kOne : kRayP1}, v, vdr, mesh::kNone, p0, p1);
-      add_window(g, {sx, sy, of_double(p0), of_double(p1), sigma}, src, hr, root);
+      add_window(g, {sx, sy, of_double(p0), of_double(p1), sigma}, src, hr, root, 1, 0);
     }
   }
 
@@ -1272,7 +1282,7 @@ class Engine {
     return false;
   }
 
-  void add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root) {
+  void add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn) {
     if (!N::usable(v.p0) || !N::usable(v.p1)) return;
     if constexpr (std::is_same_v<T, Interval>) {
       // Intervals widen along long chains of windows; re-tighten them from
@@ -1318,10 +1328,10 @@ class Engine {
     if (!free_.empty()) {
       id = free_.back();
       free_.pop_back();
-      pool_[static_cast<size_t>(id)] = Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root};
+      pool_[static_cast<size_t>(id)] = Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root, crossed, turn};
     } else {
       id = static_cast<std::int32_t>(pool_.size());
-      pool_.push_back(Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root});
+      pool_.push_back(Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root, crossed, turn});
     }
     head_[static_cast<size_t>(g)] = id;
     if (max_windows_ && st_.windows_created >= max_windows_)
@@ -1991,6 +2001,25 @@ class Engine {
   // The children of window w (on h) on the left (C–A) and right (C–B) edges.
   // (cx, cy): the apex of h's face in frame(h), made once for the list.
   void emit_children(Index h, const T& cx, const T& cy, const Window& w, bool split, bool left, bool right) {
+    // On a mesh in space a shortest path crosses each edge at most once: the
+    // stretch between two crossings of one edge is no shorter than the chord
+    // between them, which runs along the edge (Mitchell, Mount and
+    // Papadimitriou 1987). So a window whose geodesics would cross more
+    // edges than the mesh has holds no shortest path, and has no children.
+    // (On a needle cone windows otherwise wind round the apex hundreds of
+    // times, and exact ties between them grow with every turn. Intrinsic
+    // surfaces have no chord: there the bound does not hold.)
+    if (w.crossed >= max_crossed_) return;
+    // On any surface a shortest path does not turn once round a vertex v
+    // (crossing its edges one after another until it meets the first again):
+    // between the two crossings x, y of that edge it would sweep v's whole
+    // angle Θ < 2π, which takes r_x² + r_y² − 2·r_x·r_y·cos Θ > (r_x − r_y)²
+    // (r the distance from v), the length along the edge. (A straight line
+    // sweeps less than π round any point, so only vertices of angle below π
+    // see such windows: round a thin cone's apex they would turn for ever.)
+    const std::int32_t left_turn = w.turn > 0 ? w.turn + 1 : 1, right_turn = w.turn < 0 ? w.turn - 1 : -1;
+    left = left && static_cast<std::uint32_t>(left_turn) < turn_limit_[static_cast<size_t>(m_.origin(h))];
+    right = right && static_cast<std::uint32_t>(-right_turn) < turn_limit_[static_cast<size_t>(m_.tip(h))];
     const W& v = w.v;
     auto zero = [] { return N::zero(); };
     auto one = [] { return N::one(); };
@@ -2000,7 +2029,7 @@ class Engine {
         End e0 = N::is_exact_zero(v.p0) ? kZero : kRayP0;  // ray through A
         End e1 = split ? kOne : kRayP1;                      // ray through C
         std::int32_t hr = new_hist({w.hist, g, -1, kLeft, e0, e1});
-        add_window(g, child_values<T>(geo_, v, h, cx, cy, kLeft, e0, e1, zero, one), w.src, hr, w.root);
+        add_window(g, child_values<T>(geo_, v, h, cx, cy, kLeft, e0, e1, zero, one), w.src, hr, w.root, w.crossed + 1, left_turn);
       }
     }
     if (right) {
@@ -2009,7 +2038,7 @@ class Engine {
         End e0 = split ? kZero : kRayP0;                 // ray through C
         End e1 = N::is_exact_one(v.p1) ? kOne : kRayP1;  // ray through B
         std::int32_t hr = new_hist({w.hist, g, -1, kRight, e0, e1});
-        add_window(g, child_values<T>(geo_, v, h, cx, cy, kRight, e0, e1, zero, one), w.src, hr, w.root);
+        add_window(g, child_values<T>(geo_, v, h, cx, cy, kRight, e0, e1, zero, one), w.src, hr, w.root, w.crossed + 1, right_turn);
       }
     }
   }
@@ -2182,6 +2211,8 @@ class Engine {
  public:
   bool sectors_ = true;       // Options::pseudo_source_sectors
   std::size_t max_windows_ = 0;
+  std::uint32_t max_crossed_ = UINT32_MAX;  // embedded surfaces: the number of edges (emit_children)
+  std::vector<std::uint32_t> turn_limit_;    // by vertex: its corners if interior, else no limit (emit_children)
   bool direct_ties_ = true;   // Options::direct_ties
   bool matched_ties_ = true;  // Options::matched_ties
 
@@ -2286,6 +2317,7 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.prune);
   e.max_windows_ = opt.max_windows;
+  if (s.embedded()) e.max_crossed_ = static_cast<std::uint32_t>((std::min<std::size_t>)(s.mesh().num_edges(), UINT32_MAX));
   e.direct_ties_ = opt.direct_ties;
   e.matched_ties_ = opt.matched_ties;
   e.sectors_ = opt.pseudo_source_sectors;

@@ -152,7 +152,9 @@ TEST(CliReliability, WorkIsBounded) {
   EXPECT_NE(r.out.find("--max-crossings"), std::string::npos) << r.out;
   EXPECT_EQ(run_cli("trace builtin:flat-torus --from f:0:1/3,1/3,1/3 --direction 1,0 --length 1 --max-crossings 0").code, 2);
   // A needle cone (an icosahedron with a vertex moved to z = 5e7): fast mode
-  // needs 249M windows; the default budget (10^7 + 1000 per face) stops it.
+  // made 249M windows winding round its apex; now both modes finish at once
+  // (tests/geodesic/test_winding_windows.cpp), and a window budget still
+  // stops a run with a message saying what to do.
   {
     const fs::path dir = systole::test::temp_dir("needle-cone");
     const fs::path ico = dir / "ico.off";
@@ -164,9 +166,13 @@ TEST(CliReliability, WorkIsBounded) {
       text += line + "\n";
     }
     const fs::path cone = write(dir, "cone.off", text);
-    r = run_cli("distance " + cone.string() + " --source v:1 --fast");
+    for (const char* mode : {"--fast", "--require-certified", "--require-certified --intrinsic-delaunay"}) {
+      r = run_cli("distance " + cone.string() + " --source v:1 " + mode);
+      EXPECT_EQ(r.code, 0) << mode << "\n" << r.out;
+    }
+    r = run_cli("distance " + cone.string() + " --source v:1 --max-windows 30");
     EXPECT_EQ(r.code, 4) << r.out;
-    EXPECT_NE(r.out.find("window budget of 10020000 windows"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("window budget of 30 windows"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("--max-windows"), std::string::npos) << r.out;
   }
   // Built-in sizes beyond the face budget are refused up front.

@@ -48,6 +48,7 @@ struct FilterOptions {
   long hard_cap_bits = 1L << 16;  // refining a (believed) non-zero stops here (NumericLimit)
   int field_max_base = 31;        // multiquadratic exact test: at most this many independent radicals (31: all a term's 32-bit mask holds)
   std::size_t field_max_terms = 1024;  // ... and elements of at most this many terms
+  std::size_t field_max_bits = 8192;   // ... and coefficients of at most this many bits (they grow by each unfolding's bits; beyond, the modular test is faster)
   std::size_t field_max_terms_last_resort = 16384;  // ... once more, for a value still undecided at the cap with no exact verdict
   int nested_max_eliminations = 3;     // at most this many nested square roots are removed by squaring (then the field test)
   std::size_t nested_max_nodes = 20000;  // ... in graphs of at most this many nodes
