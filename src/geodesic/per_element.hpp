@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -16,18 +17,23 @@ namespace systole::geodesic::detail {
 // front cost 0.5 s on the 208K subdivided armadillo. Values made on use are
 // kept in a hash map: a table with a slot per element, allocated at the
 // first use, held 0.28 KB per face at 832K faces (a 192-bit ball is 48
-// bytes) for the few thousand elements the replays read.
+// bytes) for the few thousand elements the replays read. Once the map holds
+// an eighth of the elements (replays of every vertex's distance, for its
+// digits, read them all), a table takes over: lookups in the map were a
+// tenth of that phase.
 template <class U>
 class PerElement {
  public:
   void assign(Table<U> v) {
     v_ = std::move(v);
     made_.clear();
+    dense_.clear();
     n_ = 0;
   }
   void make_on_use(size_t n, std::function<U(size_t)> make) {
     v_.clear();
     made_.clear();
+    dense_.clear();
     n_ = n;
     make_ = std::move(make);
   }
@@ -40,14 +46,27 @@ class PerElement {
   }
 
  private:
-  // References stay valid: the map's nodes never move.
+  // References stay valid: the map's nodes never move, the table is made
+  // once at its full size, and the map is kept when the table takes over.
   [[gnu::noinline]] const U& made(size_t i) const {
+    if (!dense_.empty()) {
+      std::optional<U>& slot = dense_[i];
+      if (!slot) slot.emplace(make_(i));
+      return *slot;
+    }
     auto it = made_.find(i);
-    if (it == made_.end()) it = made_.emplace(i, make_(i)).first;
+    if (it == made_.end()) {
+      it = made_.emplace(i, make_(i)).first;
+      if (made_.size() > n_ / 8) {
+        dense_.resize(n_);
+        for (const auto& [k, x] : made_) dense_[k].emplace(x);
+      }
+    }
     return it->second;
   }
   Table<U> v_;
   mutable std::unordered_map<size_t, U> made_;
+  mutable std::vector<std::optional<U>> dense_;
   size_t n_ = 0;  // 0: all given
   std::function<U(size_t)> make_;
 };
