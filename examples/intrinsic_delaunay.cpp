@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "systole/builtin/surfaces.hpp"
-#include "systole/geodesic/intrinsic_delaunay.hpp"
+#include "systole/geodesic/delaunay_geodesics.hpp"
 #include "systole/intrinsic/delaunay.hpp"
 #include "systole/intrinsic/tracing.hpp"
 

@@ -40,8 +40,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       // needles make shortest paths cross edges ~aspect-ratio times: a
       // limit (NumericLimit, a systole::Error) instead of a timeout
       on.max_windows = off.max_windows = 200000;
-      off.prune = false;
-      off.pseudo_source_sectors = false;
+      off.checks.prune = false;
+      off.checks.pseudo_source_sectors = false;
       auto a = solver.solve({geometry::SurfacePoint::vertex(0)}, on);
       auto b = solver.solve({geometry::SurfacePoint::vertex(0)}, off);
       if (a.value[0] != 0 || b.value[0] != 0) std::abort();

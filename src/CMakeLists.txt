@@ -28,7 +28,7 @@ add_library(systole
   intrinsic/common_subdivision.cpp
   geodesic/window_propagation.cpp
   geodesic/trace.cpp
-  geodesic/intrinsic_delaunay.cpp
+  geodesic/delaunay_geodesics.cpp
   io/read_off.cpp
   io/read_obj.cpp
   io/read_ply.cpp

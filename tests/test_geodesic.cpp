@@ -441,15 +441,17 @@ TEST(Geodesic, RadiusStopInEveryMode) {
   // unfiltered exact mode bounds the work left from its expressions'
   // enclosures).
   geometry::Surface s = surf("grid", {{"nx", "6"}, {"ny", "6"}});
-  for (Mode mode : {Mode::kExact, Mode::kFast, Mode::kExactUnfiltered}) {
+  for (int variant = 0; variant < 3; ++variant) {
+    const Mode mode = variant == 1 ? Mode::kFast : Mode::kExact;
     geodesic::Options o;
     o.mode = mode;
+    o.checks.filter = variant != 2;
     o.radius = 2;
     auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
     std::vector<Index> given;
     for (Index v = 0; v < s.mesh().num_vertices(); ++v)
       if (std::isfinite(d.value[static_cast<size_t>(v)])) given.push_back(v);
-    EXPECT_EQ(given, (std::vector<Index>{0, 1, 2, 7, 8, 14})) << int(mode);
+    EXPECT_EQ(given, (std::vector<Index>{0, 1, 2, 7, 8, 14})) << variant;
     EXPECT_DOUBLE_EQ(d.value[8], std::sqrt(2.0));
   }
 }
@@ -828,7 +830,7 @@ TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
   for (const auto& s : surfaces) {
     geodesic::GeodesicSolver solver(s);
     geodesic::Options f, u;
-    u.mode = Mode::kExactUnfiltered;
+    u.checks.filter = false;
     auto df = solver.solve({SurfacePoint::vertex(0)}, f);
     auto du = solver.solve({SurfacePoint::vertex(0)}, u);
     for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
@@ -853,7 +855,7 @@ TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
 // The ties of subdivided meshes — a vertex window's boundary ray meeting the
 // next apex exactly, and two windows of one pseudo-source reaching a vertex
 // equally far — are proven zero in the field of the crossed faces' roots,
-// without an expression graph (Options::direct_ties). The run must be the
+// without an expression graph (Checks::direct_ties). The run must be the
 // same as with the general tie test: the same windows, the same replays and
 // bit-identical certified bounds at every vertex, with most ties proven
 // directly. A cube and the genus-2 eight.off, subdivided; a near-tie grid,
@@ -864,8 +866,8 @@ TEST(Geodesic, DirectTiesAgreeWithTheGeneralTest) {
     geodesic::GeodesicSolver solver(s);
     geodesic::Options on, off;
     on.exact_values = off.exact_values = false;
-    on.matched_ties = off.matched_ties = false;  // (their attempts make decisions of their own; tested apart)
-    off.direct_ties = false;
+    on.checks.matched_ties = off.checks.matched_ties = false;  // (their attempts make decisions of their own; tested apart)
+    off.checks.direct_ties = false;
     exact::reset_decision_counters();
     const auto a = solver.solve({SurfacePoint::vertex(0)}, on);
     const auto general_a = exact::decision_counters().total();
@@ -927,7 +929,7 @@ TEST(Geodesic, DirectTiesAgreeWithTheGeneralTest) {
     const geometry::Surface s(mesh::HalfedgeMesh::from_triangles(15, T), X);
     geodesic::GeodesicSolver solver(s);
     geodesic::Options on, off;
-    off.direct_ties = false;
+    off.checks.direct_ties = false;
     const auto a = solver.solve({SurfacePoint::vertex(0)}, on);
     const auto b = solver.solve({SurfacePoint::vertex(0)}, off);
     EXPECT_GT(b.stats.replays, 0u);
@@ -998,7 +1000,7 @@ geometry::Surface rational_prism(int n, int rings, bool nudge) {
 
 // Distance ties whose two ways share no history — mirror images, or a
 // straight way against a run of edges or through a vertex on its line — are
-// proven from their terms (Options::matched_ties) before the general test,
+// proven from their terms (Checks::matched_ties) before the general test,
 // which the sums over whole geodesics overwhelm. The run must be the same as
 // without them (same windows, replays, bit-identical bounds), with no more
 // ties left undecided; on the nudged prism, where some are near ties, a
@@ -1011,7 +1013,7 @@ TEST(Geodesic, MatchedTiesAgreeWithTheGeneralTest) {
     geodesic::GeodesicSolver solver(s);
     geodesic::Options on, off;
     on.exact_values = off.exact_values = false;
-    off.matched_ties = false;
+    off.checks.matched_ties = false;
     const auto a = solver.solve({SurfacePoint::vertex(0)}, on);
     const auto b = solver.solve({SurfacePoint::vertex(0)}, off);
     const std::string what = nudge ? "nudged prism" : "prism";
@@ -1066,7 +1068,7 @@ TEST(Geodesic, TiesAlongALineOfReflexCornersAreProvenFromTheirTerms) {
     geodesic::GeodesicSolver solver(s);
     geodesic::Options on, off;
     on.exact_values = off.exact_values = false;
-    off.matched_ties = false;
+    off.checks.matched_ties = false;
     const SurfacePoint src = SurfacePoint::vertex(18);  // (0,2)
     const auto a = solver.solve({src}, on);
     const auto b = solver.solve({src}, off);
@@ -1102,7 +1104,7 @@ TEST(Geodesic, MirrorTiesFromAnEdgePointAreProvenExactly) {
   geodesic::GeodesicSolver solver(s);
   // the general tie test (the direct proofs take some of these ties: below)
   geodesic::Options general;
-  general.direct_ties = false;
+  general.checks.direct_ties = false;
   exact::reset_decision_counters();
   auto d = solver.solve({src}, general);
   const auto counted = exact::decision_counters();
@@ -1211,7 +1213,7 @@ TEST(Geodesic, SubdividedSurfaceTiesAgreeWithUnfilteredExactly) {
   geometry::Surface s(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X);
   geodesic::GeodesicSolver solver(s);
   geodesic::Options u;
-  u.mode = Mode::kExactUnfiltered;
+  u.checks.filter = false;
   auto df = solver.solve({SurfacePoint::vertex(0)}, geodesic::Options{});
   auto du = solver.solve({SurfacePoint::vertex(0)}, u);
   EXPECT_GT(df.stats.replays, 0u);  // ties were met and replayed
@@ -1232,7 +1234,7 @@ TEST(Geodesic, ListPruningChangesNoDistance) {
     geodesic::GeodesicSolver solver(s);
     geodesic::Options on, off;
     on.mode = off.mode = mode;
-    off.prune = false;
+    off.checks.prune = false;
     auto a = solver.solve({SurfacePoint::vertex(0)}, on);
     auto b = solver.solve({SurfacePoint::vertex(0)}, off);
     EXPECT_LE(a.stats.windows_created, b.stats.windows_created) << what;
@@ -1257,7 +1259,7 @@ TEST(Geodesic, ListPruningChangesNoDistance) {
 }
 
 // Pseudo-sources send windows only where a shortest path turning there by
-// ≥ π on both sides can go (Options::pseudo_source_sectors): every distance
+// ≥ π on both sides can go (Checks::pseudo_source_sectors): every distance
 // must be the same as with windows into every face, faces must be skipped
 // and windows narrowed to the sector's part of their edge (else the rule is
 // not running). Saddles of all kinds: the shared meshes' near-flat ones, a
@@ -1271,7 +1273,7 @@ TEST(Geodesic, PseudoSourceSectorsChangeNoDistance) {
     geodesic::Options on, off;
     on.mode = off.mode = mode;
     on.query_points = off.query_points = queries;
-    off.pseudo_source_sectors = false;
+    off.checks.pseudo_source_sectors = false;
     auto a = solver.solve(src, on);
     auto b = solver.solve(src, off);
     EXPECT_GT(a.stats.spawn_faces_skipped, 0u) << what;

@@ -304,7 +304,7 @@ TEST(IntrinsicDelaunay, UnfoldedLengthsMatchChainedLawOfCosines) {
 }  // namespace systole
 
 #include "systole/geodesic/distance.hpp"
-#include "systole/geodesic/intrinsic_delaunay.hpp"
+#include "systole/geodesic/delaunay_geodesics.hpp"
 #include "systole/intrinsic/tracing.hpp"
 
 namespace systole {

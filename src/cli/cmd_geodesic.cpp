@@ -11,7 +11,7 @@
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/geodesic/distance.hpp"
-#include "systole/geodesic/intrinsic_delaunay.hpp"
+#include "systole/geodesic/delaunay_geodesics.hpp"
 #include "systole/geodesic/trace.hpp"
 #include "systole/geometry/angles.hpp"
 #include "systole/io/output_files.hpp"

@@ -1,4 +1,4 @@
-#include "systole/exact/ball.hpp"
+#include "ball.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #include "systole/exact/real_functions.hpp"
 
-#include "systole/exact/ball.hpp"
+#include "ball.hpp"
 
 #include <cmath>
 

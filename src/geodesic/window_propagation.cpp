@@ -21,7 +21,7 @@
 #include <unordered_map>
 
 #include "systole/errors.hpp"
-#include "systole/exact/ball.hpp"
+#include "../exact/ball.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
@@ -1658,7 +1658,7 @@ class Engine {
     return proven_tie(x, direct_ties_, st_.direct_ties, proof);
   }
 
-  // ---- ties proven directly (exact mode, Options::direct_ties) ------------
+  // ---- ties proven directly (exact mode, Checks::direct_ties) ------------
   // On subdivided meshes window rays run exactly through vertices, so two
   // kinds of tie come by the thousand (all 9114 of the 208K subdivided
   // armadillo's replays): a window's boundary ray through a vertex meeting
@@ -2209,12 +2209,12 @@ class Engine {
   const bool prune_;
 
  public:
-  bool sectors_ = true;       // Options::pseudo_source_sectors
+  bool sectors_ = true;       // Checks::pseudo_source_sectors
   std::size_t max_windows_ = 0;
   std::uint32_t max_crossed_ = UINT32_MAX;  // embedded surfaces: the number of edges (emit_children)
   std::vector<std::uint32_t> turn_limit_;    // by vertex: its corners if interior, else no limit (emit_children)
-  bool direct_ties_ = true;   // Options::direct_ties
-  bool matched_ties_ = true;  // Options::matched_ties
+  bool direct_ties_ = true;   // Checks::direct_ties
+  bool matched_ties_ = true;  // Checks::matched_ties
 
  private:
   const Surface& s_;
@@ -2315,12 +2315,12 @@ template <class N>
 void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::vector<SurfacePoint>& sources,
                 const Options& opt, DistanceField& out) {
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
-  Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.prune);
+  Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.checks.prune);
   e.max_windows_ = opt.max_windows;
   if (s.embedded()) e.max_crossed_ = static_cast<std::uint32_t>((std::min<std::size_t>)(s.mesh().num_edges(), UINT32_MAX));
-  e.direct_ties_ = opt.direct_ties;
-  e.matched_ties_ = opt.matched_ties;
-  e.sectors_ = opt.pseudo_source_sectors;
+  e.direct_ties_ = opt.checks.direct_ties;
+  e.matched_ties_ = opt.checks.matched_ties;
+  e.sectors_ = opt.checks.pseudo_source_sectors;
   [[maybe_unused]] RoundingFor<N> mode;  // until the end: every use of the intervals (steps that leave them go to nearest)
   for (size_t i = 0; i < sources.size(); ++i) e.add_source(sources[i], static_cast<int>(i));
   for (const SurfacePoint& q : opt.query_points) e.add_query(q);
@@ -2424,8 +2424,10 @@ DistanceField GeodesicSolver::solve(const std::vector<SurfacePoint>& sources, co
   DistanceField out;
   out.mode = opt.mode;
   switch (opt.mode) {
-    case Mode::kExact: solve_with<FilteredNum>(s_, pseudo_, sources, opt, out); break;
-    case Mode::kExactUnfiltered: solve_with<ExactNum>(s_, pseudo_, sources, opt, out); break;
+    case Mode::kExact:
+      if (opt.checks.filter) solve_with<FilteredNum>(s_, pseudo_, sources, opt, out);
+      else solve_with<ExactNum>(s_, pseudo_, sources, opt, out);
+      break;
     case Mode::kFast: solve_with<FastNum>(s_, pseudo_, sources, opt, out); break;
   }
   out.stats.saddle_vertices = saddles_;

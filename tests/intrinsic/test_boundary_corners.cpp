@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "systole/builtin/surfaces.hpp"
-#include "systole/geodesic/intrinsic_delaunay.hpp"
+#include "systole/geodesic/delaunay_geodesics.hpp"
 #include "systole/io/input.hpp"
 
 using namespace systole;

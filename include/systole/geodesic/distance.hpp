@@ -46,10 +46,36 @@ using mesh::Index;
 
 /// kExact: certified. Values are double intervals; a decision an interval
 /// cannot settle is re-decided exactly on expression-graph values replayed
-/// from the window's recorded ancestry. kExactUnfiltered: the same with every
-/// value an expression (slow; kept to cross-check the filter). kFast: plain
-/// doubles, same algorithm, no guarantee.
-enum class Mode { kExact, kFast, kExactUnfiltered };
+/// from the window's recorded ancestry. kFast: plain doubles, same
+/// algorithm, no guarantee.
+enum class Mode { kExact, kFast };
+
+/// Switches that never change a distance, only how it is found: all on by
+/// default; tests turn one off to check that it changes nothing.
+struct Checks {
+  /// The list rules (pairwise domination, one angle one split).
+  bool prune = true;
+  /// Exact mode: the ties of a vertex's windows that subdivided meshes make
+  /// by the thousand — a boundary ray meeting the next apex exactly, two
+  /// windows reaching a vertex equally far — are proven zero in the field of
+  /// the crossed faces' roots, without an expression graph (else: the
+  /// general tie test).
+  bool direct_ties = true;
+  /// Exact mode: a distance tie between two ways whose terms (edge lengths,
+  /// straight ways through windows) are equal one by one, or whose one
+  /// straight way runs along the other's edges or through its vertex (mirror
+  /// images; a straight rim), is proven from those terms' squares before the
+  /// general test, which such sums over whole geodesics overwhelm.
+  bool matched_ties = true;
+  /// A pseudo-source (saddle, reflex boundary vertex) sends windows only
+  /// into its faces, and distances only along its edges, that a shortest
+  /// path turning there by at least π on both sides can enter: a sliver
+  /// where the cone angle is near 2π.
+  bool pseudo_source_sectors = true;
+  /// Exact mode: the double-interval filter. Off, every value is an exact
+  /// expression (slow): a cross-check of the filter.
+  bool filter = true;
+};
 
 struct Options {
   Mode mode = Mode::kExact;
@@ -81,27 +107,8 @@ struct Options {
   /// record in 192-bit balls where that is accurate enough, else from its
   /// exact expression (0: none). Far cheaper than exact_values for reports.
   int digits = 0;
-  /// The list rules (pairwise domination, trimming, one angle one split).
-  /// They never change a distance; off only to cross-check that they don't.
-  bool prune = true;
-  /// Exact mode: the ties of a vertex's windows that subdivided meshes make
-  /// by the thousand — a boundary ray meeting the next apex exactly, two
-  /// windows reaching a vertex equally far — are proven zero in the field of
-  /// the crossed faces' roots, without an expression graph. Off only to
-  /// cross-check against the general tie test.
-  bool direct_ties = true;
-  /// Exact mode: a distance tie between two ways whose terms (edge lengths,
-  /// straight ways through windows) are equal one by one, or whose one
-  /// straight way runs along the other's edges or through its vertex (mirror
-  /// images; a straight rim), is proven from those terms' squares before the
-  /// general test, which such sums over whole geodesics overwhelm. Off only
-  /// to cross-check.
-  bool matched_ties = true;
-  /// A pseudo-source (saddle, reflex boundary vertex) sends windows only
-  /// into its faces, and distances only along its edges, that a shortest
-  /// path turning there by at least π on both sides can enter: a sliver
-  /// where the cone angle is near 2π. Off only to cross-check.
-  bool pseudo_source_sectors = true;
+  /// Cross-checks (see Checks): never change a distance.
+  Checks checks;
   /// Stop with NumericLimit once more windows than this have been made
   /// (0: no limit). Skinny triangles make shortest paths cross an edge many
   /// times — about as often as the aspect ratio — and each crossing is a
@@ -143,13 +150,13 @@ struct Path {
 struct Stats {
   std::size_t windows_created = 0, windows_processed = 0, windows_filtered = 0;
   std::size_t pseudo_source_spawns = 0;
-  std::size_t spawn_faces_skipped = 0;  // faces a pseudo-source sent nothing into (Options::pseudo_source_sectors)
+  std::size_t spawn_faces_skipped = 0;  // faces a pseudo-source sent nothing into (Checks::pseudo_source_sectors)
   std::size_t spawn_windows_narrowed = 0;  // windows a pseudo-source sent over only the part of their edge its sector reaches (the same option)
   std::size_t undecided = 0;  // comparisons the exact filter could not settle (treated as ties)
   std::size_t ball_decisions = 0;  // exact mode: decisions settled by 192-bit balls after the double intervals
   std::size_t replays = 0;    // exact mode: decisions replayed as exact expressions (intervals and balls could not settle)
-  std::size_t direct_ties = 0;  // of those, ties proven zero directly (Options::direct_ties)
-  std::size_t matched_ties = 0;  // of those, distance ties proven from their terms (Options::matched_ties)
+  std::size_t direct_ties = 0;  // of those, ties proven zero directly (Checks::direct_ties)
+  std::size_t matched_ties = 0;  // of those, distance ties proven from their terms (Checks::matched_ties)
   std::size_t refreshes = 0;        // exact mode: windows whose loose intervals were re-tightened (balls replayed)
   std::size_t exact_refreshes = 0;  // of those, re-tightened from exact values (balls too loose)
   std::size_t saddle_vertices = 0, boundary_vertices = 0;  // the pseudo-sources: saddles, and reflex boundary vertices (angle > π)

@@ -31,7 +31,6 @@ class Surface {
   Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths);
 
   const mesh::HalfedgeMesh& mesh() const { return mesh_; }
-  mesh::HalfedgeMesh& mutable_mesh() { return mesh_; }
   bool embedded() const { return !positions_.empty(); }
   const std::vector<Point3>& positions() const { return positions_; }
   const Expr& squared_length(Index e) const { return sq_len_[static_cast<size_t>(e)]; }

@@ -1,4 +1,4 @@
-#include "systole/geodesic/intrinsic_delaunay.hpp"
+#include "systole/geodesic/delaunay_geodesics.hpp"
 
 #include "systole/errors.hpp"
 #include "systole/intrinsic/tracing.hpp"
@@ -77,6 +77,10 @@ DistanceField DelaunayGeodesics::solve(const std::vector<SurfacePoint>& sources,
   for (auto& p : d.target_paths) p = to_input(*t_, p, opt.mode);
   for (auto& p : d.query_paths) p = to_input(*t_, p, opt.mode);
   return d;
+}
+
+DistanceField delaunay_vertex_distances(const Surface& s, const std::vector<SurfacePoint>& sources, const Options& opt) {
+  return DelaunayGeodesics(s).solve(sources, opt);
 }
 
 }  // namespace systole::geodesic

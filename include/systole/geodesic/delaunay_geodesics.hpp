@@ -37,4 +37,8 @@ class DelaunayGeodesics {
   std::unique_ptr<GeodesicSolver> solver_;
 };
 
+/// One query on the iDT: DelaunayGeodesics(s).solve(sources, opt), as
+/// vertex_distances is for GeodesicSolver.
+DistanceField delaunay_vertex_distances(const Surface& s, const std::vector<SurfacePoint>& sources, const Options& opt = {});
+
 }  // namespace systole::geodesic
