@@ -26,7 +26,13 @@ add_library(systole
   intrinsic/delaunay.cpp
   intrinsic/tracing.cpp
   intrinsic/common_subdivision.cpp
-  geodesic/window_propagation.cpp
+  geodesic/engine_run.cpp
+  geodesic/engine_windows.cpp
+  geodesic/engine_pseudo_sources.cpp
+  geodesic/engine_replay.cpp
+  geodesic/engine_ties.cpp
+  geodesic/engine_paths.cpp
+  geodesic/distance.cpp
   geodesic/trace.cpp
   geodesic/delaunay_geodesics.cpp
   io/read_off.cpp
@@ -48,7 +54,9 @@ add_library(systole::systole ALIAS systole)
 # adds -frounding-math for GCC. The geodesic engine runs whole stretches with
 # the rounding upward (unprotected intervals), so it matters there most.
 set_source_files_properties(exact/expr.cpp geometry/surface.cpp geometry/angles.cpp
-  intrinsic/intrinsic_triangulation.cpp intrinsic/delaunay.cpp geodesic/window_propagation.cpp
+  intrinsic/intrinsic_triangulation.cpp intrinsic/delaunay.cpp geodesic/engine_run.cpp geodesic/engine_windows.cpp
+  geodesic/engine_pseudo_sources.cpp geodesic/engine_replay.cpp geodesic/engine_ties.cpp geodesic/engine_paths.cpp
+  geodesic/distance.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-frounding-math>")
 target_include_directories(systole PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -1,0 +1,195 @@
+// The engine: shortest paths traced back through the window records
+// (engine.hpp).
+#include "engine.hpp"
+
+namespace systole::geodesic::engine {
+
+template <class N>
+auto Engine<N>::vertex_path(Index v) -> Path {
+  ToNearest n;  // paths are traced in exact values
+  std::optional<Expr> d;
+  if (dist_[static_cast<size_t>(v)]) d = exact_or_value(*dist_[static_cast<size_t>(v)], dr_[static_cast<size_t>(v)]);
+  return trace(prov_[static_cast<size_t>(v)], SurfacePoint::vertex(v), d, label_[static_cast<size_t>(v)]);
+}
+
+template <class N>
+auto Engine<N>::query_path(size_t i) -> Path {
+  ToNearest n;  // paths are traced in exact values
+  const SurfacePoint& q = queries_[i];
+  if (q.kind == SurfacePoint::Kind::kVertex) return vertex_path(q.element);
+  std::optional<Expr> d;
+  if (qdist_[i]) d = exact_or_value(*qdist_[i], qdr_[i]);
+  return trace(qprov_[i], q, d, qlabel_[i]);
+}
+
+template <class N>
+auto Engine<N>::vertex_point(Index v) -> PathPoint {
+  PathPoint p;
+  p.kind = SurfacePoint::Kind::kVertex;
+  p.element = v;
+  p.where = SurfacePoint::vertex(v);
+  return p;
+}
+
+template <class N>
+auto Engine<N>::source_point(std::int32_t si) -> PathPoint {
+  const SurfacePoint& sp = sources_[static_cast<size_t>(si)];
+  PathPoint s;
+  s.kind = sp.kind;
+  s.element = sp.element;
+  s.where = sp;
+  return s;
+}
+
+template <class N>
+auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) -> std::int32_t {
+  std::vector<std::int32_t> chain;
+  // one record per edge crossed
+  for (std::int32_t k = r; k >= 0; k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
+  std::reverse(chain.begin(), chain.end());
+  // Q in every frame of the chain, by inverting the frame maps.
+  std::vector<std::pair<Expr, Expr>> Q(chain.size());
+  Q.back() = {qx, qy};
+  for (size_t i = chain.size() - 1; i > 0; --i) {
+    Index h = hist_[static_cast<size_t>(chain[i - 1])].h;
+    Expr cx, cy;
+    geoE_.apex_of(h, cx, cy);
+    const Expr& L2 = sqE(h);
+    // z' = α(z - β): left α = conj(C)/L2, β = 0; right α = conj(B - C)/L2, β = C.
+    Expr ax, ay, bx(0), by(0);
+    if (hist_[static_cast<size_t>(chain[i])].side == kLeft) {
+      ax = cx / L2, ay = -cy / L2;
+    } else {
+      ax = (L2 - cx) / L2, ay = cy / L2;
+      bx = cx, by = cy;
+    }
+    Expr n2 = ax * ax + ay * ay;
+    const Expr &zx = Q[i].first, &zy = Q[i].second;
+    Q[i - 1] = {(zx * ax + zy * ay) / n2 + bx, (zy * ax - zx * ay) / n2 + by};
+  }
+  for (size_t i = 0; i < chain.size(); ++i) {
+    Index h = hist_[static_cast<size_t>(chain[i])].h;
+    const Image<Expr>& S = exact_image(chain[i]);
+    out.push_back(edge_point(h, geoE_.hit(S.x, S.y, Q[i].first, Q[i].second, sqE(h))));
+    edges.push_back(m_.edge(h));
+  }
+  return root_rec(chain[0]).origin;
+}
+
+template <class N>
+auto Engine<N>::trace(Prov how, const SurfacePoint& target, const std::optional<Expr>& d, int src) -> Path {
+  Path path;
+  if (!d) return path;
+  path.source = src;
+  path.length = *d;
+  path.length_value = d->to_double();
+  std::vector<PathPoint> rev;
+  std::vector<Index> rev_edges;
+  PathPoint end;
+  end.kind = target.kind;
+  end.element = target.element;
+  end.where = target;
+  rev.push_back(end);
+  Index at_vertex = target.kind == SurfacePoint::Kind::kVertex ? target.element : mesh::kNone;
+  for (int guard = 0; guard < 10 * (m_.num_vertices() + 2); ++guard) {
+    if (how.kind == Prov::kSource || how.kind == Prov::kNone) break;
+    if (how.kind == Prov::kFromPoint) {
+      rev.push_back(source_point(how.a));
+      break;
+    }
+    Index next_vertex;
+    if (how.kind == Prov::kFromVertex) {
+      next_vertex = how.a;
+    } else {
+      std::int32_t r = how.a;
+      Index h = hist_[static_cast<size_t>(r)].h;
+      Expr qx, qy;
+      geoE_.apex_of(h, qx, qy);
+      if (at_vertex == mesh::kNone) {
+        for (size_t qi = 0; qi < queries_.size(); ++qi) {
+          if (!(queries_[qi].kind == target.kind && queries_[qi].element == target.element)) continue;
+          auto wq = query_weights_exact(qi, h);
+          Expr cx = qx, cy = qy;
+          qx = wq[1] * sqE(h) + wq[2] * cx;
+          qy = wq[2] * cy;
+          break;
+        }
+      }
+      std::vector<PathPoint> seg;
+      std::vector<Index> seg_edges;
+      std::int32_t origin = segment(r, qx, qy, seg, seg_edges);
+      for (size_t i = seg.size(); i-- > 0;) rev.push_back(seg[i]);
+      for (size_t i = seg_edges.size(); i-- > 0;) rev_edges.push_back(seg_edges[i]);
+      if (origin < 0) {
+        rev.push_back(source_point(-1 - origin));
+        break;
+      }
+      next_vertex = origin;
+    }
+    rev.push_back(vertex_point(next_vertex));
+    if (prov_[static_cast<size_t>(next_vertex)].kind != Prov::kSource) path.vertices_passed.push_back(next_vertex);
+    at_vertex = next_vertex;
+    how = prov_[static_cast<size_t>(next_vertex)];
+  }
+  path.points.assign(rev.rbegin(), rev.rend());
+  path.edges_crossed.assign(rev_edges.rbegin(), rev_edges.rend());
+  std::reverse(path.vertices_passed.begin(), path.vertices_passed.end());
+  snap_crossings_at_vertices(path);
+  return path;
+}
+
+template <class N>
+auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void {
+  auto is = [](const Expr& t, int k) {
+    try {
+      return exact::sign(t - Expr(k)) == 0;
+    } catch (const NumericLimit&) {
+      return false;  // not provably at the end: keep the crossing
+    }
+  };
+  std::vector<PathPoint> pts;
+  std::vector<Index> edges;
+  size_t next_edge = 0;
+  bool changed = false;
+  for (const PathPoint& p : path.points) {
+    if (p.kind == SurfacePoint::Kind::kEdge) {
+      const Index e = edges_or_none(path, next_edge++);
+      const Index h = HalfedgeMesh::halfedge(p.element);
+      const Index v = is(p.t, 0) ? m_.origin(h) : is(p.t, 1) ? m_.tip(h) : mesh::kNone;
+      if (v == mesh::kNone) {
+        pts.push_back(p);
+        if (e != mesh::kNone) edges.push_back(e);
+        continue;
+      }
+      changed = true;
+      if (!pts.empty() && pts.back().kind == SurfacePoint::Kind::kVertex && pts.back().element == v) continue;
+      pts.push_back(vertex_point(v));
+      continue;
+    }
+    if (p.kind == SurfacePoint::Kind::kVertex && !pts.empty() && pts.back().kind == SurfacePoint::Kind::kVertex &&
+        pts.back().element == p.element)
+      continue;
+    pts.push_back(p);
+  }
+  if (!changed) return;
+  path.points = std::move(pts);
+  path.edges_crossed = std::move(edges);
+  path.vertices_passed.clear();
+  for (size_t i = 1; i + 1 < path.points.size(); ++i)
+    if (path.points[i].kind == SurfacePoint::Kind::kVertex) path.vertices_passed.push_back(path.points[i].element);
+}
+
+#define SYSTOLE_ENGINE_INSTANTIATE(N) \
+  template auto Engine<N>::vertex_path(Index v) -> Path; \
+  template auto Engine<N>::query_path(size_t i) -> Path; \
+  template auto Engine<N>::vertex_point(Index v) -> PathPoint; \
+  template auto Engine<N>::source_point(std::int32_t si) -> PathPoint; \
+  template auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) -> std::int32_t; \
+  template auto Engine<N>::trace(Prov how, const SurfacePoint& target, const std::optional<Expr>& d, int src) -> Path; \
+  template auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void;
+SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
+SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)
+SYSTOLE_ENGINE_INSTANTIATE(detail::FastNum)
+#undef SYSTOLE_ENGINE_INSTANTIATE
+
+}  // namespace systole::geodesic::engine
