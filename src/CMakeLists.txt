@@ -52,12 +52,10 @@ add_library(systole::systole ALIAS systole)
 # CGAL's double intervals need a compiler that respects the FPU rounding mode
 # (no constant folding or reordering across a mode change); CGAL's own CMake
 # adds -frounding-math for GCC. The geodesic engine runs whole stretches with
-# the rounding upward (unprotected intervals), so it matters there most.
-set_source_files_properties(exact/expr.cpp geometry/surface.cpp geometry/angles.cpp
-  intrinsic/intrinsic_triangulation.cpp intrinsic/delaunay.cpp geodesic/engine_run.cpp geodesic/engine_windows.cpp
-  geodesic/engine_pseudo_sources.cpp geodesic/engine_replay.cpp geodesic/engine_ties.cpp geodesic/engine_paths.cpp
-  geodesic/distance.cpp
-  PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-frounding-math>")
+# the rounding upward (unprotected intervals), and a file of it built without
+# the flag silently loses the certificate: so the whole library has it (at
+# round-to-nearest it changes no result).
+target_compile_options(systole PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
 target_include_directories(systole PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
