@@ -1,6 +1,6 @@
 // Where a shortest path can go on from a vertex it passes through: the angle
 // bookkeeping behind the engine's pseudo-source sectors
-// (window_propagation.cpp, Engine::continuation_sector).
+// (engine_pseudo_sources.cpp, Engine::continuation_sector).
 //
 // A shortest path turns at a vertex by at least π on both sides (Mitchell,
 // Mount & Papadimitriou 1987). Given a way in, the directions out are those

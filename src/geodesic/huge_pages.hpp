@@ -1,5 +1,5 @@
 // Memory for the geodesic engine's large arrays in transparent huge pages
-// (internal; window_propagation.cpp).
+// (internal; engine.hpp).
 //
 // A solve fills its memory once, as it grows, and then reads its window pool
 // and history at random. In 4 KB pages that costs a page fault per 4 KB: on

@@ -1,4 +1,4 @@
-// The geodesic engine's number policies (internal; window_propagation.cpp):
+// The geodesic engine's number policies (internal; engine.hpp):
 // what a value is and how a sign is decided in each mode.
 //   * FilteredNum (exact mode): double intervals, the FPU rounding upward; a
 //     sign the interval cannot settle is decided exactly from a replay;

@@ -1,4 +1,4 @@
-// Per-element tables of the geodesic engine (internal; window_propagation.cpp).
+// Per-element tables of the geodesic engine (internal; engine.hpp).
 #pragma once
 
 #include <cstddef>

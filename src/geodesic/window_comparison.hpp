@@ -1,4 +1,4 @@
-// The window arithmetic of the geodesic engine (window_propagation.cpp) that
+// The window arithmetic of the geodesic engine (engine.hpp) that
 // stands on its own: a window's values, its distance function along its
 // edge, and the test of one window beating another on a segment of the edge
 // (the list rules' domination and trimming), for any number type — doubles
@@ -39,7 +39,7 @@ U times_pos(const U& a, const U& b) {
 inline Interval times_pos(const Interval& a, const Interval& b) { return times_by_positive(a, b); }
 
 // |(dx, dy)| in true length for (dx, dy) in a frame scaled by √L2 (every
-// frame of the engine: window_propagation.cpp, Geo), in any number type:
+// frame of the engine: engine.hpp, Geo), in any number type:
 // √((dx² + dy²)/L2); exact-mode intervals fused (engine_interval.hpp),
 // doubles clamped at 0.
 template <class U>

@@ -1,5 +1,5 @@
 // The engine's tree of windows, one record per window made, in 8 bytes
-// (internal; window_propagation.cpp).
+// (internal; engine.hpp).
 //
 // Exact mode keeps a record of every window, enough to replay it exactly
 // and to trace paths back: 640K records on armadillo, 19M at 832K faces.

@@ -1,5 +1,5 @@
 // One step of a window across a face, for any number type U (internal;
-// window_propagation.cpp): the frames of a face's halfedges, the maps from
+// engine.hpp): the frames of a face's halfedges, the maps from
 // one frame to the next, exact mode's disc of the source image, and the
 // values of a window's child on the far edges.
 #pragma once
