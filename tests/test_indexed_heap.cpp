@@ -1,4 +1,4 @@
-// The engine's event queue (src/geodesic/indexed_heap.hpp): whatever the
+// The engine's event queue (src/support/indexed_heap.hpp): whatever the
 // sequence of inserts, key changes (up and down) and pops, every pop must
 // return the least (key, id) queued — the order the engine's results depend
 // on — checked against an ordered set. Keys are drawn from a few values so
@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "../src/geodesic/indexed_heap.hpp"
+#include "../src/support/indexed_heap.hpp"
 
 namespace {
-using systole::geodesic::detail::IndexedHeap;
+using systole::support::IndexedHeap;
 }
 
 TEST(IndexedHeap, PopsInKeyThenIdOrderThroughChangesAndTies) {

@@ -40,11 +40,11 @@
 #include "systole/geodesic/distance.hpp"
 #include "systole/geometry/angles.hpp"
 #include "../exact/radical_field.hpp"
-#include "chunked_vector.hpp"
+#include "../support/chunked_vector.hpp"
 #include "continuation_sector.hpp"
 #include "engine_interval.hpp"
-#include "huge_pages.hpp"
-#include "indexed_heap.hpp"
+#include "../support/huge_pages.hpp"
+#include "../support/indexed_heap.hpp"
 #include "number_policies.hpp"
 #include "per_element.hpp"
 #include "window_comparison.hpp"
@@ -54,9 +54,9 @@
 namespace systole::geodesic::engine {
 
 using mesh::HalfedgeMesh;
-using detail::ArenaAllocator;
+using support::ArenaAllocator;
 using detail::Interval;
-using detail::Table;
+using support::Table;
 using detail::frame_length;
 using detail::frame_length_times;
 using detail::squared;
@@ -610,7 +610,7 @@ class Engine {
   // Xin–Wang filter: the window (on edge(g)) is useless when, at the end of
   // its interval farthest from an endpoint X of the edge, going through X is
   // already strictly shorter (d(X) is a length of a real path to X).
-  bool dominated(Index g, const W& v, std::int32_t hist);
+  [[gnu::always_inline]] bool dominated(Index g, const W& v, std::int32_t hist);  // (inlined into add_window, as it always was: 2% of a solve)
 
   void add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn);
 
@@ -909,7 +909,7 @@ class Engine {
   Geo<exact::Ball> geoB_;
   // The tables by vertex, edge and halfedge, in huge pages (huge_pages.hpp):
   // declared before them, so it goes after them.
-  detail::HugeArena arena_;
+  support::HugeArena arena_;
   template <class X>
   ArenaAllocator<X> in_arena() {
     return ArenaAllocator<X>(&arena_);
@@ -961,7 +961,7 @@ class Engine {
   Table<std::int32_t> free_;
   Table<std::int32_t> head_;
   Table<double> list_key_;  // smallest key of the windows in the list
-  detail::IndexedHeap queue_;
+  support::IndexedHeap queue_;
   std::vector<Item> batch_;
   std::int32_t roots_ = 0;  // spawns so far (Window::root)
   struct Approx {

@@ -172,7 +172,7 @@ auto Engine<N>::run(const Options& opt) -> void {
   std::size_t settled_count = 0;
   for (;;) {
     while (!queue_.empty() && queue_.top().key <= stop_key) {
-      const detail::IndexedHeap::Entry ev = queue_.pop();
+      const support::IndexedHeap::Entry ev = queue_.pop();
       const Index id = static_cast<Index>(ev.id >> 1);
       if (ev.id & 1) {
         const Index v = id;

@@ -3,10 +3,14 @@
 // (engine.hpp).
 #include "engine.hpp"
 
+// (Definitions marked inline: the inliner treats them as the in-class
+// definitions they were, and the hot path of a list crossing a face stays
+// one function.)
+
 namespace systole::geodesic::engine {
 
 template <class N>
-auto Engine<N>::offer_vertex(Index v, const T& d, int src, Prov how, std::int32_t dr) -> bool {
+inline auto Engine<N>::offer_vertex(Index v, const T& d, int src, Prov how, std::int32_t dr) -> bool {
   auto& cur = dist_[static_cast<size_t>(v)];
   if (cur) {
     T diff = d - *cur;
@@ -31,7 +35,7 @@ auto Engine<N>::offer_vertex(Index v, const T& d, int src, Prov how, std::int32_
 }
 
 template <class N>
-auto Engine<N>::offer_query(size_t i, const T& d, int src, Prov how, std::int32_t dr) -> void {
+inline auto Engine<N>::offer_query(size_t i, const T& d, int src, Prov how, std::int32_t dr) -> void {
   auto& cur = qdist_[i];
   if (cur) {
     T diff = d - *cur;
@@ -44,7 +48,7 @@ auto Engine<N>::offer_query(size_t i, const T& d, int src, Prov how, std::int32_
 }
 
 template <class N>
-auto Engine<N>::face_source(Index h0, const Weights& w, int src) -> void {
+inline auto Engine<N>::face_source(Index h0, const Weights& w, int src) -> void {
   Index hs[3] = {h0, m_.next(h0), m_.prev(h0)};
   for (int k = 0; k < 3; ++k) {
     Index h = hs[k];
@@ -73,7 +77,7 @@ auto Engine<N>::face_source(Index h0, const Weights& w, int src) -> void {
 }
 
 template <class N>
-auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool {
+inline auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool {
   const T& L2 = geo_.sq(g);
   Index X = m_.origin(g), Y = m_.tip(g);
   // Exact mode drops a window on a certified sign only, and keeps it on
@@ -134,7 +138,7 @@ auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool {
 }
 
 template <class N>
-auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn) -> void {
+inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn) -> void {
   if (!N::usable(v.p0) || !N::usable(v.p1)) return;
   if constexpr (std::is_same_v<T, Interval>) {
     // Intervals widen along long chains of windows; re-tighten them from
@@ -200,7 +204,7 @@ auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_
 }
 
 template <class N>
-auto Engine<N>::propagate_list(Index h) -> void {
+inline auto Engine<N>::propagate_list(Index h) -> void {
   std::int32_t first = head_[static_cast<size_t>(h)];
   head_[static_cast<size_t>(h)] = -1;
   list_key_[static_cast<size_t>(h)] = std::numeric_limits<double>::infinity();  // (its event was just popped)
@@ -304,7 +308,7 @@ auto Engine<N>::propagate_list(Index h) -> void {
 }
 
 template <class N>
-auto Engine<N>::prune_dominated(Index h) -> void {
+inline auto Engine<N>::prune_dominated(Index h) -> void {
   const size_t n = batch_.size();
   if (n < 2) return;
   const double l2 = N::approx(geo_.sq(h)), inv = N::approx(inv_sq(h));
@@ -368,7 +372,7 @@ auto Engine<N>::prune_dominated(Index h) -> void {
 }
 
 template <class N>
-auto Engine<N>::bent_to_apex(Index h, const Item& it, const T& cx, const T& cy) -> T {
+inline auto Engine<N>::bent_to_apex(Index h, const Item& it, const T& cx, const T& cy) -> T {
   const W& v = it.w.v;
   const T& L2 = geo_.sq(h);
   const T& p = it.o0 > 0 ? v.p0 : v.p1;
@@ -377,7 +381,7 @@ auto Engine<N>::bent_to_apex(Index h, const Item& it, const T& cx, const T& cy) 
 }
 
 template <class N>
-auto Engine<N>::bent_to_apex_approx(Index h, const Item& it, const T& cx, const T& cy) const -> double {
+inline auto Engine<N>::bent_to_apex_approx(Index h, const Item& it, const T& cx, const T& cy) const -> double {
   const W& v = it.w.v;
   const double inv = N::approx(inv_sq(h)), px = N::approx(it.o0 > 0 ? v.p0 : v.p1) * N::approx(geo_.sq(h));
   return N::approx(v.sigma) + frame_length_times(N::approx(v.sx) - px, N::approx(v.sy), inv) +
@@ -385,7 +389,7 @@ auto Engine<N>::bent_to_apex_approx(Index h, const Item& it, const T& cx, const 
 }
 
 template <class N>
-auto Engine<N>::no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& cx, const T& cy) -> bool {
+inline auto Engine<N>::no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& cx, const T& cy) -> bool {
   if (!(it.o0 <= 0 && it.o1 >= 0)) {
     if constexpr (std::is_same_v<T, Interval>) {
       if (!it.bent_made) {
@@ -405,7 +409,7 @@ auto Engine<N>::no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& c
 }
 
 template <class N>
-auto Engine<N>::offer_queries(Index h, const Window& w) -> void {
+inline auto Engine<N>::offer_queries(Index h, const Window& w) -> void {
   const W& v = w.v;
   const T& L2 = geo_.sq(h);
   const T cx = geo_.apex_x_of(h);
@@ -429,7 +433,7 @@ auto Engine<N>::offer_queries(Index h, const Window& w) -> void {
 }
 
 template <class N>
-auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Window& w, bool split, bool left, bool right) -> void {
+inline auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Window& w, bool split, bool left, bool right) -> void {
   // On a mesh in space a shortest path crosses each edge at most once: the
   // stretch between two crossings of one edge is no shorter than the chord
   // between them, which runs along the edge (Mitchell, Mount and

@@ -8,9 +8,11 @@
 #include <utility>
 #include <vector>
 
-#include "huge_pages.hpp"
+#include "../support/huge_pages.hpp"
 
 namespace systole::geodesic::detail {
+
+using support::Table;
 
 // Values by edge or face, either all given or each made on first use: exact
 // and ball replays touch few faces, and making every face's exact root up

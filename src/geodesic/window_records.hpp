@@ -13,11 +13,13 @@
 
 #include <cstdint>
 
-#include "chunked_vector.hpp"
+#include "../support/chunked_vector.hpp"
 #include "systole/mesh/halfedge_mesh.hpp"
 #include "window_step.hpp"
 
 namespace systole::geodesic::detail {
+
+using support::ChunkedVector;
 
 struct WindowRecord {
   std::int32_t parent;  // -1 for a root

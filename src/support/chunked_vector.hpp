@@ -15,7 +15,7 @@
 
 #include "huge_pages.hpp"
 
-namespace systole::geodesic::detail {
+namespace systole::support {
 
 template <class T, std::size_t kLogBlock = 16>
 class ChunkedVector {
@@ -47,4 +47,4 @@ class ChunkedVector {
   std::size_t size_ = 0;
 };
 
-}  // namespace systole::geodesic::detail
+}  // namespace systole::support

@@ -17,7 +17,7 @@
 
 #include "huge_pages.hpp"
 
-namespace systole::geodesic::detail {
+namespace systole::support {
 
 class IndexedHeap {
  public:
@@ -134,4 +134,4 @@ class IndexedHeap {
   Table<std::uint32_t> pos_;  // where each id is in heap_, or kAbsent
 };
 
-}  // namespace systole::geodesic::detail
+}  // namespace systole::support

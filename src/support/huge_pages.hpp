@@ -38,7 +38,7 @@
 #define SYSTOLE_HUGE_PAGES 1
 #endif
 
-namespace systole::geodesic::detail {
+namespace systole::support {
 
 inline constexpr std::size_t kHugePage = std::size_t(1) << 21;
 
@@ -170,4 +170,4 @@ struct ArenaAllocator {
 template <class T>
 using Table = std::vector<T, ArenaAllocator<T>>;
 
-}  // namespace systole::geodesic::detail
+}  // namespace systole::support
