@@ -109,7 +109,7 @@ class Engine {
   // them all), 8 bytes packed (window_records.hpp); what only roots need is
   // in RootRec (at 28 bytes a record, the records alone were 0.6 KB per face
   // at 832K faces).
-  using Hist = detail::WindowRecord;
+  using WindowRecord = detail::WindowRecord;
   struct RootRec {
     std::int32_t hist;    // the root's record
     std::int32_t dr;      // distance record of σ
@@ -121,12 +121,12 @@ class Engine {
     double p0 = 0, p1 = 1;
   };
   // Immutable records of how a distance was obtained (for exact replay).
-  struct DR {
+  struct DistanceRecord {
     enum Kind : std::uint8_t { kAtSource, kEdge, kApex, kPointCorner, kQueryWindow, kQueryVertex, kQueryPoint } kind;
     std::int32_t a = -1, b = -1, c = -1, d = -1;
   };
   // How a vertex or query point got its current distance (for paths).
-  struct Prov {
+  struct Provenance {
     enum Kind : std::uint8_t { kNone, kSource, kFromVertex, kFromPoint, kWindow } kind = kNone;
     std::int32_t a = -1;  // kFromVertex: the vertex; kFromPoint: source index; kWindow: history record
   };
@@ -240,7 +240,7 @@ class Engine {
 
  private:
   // ---- data access -----------------------------------------------------------
-  const Expr& sqE(Index h) const { return sqE_[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
+  const Expr& exact_sq(Index h) const { return sq_exact_[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   // Exact mode: an enclosure of √h_f from the squared lengths' intervals,
   // h = 4ab − (a + b − c)² (the engine rounds upward); the exact root only
   // when that is not tight to 2^-44 (cancellation: needles).
@@ -261,7 +261,7 @@ class Engine {
       exact::sqrt_enclosure(*h16, lo, hi);
       return Interval(lo, hi);
     }
-    return N::from(rootE_[static_cast<size_t>(f)]);
+    return N::from(root_exact_[static_cast<size_t>(f)]);
   }
   // 4·area of face f in doubles from its side lengths, sorted a ≥ b ≥ c:
   // 16·area² = (a+(b+c))(c-(a-b))(c+(a-b))(a+(b-c)) (Kahan, "Miscalculating
@@ -288,7 +288,7 @@ class Engine {
     else if constexpr (std::is_same_v<T, Interval>) return exact_dr(dr);
     else return Expr(exact::rational_from_double(d));
   }
-  std::int32_t new_dr(DR r) {
+  std::int32_t new_dr(DistanceRecord r) {
     if (!keep_history_) return -1;  // nothing will be replayed or traced
     drs_.push_back(r);
     return static_cast<std::int32_t>(drs_.size() - 1);
@@ -350,13 +350,13 @@ class Engine {
   // ties spent 22 s building σs they did not use.
   const WE& exact_window(std::int32_t r) {
     ToNearest n;
-    return replay(r, exact_windows_, geoE_, [](const Expr& x) -> const Expr& { return x; });
+    return replay(r, exact_windows_, geo_exact_, [](const Expr& x) -> const Expr& { return x; });
   }
   // The window of record r in certified balls (no expression graph): what
   // re-tightening needs.
   const WindowValues<exact::Ball>& ball_window(std::int32_t r) {
     ToNearest n;
-    return replay(r, ball_windows_, geoB_, [](const Expr& x) { return exact::Ball(x); });
+    return replay(r, ball_windows_, geo_ball_, [](const Expr& x) { return exact::Ball(x); });
   }
   // The distance record of window record r's σ.
   std::int32_t sigma_dr(std::int32_t r) const {
@@ -414,7 +414,7 @@ class Engine {
     std::vector<std::int32_t> chain;
     for (std::int32_t k = r; k >= 0 && !memo.count(k); k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
     for (size_t i = chain.size(); i-- > 0;) {
-      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
+      const WindowRecord& hr = hist_[static_cast<size_t>(chain[i])];
       WindowValues<U> v;
       if (hr.parent < 0) {
         root_image(chain[i], geo, conv, v.sx, v.sy);
@@ -435,7 +435,7 @@ class Engine {
   // The source image of a root record.
   template <class U, class Conv>
   void root_image(std::int32_t r, const Geo<U>& geo, Conv conv, U& sx, U& sy) {
-    const Hist& hr = hist_[static_cast<size_t>(r)];
+    const WindowRecord& hr = hist_[static_cast<size_t>(r)];
     const RootRec& root = root_rec(r);
     if (root.origin >= 0) {
       geo.right_apex(hr.h, sx, sy);
@@ -461,7 +461,7 @@ class Engine {
     Image<U> at;
     if (hist_[static_cast<size_t>(chain.back())].parent >= 0) at = memo.at(hist_[static_cast<size_t>(chain.back())].parent);
     for (size_t i = chain.size(); i-- > 0;) {
-      const Hist& hr = hist_[static_cast<size_t>(chain[i])];
+      const WindowRecord& hr = hist_[static_cast<size_t>(chain[i])];
       if (hr.parent < 0) {
         root_image(chain[i], geo, conv, at.x, at.y);
       } else {
@@ -474,14 +474,14 @@ class Engine {
     return memo.at(r);
   }
   // The halfedge of a child record's parent (whose face it crossed).
-  Index parent_h(const Hist& hr) const { return hist_[static_cast<size_t>(hr.parent)].h; }
+  Index parent_h(const WindowRecord& hr) const { return hist_[static_cast<size_t>(hr.parent)].h; }
   const Image<Expr>& exact_image(std::int32_t r) {
     ToNearest n;
-    return replay_image(r, exact_images_, geoE_, [](const Expr& x) -> const Expr& { return x; });
+    return replay_image(r, exact_images_, geo_exact_, [](const Expr& x) -> const Expr& { return x; });
   }
   const Image<exact::Ball>& ball_image(std::int32_t r) {
     ToNearest n;
-    return replay_image(r, ball_images_, geoB_, [](const Expr& x) { return exact::Ball(x); });
+    return replay_image(r, ball_images_, geo_ball_, [](const Expr& x) { return exact::Ball(x); });
   }
   // End p0 (or p1) of window record r, whose interval in the engine is p:
   // an interval that is a single double encloses only that double, so the
@@ -498,16 +498,16 @@ class Engine {
 
   // ---- offers ------------------------------------------------------------------
   // Offers distance d (exact record dr) to vertex v; true if it improved.
-  bool offer_vertex(Index v, const T& d, int src, Prov how, std::int32_t dr);
-  void offer_query(size_t i, const T& d, int src, Prov how, std::int32_t dr);
+  bool offer_vertex(Index v, const T& d, int src, Provenance how, std::int32_t dr);
+  void offer_query(size_t i, const T& d, int src, Provenance how, std::int32_t dr);
 
   // ---- window creation ------------------------------------------------------------
-  std::int32_t new_hist(Hist h) {
+  std::int32_t new_hist(WindowRecord h) {
     if (!keep_history_) return -1;  // fast mode without paths: no records
     hist_.push_back(h);
     return static_cast<std::int32_t>(hist_.size() - 1);
   }
-  std::int32_t new_root(Hist h, std::int32_t origin, std::int32_t dr, Index h0, double p0 = 0, double p1 = 1) {
+  std::int32_t new_root(WindowRecord h, std::int32_t origin, std::int32_t dr, Index h0, double p0 = 0, double p1 = 1) {
     const std::int32_t r = new_hist(h);
     if (r >= 0) roots_rec_.push_back({r, dr, h0, origin, p0, p1});
     return r;
@@ -582,8 +582,8 @@ class Engine {
   // frame(h), scaled by √L2 (frame_length by a product); the window's
   // distance at the point of parameter p of that edge.
   const T& inv_sq(Index h) const { return inv_sq_[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
-  T flen(const T& dx, const T& dy, Index h) const { return detail::frame_length_times(dx, dy, inv_sq(h)); }
-  T through(const W& w, const T& p, Index h) const { return w.sigma + flen(w.sx - times_pos(p, geo_.sq(h)), w.sy, h); }
+  T frame_length_to(const T& dx, const T& dy, Index h) const { return detail::frame_length_times(dx, dy, inv_sq(h)); }
+  T through(const W& w, const T& p, Index h) const { return w.sigma + frame_length_to(w.sx - times_pos(p, geo_.sq(h)), w.sy, h); }
   // through() without σ, for source images replayed exactly or in balls.
   template <class U>
   static U through_local(const Image<U>& s, const U& p, const U& L2) {
@@ -716,10 +716,10 @@ class Engine {
   // At 832K faces a fifth of the ties were 5 to 16 frames deep; the faces
   // of a subdivided triangle share one generator, so the field stays small.
   static constexpr size_t kMaxGenerators = 10;  // 2^10 terms at most
-  using RF = exact::detail::RadicalField;
-  using RE = RF::Elem;
-  struct RP {  // the point (x, y)/s of a frame, s > 0
-    RE x, y;
+  using Field = exact::detail::RadicalField;
+  using FieldElem = Field::Elem;
+  struct FieldPoint {  // the point (x, y)/s of a frame, s > 0
+    FieldElem x, y;
     mpz_class s;
   };
   // The records of window record r that change the frame, leaf first, when
@@ -732,9 +732,9 @@ class Engine {
   // length by their common denominator D scales each frame coordinate by D
   // (and orientations by D², squared distances by D), which keeps the zeros
   // and makes every value an integer; apexes are doubled, 2C = (2cx, √h).
-  class Unfolding {
+  class FieldFrames {
    public:
-    Unfolding(const Engine& e, std::vector<Index> faces) : e_(e), faces_(std::move(faces)) {
+    FieldFrames(const Engine& e, std::vector<Index> faces) : e_(e), faces_(std::move(faces)) {
       const auto& m = e_.m_;
       std::sort(faces_.begin(), faces_.end());
       faces_.erase(std::unique(faces_.begin(), faces_.end()), faces_.end());
@@ -750,56 +750,56 @@ class Engine {
         const mpz_class x = sq(g), y = sq(m.prev(g)), z = sq(m.next(g)), t = x + y - z;
         radicands.push_back(4 * x * y - t * t);
       }
-      field_ = RF::of(radicands, kMaxGenerators);
+      field_ = Field::of(radicands, kMaxGenerators);
     }
     bool ok() const { return field_.has_value(); }
-    const RF& field() const { return *field_; }
+    const Field& field() const { return *field_; }
     // Only lengths of the given faces are read (checked: a length D does
     // not make an integer would be a wrong value, not a missed proof).
     mpz_class sq(Index g) const {  // D·|g|², an integer
       const Rational& x = e_.s_.squared_length(e_.m_.edge(g)).rational();
-      if (!mpz_divisible_p(D_.get_mpz_t(), x.get_den_mpz_t())) throw std::logic_error("Unfolding: an edge of no given face");
+      if (!mpz_divisible_p(D_.get_mpz_t(), x.get_den_mpz_t())) throw std::logic_error("FieldFrames: an edge of no given face");
       return x.get_num() * (D_ / x.get_den());
     }
-    const RE& root(Index g) const {  // √(D²·h) of face(g)
+    const FieldElem& root(Index g) const {  // √(D²·h) of face(g)
       const auto at = std::lower_bound(faces_.begin(), faces_.end(), e_.m_.face(g));
-      if (at == faces_.end() || *at != e_.m_.face(g)) throw std::logic_error("Unfolding: a face not given");
+      if (at == faces_.end() || *at != e_.m_.face(g)) throw std::logic_error("FieldFrames: a face not given");
       return field_->root(static_cast<size_t>(at - faces_.begin()));
     }
-    RP apex(Index g) const {  // Geo::apex_of
-      return {RF::integer(sq(g) + sq(e_.m_.prev(g)) - sq(e_.m_.next(g))), root(g), 2};
+    FieldPoint apex(Index g) const {  // Geo::apex_of
+      return {Field::integer(sq(g) + sq(e_.m_.prev(g)) - sq(e_.m_.next(g))), root(g), 2};
     }
-    RP map(Index g, Side side, const RP& z) const {  // Geo::map_left / map_right
+    FieldPoint map(Index g, Side side, const FieldPoint& z) const {  // Geo::map_left / map_right
       const mpz_class L2 = sq(g), cx2 = L2 + sq(e_.m_.prev(g)) - sq(e_.m_.next(g));
-      const RE& cy2 = root(g);
+      const FieldElem& cy2 = root(g);
       if (side == kLeft)  // (x cx + y cy, y cx − x cy)/L2 with C = (cx2, cy2)/2
-        return {RF::add(RF::scale(z.x, cx2), field_->mul(z.y, cy2)), RF::sub(RF::scale(z.y, cx2), field_->mul(z.x, cy2)),
+        return {Field::add(Field::scale(z.x, cx2), field_->mul(z.y, cy2)), Field::sub(Field::scale(z.y, cx2), field_->mul(z.x, cy2)),
                 2 * z.s * L2};
       // (dx ux − dy cy, dx cy + dy ux)/L2 with d = z − C, u = (L2 − cx, cy):
       // over 4·s·L2, 2s·d = (2x − s·cx2, 2y − s·cy2) and 2u = (2L2 − cx2, cy2)
-      const RE dx = RF::sub(RF::scale(z.x, 2), RF::integer(z.s * cx2)), dy = RF::sub(RF::scale(z.y, 2), RF::scale(cy2, z.s));
+      const FieldElem dx = Field::sub(Field::scale(z.x, 2), Field::integer(z.s * cx2)), dy = Field::sub(Field::scale(z.y, 2), Field::scale(cy2, z.s));
       const mpz_class ux = 2 * L2 - cx2;
-      return {RF::sub(RF::scale(dx, ux), field_->mul(dy, cy2)), RF::add(field_->mul(dx, cy2), RF::scale(dy, ux)), 4 * z.s * L2};
+      return {Field::sub(Field::scale(dx, ux), field_->mul(dy, cy2)), Field::add(field_->mul(dx, cy2), Field::scale(dy, ux)), 4 * z.s * L2};
     }
     // The source image of a window in its record's frame (replay_image):
     // the root's — a vertex's: the vertex on the right of the root's edge
     // (right_apex); a point source's: point_image of its weights (a0, ·, a2)/W
     // over their common denominator W — mapped down the chain.
-    RP image(const std::vector<std::int32_t>& chain) const {
+    FieldPoint image(const std::vector<std::int32_t>& chain) const {
       const auto& m = e_.m_;
       const std::int32_t r0 = chain.back();
       const Index g = e_.hist_[static_cast<size_t>(r0)].h, t = HalfedgeMesh::twin(g);
       const mpz_class ax2 = sq(g) + sq(m.next(t)) - sq(m.prev(t));  // 2·right_apex: (ax2, −√h)
-      RP S{RF::integer(ax2), RF::scale(root(t), -1), 2};
+      FieldPoint S{Field::integer(ax2), Field::scale(root(t), -1), 2};
       if (e_.root_rec(r0).origin < 0) {  // (w0·L2 + w2·ax, w2·ay) = (2a0·L2 + a2·ax2, −a2·√h)/(2W)
         const std::array<Rational, 3> w = e_.root_weights(r0);
         mpz_class W;
         mpz_lcm(W.get_mpz_t(), w[0].get_den_mpz_t(), w[2].get_den_mpz_t());
         const mpz_class a0 = w[0].get_num() * (W / w[0].get_den()), a2 = w[2].get_num() * (W / w[2].get_den());
-        S = RP{RF::integer(2 * a0 * sq(g) + a2 * ax2), RF::scale(root(t), -a2), 2 * W};
+        S = FieldPoint{Field::integer(2 * a0 * sq(g) + a2 * ax2), Field::scale(root(t), -a2), 2 * W};
       }
       for (size_t i = chain.size() - 1; i-- > 0;) {
-        const Hist& hr = e_.hist_[static_cast<size_t>(chain[i])];
+        const WindowRecord& hr = e_.hist_[static_cast<size_t>(chain[i])];
         S = map(e_.parent_h(hr), hr.side, S);
       }
       return S;
@@ -814,7 +814,7 @@ class Engine {
     const Engine& e_;
     std::vector<Index> faces_;
     mpz_class D_ = 1;
-    std::optional<RF> field_;
+    std::optional<Field> field_;
   };
 
   // Whether orient(S, end, C) — orient_exact's value for window record
@@ -822,7 +822,7 @@ class Engine {
   bool orientation_is_zero(Index h, std::int32_t hist, bool first, const T& p);
 
   // Whether distance records a and b (of one vertex) are shown equal: both
-  // straight ways to the apex through a window (DR::kApex) extending one
+  // straight ways to the apex through a window (DistanceRecord::kApex) extending one
   // record (or both from a zero: a point source's roots), whose lengths
   // |C − S| are then equal exactly when their squares (dx² + dy²)/L2 are.
   bool offer_tie_is_zero(std::int32_t a, std::int32_t b);
@@ -878,7 +878,7 @@ class Engine {
   std::int32_t segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges);
 
   // Walks provenance back to a source; builds the path target→source, then reverses.
-  Path trace(Prov how, const SurfacePoint& target, const std::optional<Expr>& d, int src);
+  Path trace(Provenance how, const SurfacePoint& target, const std::optional<Expr>& d, int src);
   // A window's boundary ray may run exactly through a vertex (a tie between
   // bending there and going straight: which one a vertex records depends on
   // the processing order). Such a "crossing" at an edge's end (t exactly 0
@@ -905,8 +905,8 @@ class Engine {
   const std::vector<char>& pseudo_;
   Stats& st_;
   Geo<T> geo_;
-  Geo<Expr> geoE_;
-  Geo<exact::Ball> geoB_;
+  Geo<Expr> geo_exact_;
+  Geo<exact::Ball> geo_ball_;
   // The tables by vertex, edge and halfedge, in huge pages (huge_pages.hpp):
   // declared before them, so it goes after them.
   support::HugeArena arena_;
@@ -927,14 +927,14 @@ class Engine {
   PerElement<T> sq_, root_h_;
   Table<T> inv_sq_;  // by edge: 1/L2 (an enclosure in exact mode), for products instead of quotients
   Table<T> len_;
-  PerElement<Expr> sqE_, rootE_, apexE_x_, apexE_y_;  // exact values (replays, paths), made on first use
+  PerElement<Expr> sq_exact_, root_exact_, apexE_x_, apexE_y_;  // exact values (replays, paths), made on first use
   Table<char> have_len_;
   Table<std::optional<T>> dist_;
   Table<std::int32_t> dr_;
   Table<double> dist_approx_;
   Table<int> label_;
   Table<char> settled_, is_source_;
-  Table<Prov> prov_;
+  Table<Provenance> prov_;
   // One-angle-one-split separator of each vertex C: when C's distance came
   // straight from a window on halfedge sep_h_[C] (C its apex), that window's
   // record and the parameter where its ray to C crosses edge(sep_h_[C]).
@@ -974,18 +974,18 @@ class Engine {
   std::vector<char> dead_;
   detail::WindowRecords hist_;
   Table<RootRec> roots_rec_;
-  Table<DR> drs_;
+  Table<DistanceRecord> drs_;
   std::unordered_map<std::int32_t, WE> exact_windows_;
   std::unordered_map<std::int32_t, WindowValues<exact::Ball>> ball_windows_;
   std::unordered_map<std::int32_t, Image<Expr>> exact_images_;  // by record that changed the frame
   std::unordered_map<std::int32_t, Image<exact::Ball>> ball_images_;
   std::unordered_map<std::int32_t, exact::Ball> ball_drs_;
-  PerElement<exact::Ball> sqB_, rootB_;  // made on first use
+  PerElement<exact::Ball> sq_ball_, root_ball_;  // made on first use
   std::unordered_map<std::int32_t, Expr> exact_drs_;
   std::vector<SurfacePoint> sources_, queries_;
   std::vector<std::optional<T>> qdist_;
   std::vector<std::int32_t> qdr_;
-  std::vector<Prov> qprov_;
+  std::vector<Provenance> qprov_;
   std::vector<int> qlabel_;
   std::vector<std::vector<Query>> face_queries_;  // by face; made by the first query point
   const std::vector<Query>& queries_in(Index f) const {

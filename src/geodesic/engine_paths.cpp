@@ -53,8 +53,8 @@ auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vec
   for (size_t i = chain.size() - 1; i > 0; --i) {
     Index h = hist_[static_cast<size_t>(chain[i - 1])].h;
     Expr cx, cy;
-    geoE_.apex_of(h, cx, cy);
-    const Expr& L2 = sqE(h);
+    geo_exact_.apex_of(h, cx, cy);
+    const Expr& L2 = exact_sq(h);
     // z' = α(z - β): left α = conj(C)/L2, β = 0; right α = conj(B - C)/L2, β = C.
     Expr ax, ay, bx(0), by(0);
     if (hist_[static_cast<size_t>(chain[i])].side == kLeft) {
@@ -70,14 +70,14 @@ auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vec
   for (size_t i = 0; i < chain.size(); ++i) {
     Index h = hist_[static_cast<size_t>(chain[i])].h;
     const Image<Expr>& S = exact_image(chain[i]);
-    out.push_back(edge_point(h, geoE_.hit(S.x, S.y, Q[i].first, Q[i].second, sqE(h))));
+    out.push_back(edge_point(h, geo_exact_.hit(S.x, S.y, Q[i].first, Q[i].second, exact_sq(h))));
     edges.push_back(m_.edge(h));
   }
   return root_rec(chain[0]).origin;
 }
 
 template <class N>
-auto Engine<N>::trace(Prov how, const SurfacePoint& target, const std::optional<Expr>& d, int src) -> Path {
+auto Engine<N>::trace(Provenance how, const SurfacePoint& target, const std::optional<Expr>& d, int src) -> Path {
   Path path;
   if (!d) return path;
   path.source = src;
@@ -92,25 +92,25 @@ auto Engine<N>::trace(Prov how, const SurfacePoint& target, const std::optional<
   rev.push_back(end);
   Index at_vertex = target.kind == SurfacePoint::Kind::kVertex ? target.element : mesh::kNone;
   for (int guard = 0; guard < 10 * (m_.num_vertices() + 2); ++guard) {
-    if (how.kind == Prov::kSource || how.kind == Prov::kNone) break;
-    if (how.kind == Prov::kFromPoint) {
+    if (how.kind == Provenance::kSource || how.kind == Provenance::kNone) break;
+    if (how.kind == Provenance::kFromPoint) {
       rev.push_back(source_point(how.a));
       break;
     }
     Index next_vertex;
-    if (how.kind == Prov::kFromVertex) {
+    if (how.kind == Provenance::kFromVertex) {
       next_vertex = how.a;
     } else {
       std::int32_t r = how.a;
       Index h = hist_[static_cast<size_t>(r)].h;
       Expr qx, qy;
-      geoE_.apex_of(h, qx, qy);
+      geo_exact_.apex_of(h, qx, qy);
       if (at_vertex == mesh::kNone) {
         for (size_t qi = 0; qi < queries_.size(); ++qi) {
           if (!(queries_[qi].kind == target.kind && queries_[qi].element == target.element)) continue;
           auto wq = query_weights_exact(qi, h);
           Expr cx = qx, cy = qy;
-          qx = wq[1] * sqE(h) + wq[2] * cx;
+          qx = wq[1] * exact_sq(h) + wq[2] * cx;
           qy = wq[2] * cy;
           break;
         }
@@ -127,7 +127,7 @@ auto Engine<N>::trace(Prov how, const SurfacePoint& target, const std::optional<
       next_vertex = origin;
     }
     rev.push_back(vertex_point(next_vertex));
-    if (prov_[static_cast<size_t>(next_vertex)].kind != Prov::kSource) path.vertices_passed.push_back(next_vertex);
+    if (prov_[static_cast<size_t>(next_vertex)].kind != Provenance::kSource) path.vertices_passed.push_back(next_vertex);
     at_vertex = next_vertex;
     how = prov_[static_cast<size_t>(next_vertex)];
   }
@@ -185,7 +185,7 @@ auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void {
   template auto Engine<N>::vertex_point(Index v) -> PathPoint; \
   template auto Engine<N>::source_point(std::int32_t si) -> PathPoint; \
   template auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) -> std::int32_t; \
-  template auto Engine<N>::trace(Prov how, const SurfacePoint& target, const std::optional<Expr>& d, int src) -> Path; \
+  template auto Engine<N>::trace(Provenance how, const SurfacePoint& target, const std::optional<Expr>& d, int src) -> Path; \
   template auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void;
 SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)

@@ -16,7 +16,7 @@ auto Engine<N>::spawn(Index v) -> void {
   for (size_t k = 0; k < out_.size(); ++k) {
     const Index h = out_[k];
     if (!sector || keep_edge_[k]) {
-      if (offer_vertex(m_.tip(h), sigma + len(m_.edge(h)), src, {Prov::kFromVertex, v}, new_dr({DR::kEdge, vdr, h})))
+      if (offer_vertex(m_.tip(h), sigma + len(m_.edge(h)), src, {Provenance::kFromVertex, v}, new_dr({DistanceRecord::kEdge, vdr, h})))
         arrive_edge_[static_cast<size_t>(m_.tip(h))] = HalfedgeMesh::twin(h);
     }
     if (m_.is_boundary(h)) continue;
@@ -27,7 +27,7 @@ auto Engine<N>::spawn(Index v) -> void {
     for (const Query& q : queries_in(m_.face(h))) {
       Weights at_v{N::one(), N::zero(), N::zero()};
       T d = sigma + straight_in_face(geo_, h, at_v, rotate_to(h, q.h0, q.w), [](const T& x) { return N::sqrt(x); });
-      offer_query(q.index, d, src, {Prov::kFromVertex, v}, new_dr({DR::kQueryVertex, vdr, h, static_cast<std::int32_t>(q.index)}));
+      offer_query(q.index, d, src, {Provenance::kFromVertex, v}, new_dr({DistanceRecord::kQueryVertex, vdr, h, static_cast<std::int32_t>(q.index)}));
     }
     Index g = HalfedgeMesh::twin(m_.next(h));
     if (m_.is_boundary(g)) continue;
@@ -50,10 +50,10 @@ auto Engine<N>::continuation_sector(Index v) -> bool {
   if (m == 0) return false;
   // The way in: the corner (by its outgoing halfedge) it comes through,
   // at the angle atan2(y, x) from that corner's start (from its halfedge).
-  const Prov& how = prov_[static_cast<size_t>(v)];
+  const Provenance& how = prov_[static_cast<size_t>(v)];
   Index in = mesh::kNone;
   T x = N::one(), y = N::zero();
-  if (how.kind == Prov::kWindow && sep_h_[static_cast<size_t>(v)] != mesh::kNone) {
+  if (how.kind == Provenance::kWindow && sep_h_[static_cast<size_t>(v)] != mesh::kNone) {
     // In frame(g), g = sep_h_, v = C is the apex and the way in meets the
     // edge at X = (sp·L2, 0); the corner of prev(g) turns from C→A (A =
     // origin(g)) to C→B, and from C→A to C→X: dot cx² + cy² − cx·sp·L2,
@@ -63,9 +63,9 @@ auto Engine<N>::continuation_sector(Index v) -> bool {
     const T cy = geo_.apex_y_of(g);
     const T xs = sep_sp_[static_cast<size_t>(v)] * geo_.sq(g);
     in = m_.prev(g), x = cx * cx + cy * cy - cx * xs, y = cy * xs;
-  } else if (how.kind == Prov::kFromVertex) {
+  } else if (how.kind == Provenance::kFromVertex) {
     in = arrive_edge_[static_cast<size_t>(v)];  // along it: angle 0
-  } else if (how.kind == Prov::kFromPoint) {
+  } else if (how.kind == Provenance::kFromPoint) {
     for (size_t i = point_ways_.size(); i-- > 0;)  // the last one for v is its current way
       if (point_ways_[i].v == v) {
         in = point_ways_[i].corner, x = point_ways_[i].x, y = point_ways_[i].y;

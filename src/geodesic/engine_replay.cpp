@@ -6,40 +6,40 @@ namespace systole::geodesic::engine {
 
 template <class N>
 auto Engine<N>::parent_dr(std::int32_t id) const -> std::int32_t {
-  const DR& r = drs_[static_cast<size_t>(id)];
+  const DistanceRecord& r = drs_[static_cast<size_t>(id)];
   switch (r.kind) {
-    case DR::kEdge: return r.a;
-    case DR::kApex:
-    case DR::kQueryWindow: return sigma_dr(r.a);
-    case DR::kQueryVertex: return r.a;
+    case DistanceRecord::kEdge: return r.a;
+    case DistanceRecord::kApex:
+    case DistanceRecord::kQueryWindow: return sigma_dr(r.a);
+    case DistanceRecord::kQueryVertex: return r.a;
     default: return -1;
   }
 }
 
 template <class N>
 auto Engine<N>::local_exact(std::int32_t id) -> Expr {
-  const DR& r = drs_[static_cast<size_t>(id)];
+  const DistanceRecord& r = drs_[static_cast<size_t>(id)];
   switch (r.kind) {
-    case DR::kAtSource: return Expr(0);
-    case DR::kEdge:
-    case DR::kApex: return exact::sqrt(*term_square(id));
-    case DR::kQueryWindow: {
+    case DistanceRecord::kAtSource: return Expr(0);
+    case DistanceRecord::kEdge:
+    case DistanceRecord::kApex: return exact::sqrt(*term_square(id));
+    case DistanceRecord::kQueryWindow: {
       // a = hist, b = query index
       const Image<Expr>& w = exact_image(r.a);
       Index h = hist_[static_cast<size_t>(r.a)].h;
       auto q = query_weights_exact(static_cast<size_t>(r.b), h);
       Expr cx, cy;
-      geoE_.apex_of(h, cx, cy);
-      Expr qx = q[1] * sqE(h) + q[2] * cx, qy = q[2] * cy;
-      return frame_length(qx - w.x, qy - w.y, sqE(h));
+      geo_exact_.apex_of(h, cx, cy);
+      Expr qx = q[1] * exact_sq(h) + q[2] * cx, qy = q[2] * cy;
+      return frame_length(qx - w.x, qy - w.y, exact_sq(h));
     }
-    case DR::kQueryVertex: {
+    case DistanceRecord::kQueryVertex: {
       // a = vertex record, b = halfedge out of the vertex, c = query index
       std::array<Expr, 3> at_v{Expr(1), Expr(0), Expr(0)};
-      return straight_in_face(geoE_, r.b, at_v, query_weights_exact(static_cast<size_t>(r.c), r.b),
+      return straight_in_face(geo_exact_, r.b, at_v, query_weights_exact(static_cast<size_t>(r.c), r.b),
                               [](const Expr& x) { return exact::sqrt(x); });
     }
-    case DR::kPointCorner: {
+    case DistanceRecord::kPointCorner: {
       // a = source, b = face halfedge h0, c = k, d = 0 (tip of hs[k]) or 1 (origin)
       const SurfacePoint& sp = sources_[static_cast<size_t>(r.a)];
       for (auto& [h0, w] : face_weights<ExactNum>(sp)) {
@@ -49,17 +49,17 @@ auto Engine<N>::local_exact(std::int32_t id) -> Expr {
         std::array<Expr, 3> wk = {w[static_cast<size_t>(r.c)], w[static_cast<size_t>((r.c + 1) % 3)],
                                   w[static_cast<size_t>((r.c + 2) % 3)]};
         Expr sx, sy;
-        point_image(geoE_, g, wk, sx, sy);
-        return frame_length(r.d == 0 ? sx : sx - sqE(g), sy, sqE(g));
+        point_image(geo_exact_, g, wk, sx, sy);
+        return frame_length(r.d == 0 ? sx : sx - exact_sq(g), sy, exact_sq(g));
       }
       break;
     }
-    case DR::kQueryPoint: {
+    case DistanceRecord::kQueryPoint: {
       // a = source, b = the source's face halfedge g0, c = query index, d = the query's face halfedge h0
       const SurfacePoint& sp = sources_[static_cast<size_t>(r.a)];
       for (auto& [g0, sw] : face_weights<ExactNum>(sp))
         if (g0 == r.b)
-          return straight_in_face(geoE_, r.d, rotate_to(r.d, g0, sw), query_weights_exact(static_cast<size_t>(r.c), r.d),
+          return straight_in_face(geo_exact_, r.d, rotate_to(r.d, g0, sw), query_weights_exact(static_cast<size_t>(r.c), r.d),
                                   [](const Expr& x) { return exact::sqrt(x); });
       break;
     }
@@ -69,16 +69,16 @@ auto Engine<N>::local_exact(std::int32_t id) -> Expr {
 
 template <class N>
 auto Engine<N>::local_ball(std::int32_t id) -> exact::Ball {
-  const DR& r = drs_[static_cast<size_t>(id)];
+  const DistanceRecord& r = drs_[static_cast<size_t>(id)];
   switch (r.kind) {
-    case DR::kAtSource: return exact::Ball(0);
-    case DR::kEdge: return sqrt(geoB_.sq(r.b));
-    case DR::kApex: {
+    case DistanceRecord::kAtSource: return exact::Ball(0);
+    case DistanceRecord::kEdge: return sqrt(geo_ball_.sq(r.b));
+    case DistanceRecord::kApex: {
       const Image<exact::Ball>& w = ball_image(r.a);
       Index h = hist_[static_cast<size_t>(r.a)].h;
       exact::Ball cx, cy;
-      geoB_.apex_of(h, cx, cy);
-      return frame_length(cx - w.x, cy - w.y, geoB_.sq(h));
+      geo_ball_.apex_of(h, cx, cy);
+      return frame_length(cx - w.x, cy - w.y, geo_ball_.sq(h));
     }
     default: return exact::Ball(local_exact(id));
   }
@@ -131,11 +131,11 @@ template <class N>
 auto Engine<N>::exact_anchor(std::int32_t r, bool first) -> Image<Expr> {
   std::vector<std::int32_t> frames;  // records below the anchor's that change the frame, leaf first
   const std::int32_t k = anchor_record(r, first, frames);
-  Image<Expr> out = {Expr(anchor_t(k, first)) * sqE(hist_[static_cast<size_t>(k)].h), Expr(0)};  // on the record's edge
+  Image<Expr> out = {Expr(anchor_t(k, first)) * exact_sq(hist_[static_cast<size_t>(k)].h), Expr(0)};  // on the record's edge
   for (size_t i = frames.size(); i-- > 0;) {
-    const Hist& hr = hist_[static_cast<size_t>(frames[i])];
+    const WindowRecord& hr = hist_[static_cast<size_t>(frames[i])];
     Image<Expr> next;
-    map_image(geoE_, parent_h(hr), hr.side, out.x, out.y, next.x, next.y);
+    map_image(geo_exact_, parent_h(hr), hr.side, out.x, out.y, next.x, next.y);
     out = std::move(next);
   }
   return out;
@@ -152,7 +152,7 @@ template <class N>
 auto Engine<N>::anchor_record(std::int32_t r, bool first, std::vector<std::int32_t>& frames) const -> std::int32_t {
   frames.clear();
   for (std::int32_t k = r;;) {
-    const Hist& hr = hist_[static_cast<size_t>(k)];
+    const WindowRecord& hr = hist_[static_cast<size_t>(k)];
     const End e = first ? hr.e0 : hr.e1;
     if (hr.parent < 0 || e == kZero || e == kOne) return k;
     frames.push_back(k);
@@ -163,13 +163,13 @@ auto Engine<N>::anchor_record(std::int32_t r, bool first, std::vector<std::int32
 template <class N>
 auto Engine<N>::orient_exact(Index h, std::int32_t hist, bool first, const T& p, const std::array<Expr, 3>* qw) -> Expr {
   // the end, or its anchor
-  const Image<Expr> end = is_point(p) ? Image<Expr>{exact_end(hist, first, p) * sqE(h), Expr(0)} : exact_anchor(hist, first);
+  const Image<Expr> end = is_point(p) ? Image<Expr>{exact_end(hist, first, p) * exact_sq(h), Expr(0)} : exact_anchor(hist, first);
   const Expr &ex = end.x, &ey = end.y;
   const Image<Expr>& e = exact_image(hist);
   Expr ecx, ecy;
-  geoE_.apex_of(h, ecx, ecy);
+  geo_exact_.apex_of(h, ecx, ecy);
   Expr qx = ecx, qy = ecy;
-  if (qw) qx = (*qw)[1] * sqE(h) + (*qw)[2] * ecx, qy = (*qw)[2] * ecy;
+  if (qw) qx = (*qw)[1] * exact_sq(h) + (*qw)[2] * ecx, qy = (*qw)[2] * ecy;
   return (ex - e.x) * (qy - e.y) - (ey - e.y) * (qx - e.x);  // cross(X − S, Q − S)
 }
 

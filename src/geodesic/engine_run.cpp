@@ -11,8 +11,8 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
         pseudo_(pseudo),
         st_(st),
         geo_{m_, sq_, root_h_},
-        geoE_{m_, sqE_, rootE_},
-        geoB_{m_, sqB_, rootB_},
+        geo_exact_{m_, sq_exact_, root_exact_},
+        geo_ball_{m_, sq_ball_, root_ball_},
         hist_(s.mesh().num_halfedges()) {
   const size_t E = static_cast<size_t>(m_.num_edges()), F = static_cast<size_t>(m_.num_faces());
   turn_limit_.assign(static_cast<size_t>(m_.num_vertices()), 0);
@@ -27,18 +27,18 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
     else sq.push_back(N::from(s.squared_length_bounds(e)));  // (one array, not the expressions' nodes)
   }
   sq_.assign(std::move(sq));
-  sqE_.make_on_use(E, [&s](size_t e) { return s.squared_length(static_cast<Index>(e)); });
-  rootE_.make_on_use(F, [&s](size_t f) {
+  sq_exact_.make_on_use(E, [&s](size_t e) { return s.squared_length(static_cast<Index>(e)); });
+  root_exact_.make_on_use(F, [&s](size_t f) {
     ToNearest n;
     return s.sqrt_heron16(static_cast<Index>(f));
   });
-  sqB_.make_on_use(E, [this](size_t e) {
+  sq_ball_.make_on_use(E, [this](size_t e) {
     ToNearest n;
-    return exact::Ball(sqE_[e]);
+    return exact::Ball(sq_exact_[e]);
   });
-  rootB_.make_on_use(F, [this](size_t f) {
+  root_ball_.make_on_use(F, [this](size_t f) {
     ToNearest n;
-    return exact::Ball(rootE_[f]);
+    return exact::Ball(root_exact_[f]);
   });
   make(len_, E, T{});
   make(have_len_, E, char(0));
@@ -49,7 +49,7 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   for (size_t e = 0; e < E; ++e) inv_sq_.push_back(detail::reciprocal(sq_[e]));
   for (Index f = 0; f < m_.num_faces(); ++f) {
     if constexpr (std::is_same_v<T, double>) roots.push_back(fast_root(f));  // no expression needed
-    else if constexpr (std::is_same_v<T, Expr>) roots.push_back(rootE_[static_cast<size_t>(f)]);
+    else if constexpr (std::is_same_v<T, Expr>) roots.push_back(root_exact_[static_cast<size_t>(f)]);
     else roots.push_back(interval_root(f));
   }
   root_h_.assign(std::move(roots));
@@ -65,14 +65,14 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   // (the exact ones are rational arithmetic and radicals each time).
   apexE_x_.make_on_use(H, [this](size_t h) {
     ToNearest n;
-    return geoE_.apex_x_of(static_cast<Index>(h));
+    return geo_exact_.apex_x_of(static_cast<Index>(h));
   });
   apexE_y_.make_on_use(H, [this](size_t h) {
     ToNearest n;
-    return geoE_.apex_y_of(static_cast<Index>(h));
+    return geo_exact_.apex_y_of(static_cast<Index>(h));
   });
-  geoE_.apex_x = &apexE_x_;
-  geoE_.apex_y = &apexE_y_;
+  geo_exact_.apex_x = &apexE_x_;
+  geo_exact_.apex_y = &apexE_y_;
   make(head_, H, std::int32_t(-1));
   make(list_key_, H, std::numeric_limits<double>::infinity());
   const size_t V = static_cast<size_t>(m_.num_vertices());
@@ -83,7 +83,7 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   queue_.reset(2 * (std::max)(H, V) + 2, &arena_);
   make(settled_, V, char(0));
   make(is_source_, V, char(0));
-  make(prov_, V, Prov{});
+  make(prov_, V, Provenance{});
   make(sep_h_, V, mesh::kNone);
   make(sep_hist_, V, std::int32_t(-1));
   make(sep_sp_, V, N::zero());
@@ -111,7 +111,7 @@ auto Engine<N>::add_source(const SurfacePoint& given, int src) -> void {
   switch (p.kind) {
     case SurfacePoint::Kind::kVertex:
       is_source_[static_cast<size_t>(p.element)] = 1;
-      offer_vertex(p.element, N::zero(), src, {Prov::kSource, src}, new_dr({DR::kAtSource}));
+      offer_vertex(p.element, N::zero(), src, {Provenance::kSource, src}, new_dr({DistanceRecord::kAtSource}));
       break;
     case SurfacePoint::Kind::kEdge:
     case SurfacePoint::Kind::kFace:
@@ -139,8 +139,8 @@ auto Engine<N>::add_query(const SurfacePoint& given) -> void {
       for (auto& [g0, sw] : face_weights<N>(sources_[si]))
         if (m_.face(g0) == f) {
           T d = straight_in_face(geo_, h0, rotate_to(h0, g0, sw), w, [](const T& x) { return N::sqrt(x); });
-          offer_query(i, d, static_cast<int>(si), {Prov::kFromPoint, static_cast<std::int32_t>(si)},
-                      new_dr({DR::kQueryPoint, static_cast<std::int32_t>(si), g0, static_cast<std::int32_t>(i), h0}));
+          offer_query(i, d, static_cast<int>(si), {Provenance::kFromPoint, static_cast<std::int32_t>(si)},
+                      new_dr({DistanceRecord::kQueryPoint, static_cast<std::int32_t>(si), g0, static_cast<std::int32_t>(i), h0}));
         }
   }
 }

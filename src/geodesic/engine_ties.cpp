@@ -40,60 +40,60 @@ auto Engine<N>::orientation_is_zero(Index h, std::int32_t hist, bool first, cons
   std::vector<std::int32_t> frames;
   const std::int32_t anchor = is_point(p) ? -1 : anchor_record(hist, first, frames);
   std::vector<Index> faces = {m_.face(h)};  // frames ⊂ chain: their faces are the chain's
-  Unfolding::faces_of(*this, chain, faces);
-  const Unfolding u(*this, faces);
+  FieldFrames::faces_of(*this, chain, faces);
+  const FieldFrames u(*this, faces);
   if (!u.ok()) return false;
-  const RP S = u.image(chain);
+  const FieldPoint S = u.image(chain);
   // The end when it is a single double (exact_end), else its anchor.
-  RP X;
+  FieldPoint X;
   if (is_point(p)) {
     const Rational e = exact::rational_from_double(N::approx(p)) * Rational(u.sq(h));
-    X = {RF::integer(e.get_num()), {}, e.get_den()};
+    X = {Field::integer(e.get_num()), {}, e.get_den()};
   } else {
     const Rational e = anchor_t(anchor, first) * Rational(u.sq(hist_[static_cast<size_t>(anchor)].h));
-    X = {RF::integer(e.get_num()), {}, e.get_den()};
+    X = {Field::integer(e.get_num()), {}, e.get_den()};
     for (size_t i = frames.size(); i-- > 0;) {
-      const Hist& hr = hist_[static_cast<size_t>(frames[i])];
+      const WindowRecord& hr = hist_[static_cast<size_t>(frames[i])];
       X = u.map(parent_h(hr), hr.side, X);
     }
   }
-  const RP C = u.apex(h);
+  const FieldPoint C = u.apex(h);
   // cross(X − S, C − S) = cross(X·sS − S·sX, C·sS − S·sC) / (sX·sS²·sC)
-  const RE ax = RF::sub(RF::scale(X.x, S.s), RF::scale(S.x, X.s)), ay = RF::sub(RF::scale(X.y, S.s), RF::scale(S.y, X.s));
-  const RE bx = RF::sub(RF::scale(C.x, S.s), RF::scale(S.x, C.s)), by = RF::sub(RF::scale(C.y, S.s), RF::scale(S.y, C.s));
-  const bool zero = RF::sub(u.field().mul(ax, by), u.field().mul(ay, bx)).is_zero();
+  const FieldElem ax = Field::sub(Field::scale(X.x, S.s), Field::scale(S.x, X.s)), ay = Field::sub(Field::scale(X.y, S.s), Field::scale(S.y, X.s));
+  const FieldElem bx = Field::sub(Field::scale(C.x, S.s), Field::scale(S.x, C.s)), by = Field::sub(Field::scale(C.y, S.s), Field::scale(S.y, C.s));
+  const bool zero = Field::sub(u.field().mul(ax, by), u.field().mul(ay, bx)).is_zero();
   return zero && !u.field().overflowed();
 }
 
 template <class N>
 auto Engine<N>::offer_tie_is_zero(std::int32_t a, std::int32_t b) -> bool {
   if (s_.roots_supplied() || a < 0 || b < 0) return false;
-  const DR &ra = drs_[static_cast<size_t>(a)], &rb = drs_[static_cast<size_t>(b)];
-  if (ra.kind != DR::kApex || rb.kind != DR::kApex) return false;
+  const DistanceRecord &ra = drs_[static_cast<size_t>(a)], &rb = drs_[static_cast<size_t>(b)];
+  if (ra.kind != DistanceRecord::kApex || rb.kind != DistanceRecord::kApex) return false;
   // one record extended, or two zeros (the roots of a point source)
   const std::int32_t pa = parent_dr(a), pb = parent_dr(b);
-  auto is_zero_record = [&](std::int32_t r) { return r >= 0 && drs_[static_cast<size_t>(r)].kind == DR::kAtSource; };
+  auto is_zero_record = [&](std::int32_t r) { return r >= 0 && drs_[static_cast<size_t>(r)].kind == DistanceRecord::kAtSource; };
   if (pa != pb && !(is_zero_record(pa) && is_zero_record(pb))) return false;
   ToNearest n;
   std::vector<std::int32_t> ca, cb;
   if (!direct_chain(ra.a, ca) || !direct_chain(rb.a, cb)) return false;
   const Index ha = hist_[static_cast<size_t>(ra.a)].h, hb = hist_[static_cast<size_t>(rb.a)].h;
   std::vector<Index> faces = {m_.face(ha), m_.face(hb)};
-  Unfolding::faces_of(*this, ca, faces);
-  Unfolding::faces_of(*this, cb, faces);
-  const Unfolding u(*this, faces);
+  FieldFrames::faces_of(*this, ca, faces);
+  FieldFrames::faces_of(*this, cb, faces);
+  const FieldFrames u(*this, faces);
   if (!u.ok()) return false;
   // |C − S|² = N / (4·s²·L2) (frames are scaled by √L2) with N the squared
   // norm of 2s·(C − S) = (cx2·s − 2x, cy2·s − 2y)
-  auto numerator = [&](const RP& S, Index h) {
-    const RP C = u.apex(h);
-    const RE dx = RF::sub(RF::scale(C.x, S.s), RF::scale(S.x, C.s)), dy = RF::sub(RF::scale(C.y, S.s), RF::scale(S.y, C.s));
-    return RF::add(u.field().mul(dx, dx), u.field().mul(dy, dy));
+  auto numerator = [&](const FieldPoint& S, Index h) {
+    const FieldPoint C = u.apex(h);
+    const FieldElem dx = Field::sub(Field::scale(C.x, S.s), Field::scale(S.x, C.s)), dy = Field::sub(Field::scale(C.y, S.s), Field::scale(S.y, C.s));
+    return Field::add(u.field().mul(dx, dx), u.field().mul(dy, dy));
   };
-  const RP Sa = u.image(ca), Sb = u.image(cb);
+  const FieldPoint Sa = u.image(ca), Sb = u.image(cb);
   // N_a / (4 sa² L2a) = N_b / (4 sb² L2b)  ⇔  N_a·sb²·L2b − N_b·sa²·L2a = 0
   const mpz_class fa = Sb.s * Sb.s * u.sq(hb), fb = Sa.s * Sa.s * u.sq(ha);
-  const bool zero = RF::sub(RF::scale(numerator(Sa, ha), fa), RF::scale(numerator(Sb, hb), fb)).is_zero();
+  const bool zero = Field::sub(Field::scale(numerator(Sa, ha), fa), Field::scale(numerator(Sb, hb), fb)).is_zero();
   return zero && !u.field().overflowed();
 }
 
@@ -141,12 +141,12 @@ auto Engine<N>::terms_tie(std::int32_t a, std::int32_t b) -> bool {
 template <class N>
 auto Engine<N>::collinear_tie(const std::vector<std::int32_t>& apex, const std::vector<std::int32_t>& edges) -> bool {
   if (apex.size() != 1 || edges.empty() || s_.roots_supplied()) return false;
-  if (drs_[static_cast<size_t>(apex[0])].kind != DR::kApex) return false;
+  if (drs_[static_cast<size_t>(apex[0])].kind != DistanceRecord::kApex) return false;
   Expr run(0);
   for (std::int32_t k : edges) {
-    const DR& r = drs_[static_cast<size_t>(k)];
-    if (r.kind != DR::kEdge) return false;
-    run = run + exact::sqrt(sqE(r.b));
+    const DistanceRecord& r = drs_[static_cast<size_t>(k)];
+    if (r.kind != DistanceRecord::kEdge) return false;
+    run = run + exact::sqrt(exact_sq(r.b));
   }
   std::optional<Expr> Q = term_square(apex[0]);
   if (!Q) return false;
@@ -173,15 +173,15 @@ auto Engine<N>::two_term_tie(const std::vector<std::int32_t>& one, const std::ve
 
 template <class N>
 auto Engine<N>::term_square(std::int32_t k) -> std::optional<Expr> {
-  const DR& r = drs_[static_cast<size_t>(k)];
-  if (r.kind == DR::kEdge) return sqE(r.b);
-  if (r.kind != DR::kApex) return std::nullopt;
+  const DistanceRecord& r = drs_[static_cast<size_t>(k)];
+  if (r.kind == DistanceRecord::kEdge) return exact_sq(r.b);
+  if (r.kind != DistanceRecord::kApex) return std::nullopt;
   const Image<Expr>& w = exact_image(r.a);
   const Index h = hist_[static_cast<size_t>(r.a)].h;
   Expr cx, cy;
-  geoE_.apex_of(h, cx, cy);
+  geo_exact_.apex_of(h, cx, cy);
   const Expr dx = cx - w.x, dy = cy - w.y;
-  return (dx * dx + dy * dy) / sqE(h);
+  return (dx * dx + dy * dy) / exact_sq(h);
 }
 
 #define SYSTOLE_ENGINE_INSTANTIATE(N) \

@@ -10,7 +10,7 @@
 namespace systole::geodesic::engine {
 
 template <class N>
-inline auto Engine<N>::offer_vertex(Index v, const T& d, int src, Prov how, std::int32_t dr) -> bool {
+inline auto Engine<N>::offer_vertex(Index v, const T& d, int src, Provenance how, std::int32_t dr) -> bool {
   auto& cur = dist_[static_cast<size_t>(v)];
   if (cur) {
     T diff = d - *cur;
@@ -35,7 +35,7 @@ inline auto Engine<N>::offer_vertex(Index v, const T& d, int src, Prov how, std:
 }
 
 template <class N>
-inline auto Engine<N>::offer_query(size_t i, const T& d, int src, Prov how, std::int32_t dr) -> void {
+inline auto Engine<N>::offer_query(size_t i, const T& d, int src, Provenance how, std::int32_t dr) -> void {
   auto& cur = qdist_[i];
   if (cur) {
     T diff = d - *cur;
@@ -57,20 +57,20 @@ inline auto Engine<N>::face_source(Index h0, const Weights& w, int src) -> void 
     T sx, sy;
     point_image(geo_, g, wk, sx, sy);
     const T& L2 = geo_.sq(g);
-    Prov how{Prov::kFromPoint, src};
+    Provenance how{Provenance::kFromPoint, src};
     // (the ways in, for continuation_sector: in frame(g) face(h) lies
     // below the axis; at tip(h) = (0, 0) the corner of next(h) turns from
     // the apex to +x, at origin(h) = (L2, 0) the corner of h from −x to the apex)
-    if (offer_vertex(m_.tip(h), frame_length(sx, sy, L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 0}))) {
+    if (offer_vertex(m_.tip(h), frame_length(sx, sy, L2), src, how, new_dr({DistanceRecord::kPointCorner, src, h0, k, 0}))) {
       T ax, ay;
       geo_.right_apex(g, ax, ay);
       point_ways_.push_back({m_.tip(h), m_.next(h), ax * sx + ay * sy, ax * sy - ay * sx});
     }
     T dx = sx - L2;
-    if (offer_vertex(m_.origin(h), frame_length(dx, sy, L2), src, how, new_dr({DR::kPointCorner, src, h0, k, 1})))
+    if (offer_vertex(m_.origin(h), frame_length(dx, sy, L2), src, how, new_dr({DistanceRecord::kPointCorner, src, h0, k, 1})))
       point_ways_.push_back({m_.origin(h), h, L2 - sx, -sy});
     if (!m_.is_boundary(g)) {
-      std::int32_t hr = new_root({-1, g, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, -1 - src, new_dr({DR::kAtSource}), h0);
+      std::int32_t hr = new_root({-1, g, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, -1 - src, new_dr({DistanceRecord::kAtSource}), h0);
       add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0, 1, 0);  // root 0: σ = 0
     }
   }
@@ -108,14 +108,14 @@ inline auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool
     T diff = through(v, v.p1, g) - (*dist_[static_cast<size_t>(X)] + times_pos(v.p1, len(m_.edge(g))));
     auto exact = [&] {
       const Expr p1 = exact_end(hist, false, v.p1);
-      return exact_difference(sigma_dr(hist), through_local(exact_image(hist), p1, sqE(g)), dr_[static_cast<size_t>(X)],
-                              p1 * exact::sqrt(sqE(g)));
+      return exact_difference(sigma_dr(hist), through_local(exact_image(hist), p1, exact_sq(g)), dr_[static_cast<size_t>(X)],
+                              p1 * exact::sqrt(exact_sq(g)));
     };
     auto ball = [&] {
       ToNearest n;
       const exact::Ball p1 = ball_end(hist, false, v.p1);
-      return ball_difference(sigma_dr(hist), through_local(ball_image(hist), p1, geoB_.sq(g)), dr_[static_cast<size_t>(X)],
-                             p1 * sqrt(geoB_.sq(g)));
+      return ball_difference(sigma_dr(hist), through_local(ball_image(hist), p1, geo_ball_.sq(g)), dr_[static_cast<size_t>(X)],
+                             p1 * sqrt(geo_ball_.sq(g)));
     };
     if (decide(diff, ball, exact) > 0) return true;
   }
@@ -123,14 +123,14 @@ inline auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool
     T diff = through(v, v.p0, g) - (*dist_[static_cast<size_t>(Y)] + times_pos(N::one() - v.p0, len(m_.edge(g))));
     auto exact = [&] {
       const Expr p0 = exact_end(hist, true, v.p0);
-      return exact_difference(sigma_dr(hist), through_local(exact_image(hist), p0, sqE(g)), dr_[static_cast<size_t>(Y)],
-                              (Expr(1) - p0) * exact::sqrt(sqE(g)));
+      return exact_difference(sigma_dr(hist), through_local(exact_image(hist), p0, exact_sq(g)), dr_[static_cast<size_t>(Y)],
+                              (Expr(1) - p0) * exact::sqrt(exact_sq(g)));
     };
     auto ball = [&] {
       ToNearest n;
       const exact::Ball p0 = ball_end(hist, true, v.p0);
-      return ball_difference(sigma_dr(hist), through_local(ball_image(hist), p0, geoB_.sq(g)), dr_[static_cast<size_t>(Y)],
-                             (exact::Ball(1) - p0) * sqrt(geoB_.sq(g)));
+      return ball_difference(sigma_dr(hist), through_local(ball_image(hist), p0, geo_ball_.sq(g)), dr_[static_cast<size_t>(Y)],
+                             (exact::Ball(1) - p0) * sqrt(geo_ball_.sq(g)));
     };
     if (decide(diff, ball, exact) > 0) return true;
   }
@@ -240,14 +240,14 @@ inline auto Engine<N>::propagate_list(Index h) -> void {
       T scale = (cx - v.sx) * (cx - v.sx) + (cy - v.sy) * (cy - v.sy) + L2 * L2;
       if (N::grazes(or0, scale) || N::grazes(or1, scale)) {
         T dx = cx - v.sx, dy = cy - v.sy;
-        offer_vertex(C, v.sigma + flen(dx, dy, h), it.w.src, {Prov::kWindow, it.w.hist},
-                     new_dr({DR::kApex, it.w.hist}));
+        offer_vertex(C, v.sigma + frame_length_to(dx, dy, h), it.w.src, {Provenance::kWindow, it.w.hist},
+                     new_dr({DistanceRecord::kApex, it.w.hist}));
       }
       continue;
     }
     T dx = cx - v.sx, dy = cy - v.sy;
-    it.to_apex = v.sigma + flen(dx, dy, h);
-    if (offer_vertex(C, it.to_apex, it.w.src, {Prov::kWindow, it.w.hist}, new_dr({DR::kApex, it.w.hist}))) {
+    it.to_apex = v.sigma + frame_length_to(dx, dy, h);
+    if (offer_vertex(C, it.to_apex, it.w.src, {Provenance::kWindow, it.w.hist}, new_dr({DistanceRecord::kApex, it.w.hist}))) {
       sep_h_[Cs] = h;
       sep_hist_[Cs] = it.w.hist;
       sep_sp_[Cs] = geo_.hit(v.sx, v.sy, cx, cy, L2);
@@ -377,7 +377,7 @@ inline auto Engine<N>::bent_to_apex(Index h, const Item& it, const T& cx, const 
   const T& L2 = geo_.sq(h);
   const T& p = it.o0 > 0 ? v.p0 : v.p1;
   T dx = cx - times_pos(p, L2);
-  return through(v, p, h) + flen(dx, cy, h);
+  return through(v, p, h) + frame_length_to(dx, cy, h);
 }
 
 template <class N>
@@ -426,8 +426,8 @@ inline auto Engine<N>::offer_queries(Index h, const Window& w) -> void {
     if (N::decide(geo_.orient(v.sx, v.sy, p0x, qx, qy), [&] { return qexact(true); }, st_) <= 0 &&
         N::decide(geo_.orient(v.sx, v.sy, p1x, qx, qy), [&] { return qexact(false); }, st_) >= 0) {
       T dx = qx - v.sx, dy = qy - v.sy;
-      offer_query(q.index, v.sigma + frame_length(dx, dy, L2), w.src, {Prov::kWindow, w.hist},
-                  new_dr({DR::kQueryWindow, w.hist, static_cast<std::int32_t>(q.index)}));
+      offer_query(q.index, v.sigma + frame_length(dx, dy, L2), w.src, {Provenance::kWindow, w.hist},
+                  new_dr({DistanceRecord::kQueryWindow, w.hist, static_cast<std::int32_t>(q.index)}));
     }
   }
 }
@@ -477,8 +477,8 @@ inline auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Wi
 }
 
 #define SYSTOLE_ENGINE_INSTANTIATE(N) \
-  template auto Engine<N>::offer_vertex(Index v, const T& d, int src, Prov how, std::int32_t dr) -> bool; \
-  template auto Engine<N>::offer_query(size_t i, const T& d, int src, Prov how, std::int32_t dr) -> void; \
+  template auto Engine<N>::offer_vertex(Index v, const T& d, int src, Provenance how, std::int32_t dr) -> bool; \
+  template auto Engine<N>::offer_query(size_t i, const T& d, int src, Provenance how, std::int32_t dr) -> void; \
   template auto Engine<N>::face_source(Index h0, const Weights& w, int src) -> void; \
   template auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool; \
   template auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn) -> void; \
