@@ -4,8 +4,8 @@
 // distance unfolded from the other end (a true tie) and with a rational
 // 1e-30 away (a near tie). Both use the same unfolding formula.
 //   ./build/bench/bench_exact --benchmark_counters_tabular=true
-#include <benchmark/benchmark.h>
 #include <CGAL/CORE_Expr.h>
+#include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <set>
@@ -45,7 +45,9 @@ std::vector<Index> strip(const geometry::Surface& s, Index h0, int faces) {
 }
 
 // The unfolding of geometry/layout.cpp, for CORE::Expr.
-CORE::Expr core_q(const exact::Rational& q) { return CORE::Expr(CORE::BigRat(q.get_mpq_t())); }
+CORE::Expr core_q(const exact::Rational& q) {
+  return CORE::Expr(CORE::BigRat(q.get_mpq_t()));
+}
 CORE::Expr core_unfold(const geometry::Surface& s, Index h0, const std::vector<Index>& crossed) {
   const auto& m = s.mesh();
   struct P {
@@ -108,7 +110,8 @@ void near_tie_core(benchmark::State& st, const std::string& which) {
   Case c = make_case(which, static_cast<int>(st.range(0)));
   for (auto _ : st) {
     CORE::Expr d = core_unfold(c.s, c.h0, c.crossed);
-    CORE::Expr target = d + CORE::Expr(CORE::BigRat(1, 1)) / CORE::Expr(CORE::BigRat(mpq_class("1000000000000000000000000000000").get_mpq_t()));
+    CORE::Expr target =
+        d + CORE::Expr(CORE::BigRat(1, 1)) / CORE::Expr(CORE::BigRat(mpq_class("1000000000000000000000000000000").get_mpq_t()));
     benchmark::DoNotOptimize((d - target).sign());
   }
   st.counters["faces"] = static_cast<double>(c.crossed.size() + 1);
@@ -120,7 +123,8 @@ void tie_systole(benchmark::State& st) {
     geometry::Unfolding u = geometry::unfold_strip(c.s, c.h0, c.crossed);
     exact::Expr d = u.squared_distance(0, u.points.size() - 1);
     exact::Expr d2 = u.squared_distance(0, u.points.size() - 1) * exact::Expr(3) / exact::Expr(3) + exact::Expr(0);
-    benchmark::DoNotOptimize(exact::compare(d, d2 + exact::sqrt(exact::Expr(2)) * exact::sqrt(exact::Expr(3)) - exact::sqrt(exact::Expr(6))));
+    benchmark::DoNotOptimize(
+        exact::compare(d, d2 + exact::sqrt(exact::Expr(2)) * exact::sqrt(exact::Expr(3)) - exact::sqrt(exact::Expr(6))));
   }
   st.counters["faces"] = static_cast<double>(c.crossed.size() + 1);
 }

@@ -23,11 +23,11 @@
 #include <ctime>
 #include <map>
 
+#include "bench_support.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/io/input.hpp"
 #include "systole/io/writers.hpp"
-#include "bench_support.hpp"
 
 using namespace systole;
 using bench::measure;
@@ -43,15 +43,18 @@ int main(int argc, char** argv) {
   int exact_limit = 120, rounds = 0;  // 0: by the time the rounds take
   std::vector<std::string> names;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--exact-limit") && i + 1 < argc) exact_limit = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc) rounds = (std::max)(1, std::atoi(argv[++i]));
-    else names.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--exact-limit") && i + 1 < argc)
+      exact_limit = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
+      rounds = (std::max)(1, std::atoi(argv[++i]));
+    else
+      names.push_back(argv[i]);
   }
   constexpr double kOneRoundAbove = 60;  // CGAL CPU seconds past which a mesh gets one round
   if (names.empty()) names = {"fandisk", "camel", "armadillo", "bunny00", "armadillo+sub", "armadillo+sub+sub"};
   const std::string dir = SYSTOLE_SHARED_MESHES;
-  std::printf("%-20s %8s | %10s %8s | %10s %8s %6s | %10s %8s | %s\n", "mesh", "faces", "fast s", "KB/face", "exact s",
-              "KB/face", "esc%", "CGAL s", "KB/face", "CGAL/fast  CGAL/exact");
+  std::printf("%-20s %8s | %10s %8s | %10s %8s %6s | %10s %8s | %s\n", "mesh", "faces", "fast s", "KB/face", "exact s", "KB/face", "esc%",
+              "CGAL s", "KB/face", "CGAL/fast  CGAL/exact");
   for (const std::string& name : names) {
     std::string base = name.substr(0, name.find('+'));
     io::MeshData md = io::read_mesh(dir + "/" + base + ".off");
@@ -79,13 +82,17 @@ int main(int argc, char** argv) {
       if (mode == geodesic::Mode::kExact) {
         auto& c = exact::decision_counters();
         if (report) {
-          std::fprintf(stderr, "  %s exact: %zu windows, %zu interval-undecided comparisons decided exactly (%zu ties proven directly), %zu windows re-tightened; general exact decisions: %llu (%llu beyond doubles, %llu probabilistic), %zu undecided ties\n",
-                       name.c_str(), d.stats.windows_created, d.stats.replays, d.stats.direct_ties, d.stats.refreshes, (unsigned long long)c.total(),
-                       (unsigned long long)c.escalated(), (unsigned long long)c.probabilistic(), d.stats.undecided);
+          std::fprintf(
+              stderr,
+              "  %s exact: %zu windows, %zu interval-undecided comparisons decided exactly (%zu ties proven directly), %zu windows "
+              "re-tightened; general exact decisions: %llu (%llu beyond doubles, %llu probabilistic), %zu undecided ties\n",
+              name.c_str(), d.stats.windows_created, d.stats.replays, d.stats.direct_ties, d.stats.refreshes, (unsigned long long)c.total(),
+              (unsigned long long)c.escalated(), (unsigned long long)c.probabilistic(), d.stats.undecided);
         }
         return sum + 1e-300 * double(c.escalated()) / double(c.total() + 1);
       }
-      if (report) std::fprintf(stderr, "  %s fast: %zu windows, %zu saddles\n", name.c_str(), d.stats.windows_created, d.stats.saddle_vertices);
+      if (report)
+        std::fprintf(stderr, "  %s fast: %zu windows, %zu saddles\n", name.c_str(), d.stats.windows_created, d.stats.saddle_vertices);
       return sum;
     };
     Result fast, ex, cg;
@@ -94,8 +101,7 @@ int main(int argc, char** argv) {
     constexpr double kRoundsBudget = 20;  // CPU seconds of one mesh's rounds, past which no more start
     double spent = 0;
     int done = 0;  // rounds run
-    for (int round = 0; rounds ? round < rounds : round < kMinRounds || (round < kMaxRounds && spent < kRoundsBudget);
-         ++round) {
+    for (int round = 0; rounds ? round < rounds : round < kMinRounds || (round < kMaxRounds && spent < kRoundsBudget); ++round) {
       const Result rf = measure([&](double* v) { v[0] = ours(geodesic::Mode::kFast); }, 0);
       fast = bench::best_of(fast, rf);
       spent += (std::max)(rf.cpu, 0.0);
@@ -106,17 +112,17 @@ int main(int argc, char** argv) {
       }
       report = false;
       const Result rc = measure(
-                                  [&](double* out) {
-                                    CgalMesh cm;
-                                    CGAL::IO::read_polygon_mesh(off, cm);
-                                    bench::restart_clock();  // reading text is not CGAL's job (ours starts from a built surface too)
-                                    SP sp(cm);
-                                    sp.add_source_point(*vertices(cm).begin());
-                                    double sum = 0;
-                                    for (auto v : vertices(cm)) sum += sp.shortest_distance_to_source_points(v).first;
-                                    out[0] = sum;
-                                  },
-                                  0);
+          [&](double* out) {
+            CgalMesh cm;
+            CGAL::IO::read_polygon_mesh(off, cm);
+            bench::restart_clock();  // reading text is not CGAL's job (ours starts from a built surface too)
+            SP sp(cm);
+            sp.add_source_point(*vertices(cm).begin());
+            double sum = 0;
+            for (auto v : vertices(cm)) sum += sp.shortest_distance_to_source_points(v).first;
+            out[0] = sum;
+          },
+          0);
       cg = bench::best_of(cg, rc);
       ++done;
       spent += (std::max)(rc.cpu, 0.0);
@@ -125,8 +131,10 @@ int main(int argc, char** argv) {
     std::remove(off.c_str());
     auto kb = [&](const Result& r) { return r.rss_kb / F; };
     char exs[32], exr[32];
-    if (ex.timed_out) std::snprintf(exs, sizeof exs, "%s", F <= kExactMaxFaces ? ">limit" : "skipped"), std::snprintf(exr, sizeof exr, "-");
-    else std::snprintf(exs, sizeof exs, "%.3f", ex.cpu), std::snprintf(exr, sizeof exr, "%.2f", cg.cpu / ex.cpu);
+    if (ex.timed_out)
+      std::snprintf(exs, sizeof exs, "%s", F <= kExactMaxFaces ? ">limit" : "skipped"), std::snprintf(exr, sizeof exr, "-");
+    else
+      std::snprintf(exs, sizeof exs, "%.3f", ex.cpu), std::snprintf(exr, sizeof exr, "%.2f", cg.cpu / ex.cpu);
     std::printf("%-20s %8.0f | %10.3f %8.2f | %10s %8.2f %6s | %10.3f %8.2f | %6.2f     %s   (sum diff %.2e, %d rounds)\n", name.c_str(), F,
                 fast.cpu, kb(fast), exs, kb(ex), "", cg.cpu, kb(cg), cg.cpu / fast.cpu, exr,
                 std::fabs(fast.value[0] - cg.value[0]) / cg.value[0], done);

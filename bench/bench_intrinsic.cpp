@@ -30,13 +30,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   bool subdivision = true;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--no-subdivision")) subdivision = false;
-    else names.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--no-subdivision"))
+      subdivision = false;
+    else
+      names.push_back(argv[i]);
   }
   if (names.empty()) names = {"fandisk", "bunny00", "armadillo+loop+loop+split3"};
   const std::string dir = SYSTOLE_SHARED_MESHES;
-  std::printf("%-28s %8s | %8s %8s %8s %8s | %8s %8s | %8s | %9s %8s\n", "mesh", "faces", "flips", "iDT s", "KB/face",
-              "exact%", "CGAL s", "KB/face", "CGAL/iDT", "subdiv s", "KB/face");
+  std::printf("%-28s %8s | %8s %8s %8s %8s | %8s %8s | %8s | %9s %8s\n", "mesh", "faces", "flips", "iDT s", "KB/face", "exact%", "CGAL s",
+              "KB/face", "CGAL/iDT", "subdiv s", "KB/face");
   for (const std::string& name : names) {
     std::string base = name.substr(0, name.find('+'));
     io::MeshData md = bench::refine_by_name(io::read_mesh(dir + "/" + base + ".off"), name);
@@ -54,10 +56,12 @@ int main(int argc, char** argv) {
           v[0] = double(st.flips);
           v[1] = 100.0 * double(c.exact_decisions) / double(c.exact_decisions + c.interval_decisions);
           v[2] = double(t.max_normal_coordinate().bit_length());
-          std::fprintf(stderr, "  %s: %llu flips, %llu predicates by intervals, %llu exact, %llu lengths unfolded (%llu faces), %llu tightened, min angle %s -> %s\n",
+          std::fprintf(stderr,
+                       "  %s: %llu flips, %llu predicates by intervals, %llu exact, %llu lengths unfolded (%llu faces), %llu tightened, "
+                       "min angle %s -> %s\n",
                        name.c_str(), (unsigned long long)st.flips, (unsigned long long)c.interval_decisions,
-                       (unsigned long long)c.exact_decisions, (unsigned long long)c.unfolded_lengths,
-                       (unsigned long long)c.faces_unfolded, (unsigned long long)c.tightened, geometry::degrees_text(st.min_angle_before).c_str(),
+                       (unsigned long long)c.exact_decisions, (unsigned long long)c.unfolded_lengths, (unsigned long long)c.faces_unfolded,
+                       (unsigned long long)c.tightened, geometry::degrees_text(st.min_angle_before).c_str(),
                        geometry::degrees_text(st.min_angle_after).c_str());
         },
         0);
@@ -83,9 +87,9 @@ int main(int argc, char** argv) {
           },
           0);
     std::remove(off.c_str());
-    std::printf("%-28s %8.0f | %8.0f %8.3f %8.2f %7.2f%% | %8.3f %8.2f | %8.2f | %9.3f %8.2f\n", name.c_str(), F,
-                ours.value[0], ours.cpu, double(ours.extra_kb) / F, ours.value[1], cg.value[0], double(cg.extra_kb) / F,
-                cg.value[0] / ours.cpu, subdivision ? sub.value[0] : -1.0, subdivision ? double(sub.extra_kb) / F : 0.0);
+    std::printf("%-28s %8.0f | %8.0f %8.3f %8.2f %7.2f%% | %8.3f %8.2f | %8.2f | %9.3f %8.2f\n", name.c_str(), F, ours.value[0], ours.cpu,
+                double(ours.extra_kb) / F, ours.value[1], cg.value[0], double(cg.extra_kb) / F, cg.value[0] / ours.cpu,
+                subdivision ? sub.value[0] : -1.0, subdivision ? double(sub.extra_kb) / F : 0.0);
     std::fflush(stdout);
   }
   return 0;

@@ -48,8 +48,8 @@ inline io::MeshData subdivide(const io::MeshData& in) {
 /// Loop subdivision (Loop 1987) of a closed or bordered triangle mesh, in
 /// exact rationals (every weight is rational).
 inline io::MeshData loop_subdivide(const io::MeshData& in) {
-  using geometry::Point3;
   using exact::Rational;
+  using geometry::Point3;
   const size_t V = in.positions.size();
   std::map<std::pair<Index, Index>, std::vector<Index>> opposite;  // edge -> opposite corners
   for (auto& t : in.polygons)
@@ -125,9 +125,12 @@ inline io::MeshData refine_by_name(io::MeshData md, const std::string& name) {
   while (pos != std::string::npos) {
     size_t next = name.find('+', pos + 1);
     std::string op = name.substr(pos + 1, next == std::string::npos ? std::string::npos : next - pos - 1);
-    if (op == "sub") md = subdivide(md);
-    else if (op == "loop") md = loop_subdivide(md);
-    else if (op == "split3") md = split3(md);
+    if (op == "sub")
+      md = subdivide(md);
+    else if (op == "loop")
+      md = loop_subdivide(md);
+    else if (op == "split3")
+      md = split3(md);
     else {
       std::fprintf(stderr, "unknown mesh operation +%s\n", op.c_str());
       std::exit(2);
@@ -148,8 +151,8 @@ inline long rss_kb(const char* field = "VmRSS:") {
 
 struct Result {
   double cpu = -1;
-  long rss_kb = 0;        // the child's peak resident memory
-  long extra_kb = 0;      // its peak minus what it had at the start (inherited data)
+  long rss_kb = 0;    // the child's peak resident memory
+  long extra_kb = 0;  // its peak minus what it had at the start (inherited data)
   double value[4] = {0, 0, 0, 0};
   bool timed_out = false;
 };
@@ -181,7 +184,9 @@ inline std::clock_t& clock_start() {
   static std::clock_t c0 = 0;
   return c0;
 }
-inline void restart_clock() { clock_start() = std::clock(); }
+inline void restart_clock() {
+  clock_start() = std::clock();
+}
 
 /// Runs body(values) in a forked child with an optional time limit; body
 /// fills up to four numbers to report and its CPU time is measured (from the

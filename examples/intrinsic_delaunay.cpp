@@ -17,8 +17,8 @@ int main() {
   geometry::Surface fib = io::to_surface(builtin::make("fibonacci-torus", {{"n", "60"}}).input);
   intrinsic::IntrinsicTriangulation t(fib, /*per_input_edge_counts=*/true);
   intrinsic::DelaunayStats st = intrinsic::flip_to_delaunay(t);
-  std::cout << "T(60): " << st.flips << " flips, min angle " << geometry::degrees_text(st.min_angle_before) << " -> " << geometry::degrees_text(st.min_angle_after)
-            << " degrees\n";
+  std::cout << "T(60): " << st.flips << " flips, min angle " << geometry::degrees_text(st.min_angle_before) << " -> "
+            << geometry::degrees_text(st.min_angle_after) << " degrees\n";
   for (mesh::Index e = 0; e < t.mesh().num_edges(); ++e) {
     std::cout << "  edge " << e << ": squared length " << t.exact_squared_length(e).to_string() << ", crosses";
     for (auto& [a, k] : t.crossings_per_input_edge(e)) std::cout << " input edge " << a << " x" << k.to_string();
@@ -31,8 +31,8 @@ int main() {
   for (mesh::Index e = 0; e < idt.mesh().num_edges(); ++e) {
     if (idt.shared(e)) continue;
     intrinsic::InputCurve c = intrinsic::trace_edge(idt, 2 * e);
-    std::cout << "torus: intrinsic edge " << e << " crosses input edge " << c.points[1].element << " at t = "
-              << c.points[1].t.decimal(25) << "\n";
+    std::cout << "torus: intrinsic edge " << e << " crosses input edge " << c.points[1].element << " at t = " << c.points[1].t.decimal(25)
+              << "\n";
     break;
   }
   geodesic::Options opt;
@@ -40,7 +40,6 @@ int main() {
   geodesic::DistanceField d = dg.solve({geometry::SurfacePoint::vertex(0)}, opt);
   const geodesic::Path& p = d.target_paths[0];
   std::cout << "torus: shortest path 0 -> " << opt.targets[0] << " has length " << p.length.decimal(25) << " and crosses "
-            << p.edges_crossed.size() << " input edges (computed on the iDT, " << dg.delaunay_stats().flips
-            << " flips)\n";
+            << p.edges_crossed.size() << " input edges (computed on the iDT, " << dg.delaunay_stats().flips << " flips)\n";
   return 0;
 }

@@ -9,10 +9,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <dirent.h>
 #include <cctype>
 #include <cstddef>
 #include <cstdint>
-#include <dirent.h>
 #include <fstream>
 #include <sstream>
 #include <string>

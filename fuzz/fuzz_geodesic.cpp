@@ -8,15 +8,15 @@
 // systole::Error may escape; a failed oracle aborts.
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <cstdlib>
+#include <vector>
 
+#include "fuzz_common.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/geometry/angles.hpp"
 #include "systole/io/input.hpp"
-#include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace systole;
@@ -76,8 +76,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           continue;
         }
         if (std::isfinite(got) && std::fabs(got - full) > 1e-12 * (1 + full)) std::abort();  // a tentative value
-        if (full < ro.radius * (1 - 1e-9) && !std::isfinite(got)) std::abort();           // a vertex within, missing
-        if (full > ro.radius * (1 + 1e-9) + 1e-300 && std::isfinite(got)) std::abort();   // a vertex beyond, given
+        if (full < ro.radius * (1 - 1e-9) && !std::isfinite(got)) std::abort();              // a vertex within, missing
+        if (full > ro.radius * (1 + 1e-9) + 1e-300 && std::isfinite(got)) std::abort();      // a vertex beyond, given
       }
       for (mesh::Index e = 0; e < m.num_edges(); ++e) {
         double len = std::sqrt(s.squared_length(e).to_double());

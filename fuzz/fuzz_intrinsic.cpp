@@ -1,7 +1,6 @@
 #include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  return systole::fuzz::run(data, size, [](const std::string& b) {
-    return systole::io::input_from_intrinsic(systole::io::parse_intrinsic(b, "fuzz.json"));
-  });
+  return systole::fuzz::run(
+      data, size, [](const std::string& b) { return systole::io::input_from_intrinsic(systole::io::parse_intrinsic(b, "fuzz.json")); });
 }

@@ -5,11 +5,11 @@
 // a broken invariant (std::logic_error) or a crash is a finding.
 #include <cstdlib>
 
+#include "fuzz_common.hpp"
 #include "systole/errors.hpp"
 #include "systole/intrinsic/common_subdivision.hpp"
 #include "systole/intrinsic/delaunay.hpp"
 #include "systole/io/input.hpp"
-#include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace systole;

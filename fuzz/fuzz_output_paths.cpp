@@ -46,8 +46,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string cur;
   for (size_t i = 0; i < size; ++i) {
     const char c = static_cast<char>(data[i]);
-    if (c == '\n') names.push_back(cur), cur.clear();
-    else if (c != '\0') cur += c;
+    if (c == '\n')
+      names.push_back(cur), cur.clear();
+    else if (c != '\0')
+      cur += c;
   }
   names.push_back(cur);
   if (names.size() > 6) return 0;

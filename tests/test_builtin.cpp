@@ -15,7 +15,9 @@ using geometry::Surface;
 using mesh::Index;
 
 namespace {
-Surface surf(const std::string& kind, builtin::Params p = {}) { return io::to_surface(builtin::make(kind, p).input); }
+Surface surf(const std::string& kind, builtin::Params p = {}) {
+  return io::to_surface(builtin::make(kind, p).input);
+}
 long genus(const Surface& s) {
   const auto& m = s.mesh();
   long chi = long(m.num_vertices()) - m.num_edges() + m.num_faces();

@@ -1,12 +1,12 @@
 // The `systole` command end to end: exit codes, outputs, messages.
 #include <gtest/gtest.h>
 
+#include <gmpxx.h>
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <gmpxx.h>
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 using systole::test::CliRun;
-CliRun run(const std::string& args) { return systole::test::run_cli(args); }
+CliRun run(const std::string& args) {
+  return systole::test::run_cli(args);
+}
 }  // namespace
 
 TEST(Cli, InfoDefaultSurfaceIsGenusTwo) {
@@ -29,7 +31,8 @@ TEST(Cli, InfoDefaultSurfaceIsGenusTwo) {
 }
 
 TEST(Cli, InfoOnSharedMeshes) {
-  const std::pair<const char*, int> cases[] = {{"elephant.off", 3}, {"cheese.off", 133}, {"knot1.off", 1}, {"eight.off", 2}, {"3torus.off", 3}};
+  const std::pair<const char*, int> cases[] = {
+      {"elephant.off", 3}, {"cheese.off", 133}, {"knot1.off", 1}, {"eight.off", 2}, {"3torus.off", 3}};
   for (auto [name, genus] : cases) {
     SYSTOLE_REQUIRE_SHARED(name);
     CliRun r = run("info --json " + systole::test::shared_mesh(name));
@@ -165,9 +168,9 @@ TEST(Cli, FastModeNotesNeedles) {
   CliRun d = run("distance builtin:fibonacci-torus:n=15 --source v:0 --fast --json");
   ASSERT_EQ(d.code, 0) << d.out;
   EXPECT_NE(d.out.find("systole: note:"), std::string::npos);
-  for (const char* quiet : {"distance builtin:fibonacci-torus:n=15 --source v:0 --json",
-                            "distance builtin:fibonacci-torus:n=8 --source v:0 --fast --json",
-                            "distance builtin:grid --source v:0 --fast --json"}) {
+  for (const char* quiet :
+       {"distance builtin:fibonacci-torus:n=15 --source v:0 --json", "distance builtin:fibonacci-torus:n=8 --source v:0 --fast --json",
+        "distance builtin:grid --source v:0 --fast --json"}) {
     CliRun q = run(quiet);
     ASSERT_EQ(q.code, 0) << q.out;
     EXPECT_EQ(q.out.find("note:"), std::string::npos) << quiet;

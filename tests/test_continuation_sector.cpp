@@ -34,7 +34,9 @@ Result run(const std::vector<double>& angles, std::size_t j, double beta, bool b
   for (std::size_t c = 0; c < angles.size(); ++c) r.dirs.push_back(d::sector_in_corner(c, j, boundary, s1, s2));
   return r;
 }
-std::vector<char> chars(std::initializer_list<int> v) { return std::vector<char>(v.begin(), v.end()); }
+std::vector<char> chars(std::initializer_list<int> v) {
+  return std::vector<char>(v.begin(), v.end());
+}
 }  // namespace
 
 TEST(ContinuationSector, ClosedCases) {

@@ -16,8 +16,12 @@ using systole::exact::Rational;
 using systole::geodesic::detail::Interval;
 namespace d = systole::geodesic::detail;
 
-Rational Q(double x) { return Rational(x); }  // exact: a double is a dyadic rational
-bool contains(const Interval& r, const Rational& v) { return Q(r.inf()) <= v && v <= Q(r.sup()); }
+Rational Q(double x) {
+  return Rational(x);
+}  // exact: a double is a dyadic rational
+bool contains(const Interval& r, const Rational& v) {
+  return Q(r.inf()) <= v && v <= Q(r.sup());
+}
 // lo² ≤ v ≤ hi²: the interval r encloses √v
 bool encloses_root(const Interval& r, const Rational& v) {
   return r.inf() >= 0 && Q(r.inf()) * Q(r.inf()) <= v && v <= Q(r.sup()) * Q(r.sup());

@@ -42,7 +42,7 @@ geometry::Surface torus_grid(int n) {
       // square (i,j): right edge r = H(i,j), up edge u = H(i,j)+1, diagonal g = H(i,j)+2
       Index r = H(i, j), u = H(i, j) + 1, g = H(i, j) + 2;
       Index up_of_right = H(i + 1, j) + 1, right_of_up = H(i, j + 1);
-      d.triangles.push_back({r, up_of_right, -g - 1});   // (i,j)→(i+1,j)→(i+1,j+1)→back
+      d.triangles.push_back({r, up_of_right, -g - 1});       // (i,j)→(i+1,j)→(i+1,j+1)→back
       d.triangles.push_back({g, -right_of_up - 1, -u - 1});  // (i,j)→(i+1,j+1)→(i,j+1)→back
     }
   return io::to_surface(io::input_from_intrinsic(d));
@@ -277,8 +277,7 @@ TEST(Geodesic, FlatTorusGridNearestImage) {
 }
 
 TEST(Geodesic, OtherComponentIsUnreachable) {
-  auto m = io::read_off(
-      "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n", "two.off");
+  auto m = io::read_off("OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n", "two.off");
   geometry::Surface s = io::to_surface(io::input_from_mesh(m));
   for (Mode mode : {Mode::kExact, Mode::kFast}) {
     geodesic::Options o;
@@ -490,8 +489,7 @@ TEST(Geodesic, SeveralSourcesLabelTheNearest) {
 TEST(Geodesic, BadSourcesAreRefused) {
   geometry::Surface s = surf("grid");
   EXPECT_THROW(geodesic::vertex_distances(s, {SurfacePoint::vertex(999)}), InvalidInput);
-  EXPECT_THROW(geodesic::vertex_distances(s, {SurfacePoint::in_face(0, {Rational(1, 2), Rational(1, 2), Rational(1, 2)})}),
-               InvalidInput);
+  EXPECT_THROW(geodesic::vertex_distances(s, {SurfacePoint::in_face(0, {Rational(1, 2), Rational(1, 2), Rational(1, 2)})}), InvalidInput);
   EXPECT_THROW(geodesic::vertex_distances(s, {}), InvalidInput);
 }
 
@@ -507,14 +505,12 @@ TEST(Geodesic, SymmetryAndTriangleInequalityExactly) {
   EXPECT_EQ(exact::compare(*da.exact[c], *dc.exact[a]), 0);
   EXPECT_EQ(exact::compare(*db.exact[c], *dc.exact[b]), 0);
   // d(a,c) <= d(a,b) + d(b,c) at every vertex pair through every vertex v
-  for (Index v = 0; v < s.mesh().num_vertices(); v += 7)
-    EXPECT_LE(exact::compare(*da.exact[v], *da.exact[b] + *db.exact[v]), 0) << v;
+  for (Index v = 0; v < s.mesh().num_vertices(); v += 7) EXPECT_LE(exact::compare(*da.exact[v], *da.exact[b] + *db.exact[v]), 0) << v;
   // fast mode agrees with exact mode
   geodesic::Options fast;
   fast.mode = Mode::kFast;
   auto fa = solver.solve({SurfacePoint::vertex(a)}, fast);
-  for (Index v = 0; v < s.mesh().num_vertices(); ++v)
-    EXPECT_NEAR(fa.value[v], da.value[v], 1e-12 * (1 + da.value[v])) << v;
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v) EXPECT_NEAR(fa.value[v], da.value[v], 1e-12 * (1 + da.value[v])) << v;
 }
 
 namespace {
@@ -525,8 +521,8 @@ std::array<double, 2> torus_point(const SurfacePoint& p, double ux, double uy, d
   if (p.element == 0) return {b1 * ux + b2 * (ux + vx), b1 * uy + b2 * (uy + vy)};
   return {b1 * (ux + vx) + b2 * vx, b1 * (uy + vy) + b2 * vy};
 }
-double nearest_image(std::array<double, 2> p, std::array<double, 2> q, double ux, double uy, double vx, double vy,
-                     int* bi = nullptr, int* bj = nullptr) {
+double nearest_image(std::array<double, 2> p, std::array<double, 2> q, double ux, double uy, double vx, double vy, int* bi = nullptr,
+                     int* bj = nullptr) {
   double best = 1e300;
   for (int i = -4; i <= 4; ++i)
     for (int j = -4; j <= 4; ++j) {
@@ -550,8 +546,7 @@ TEST(Geodesic, FlatToriFromLatticesNearestImage) {
     double ux, uy, vx, vy;
     Expr eux, euy, evx, evy;
   } lats[] = {{"1,0;0,1", 1, 0, 0, 1, Expr(1), Expr(0), Expr(0), Expr(1)},
-              {"1,0;1/2,sqrt(3)/2", 1, 0, 0.5, std::sqrt(3.0) / 2, Expr(1), Expr(0), Expr(Rational(1, 2)),
-               exact::sqrt(Expr(3)) / Expr(2)},
+              {"1,0;1/2,sqrt(3)/2", 1, 0, 0.5, std::sqrt(3.0) / 2, Expr(1), Expr(0), Expr(Rational(1, 2)), exact::sqrt(Expr(3)) / Expr(2)},
               {"3,1;1,1", 3, 1, 1, 1, Expr(3), Expr(1), Expr(1), Expr(1)}};
   for (const auto& L : lats) {
     geometry::Surface s = surf("flat-torus", {{"basis", L.basis}});
@@ -576,9 +571,12 @@ TEST(Geodesic, FlatToriFromLatticesNearestImage) {
       auto P = torus_point(p, L.ux, L.uy, L.vx, L.vy);
       for (size_t i = 0; i < qs.size(); ++i) {
         std::array<double, 2> Q;
-        if (qs[i].kind == SurfacePoint::Kind::kFace) Q = torus_point(qs[i], L.ux, L.uy, L.vx, L.vy);
-        else if (qs[i].kind == SurfacePoint::Kind::kEdge) Q = {L.ux / 2, L.uy / 2};  // edge 0 is u
-        else Q = {0, 0};
+        if (qs[i].kind == SurfacePoint::Kind::kFace)
+          Q = torus_point(qs[i], L.ux, L.uy, L.vx, L.vy);
+        else if (qs[i].kind == SurfacePoint::Kind::kEdge)
+          Q = {L.ux / 2, L.uy / 2};  // edge 0 is u
+        else
+          Q = {0, 0};
         ASSERT_TRUE(d.query_paths[i].reachable()) << L.basis << " " << i;
         int bi = 0, bj = 0;
         const double want = nearest_image(P, Q, L.ux, L.uy, L.vx, L.vy, &bi, &bj);
@@ -716,8 +714,10 @@ TEST(Geodesic, NearTieThatDoublesGetWrong) {
   // differ by less than double precision can see; exact mode orders them.
   // Grid 3 x 1 with the middle top vertex raised by 1e-20: the flat route and
   // the route over the bump differ in the 41st digit.
-  auto m = io::read_off("OFF\n8 6 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n0 1 0\n1 1 1e-20\n2 1 0\n3 1 0\n"
-                        "3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n", "bump.off");
+  auto m = io::read_off(
+      "OFF\n8 6 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n0 1 0\n1 1 1e-20\n2 1 0\n3 1 0\n"
+      "3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n",
+      "bump.off");
   geometry::Surface s = io::to_surface(io::input_from_mesh(m));
   auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(4)});
   // d(4, 7): the straight line y = 1 runs over the bump vertex 5 and vertex 6.
@@ -779,8 +779,7 @@ TEST(Trace, StraightOverTheCubesEdges) {
       return (X[b][0] - X[a][0]) * (y - X[a][1]) - (X[b][1] - X[a][1]) * (x - X[a][0]);
     };
     const Rational total = cross(c[0], c[1], X[c[2]][0], X[c[2]][1]);
-    std::array<Rational, 3> w = {cross(c[1], c[2], px, py) / total, cross(c[2], c[0], px, py) / total,
-                                 cross(c[0], c[1], px, py) / total};
+    std::array<Rational, 3> w = {cross(c[1], c[2], px, py) / total, cross(c[2], c[0], px, py) / total, cross(c[0], c[1], px, py) / total};
     if (sgn(w[0]) > 0 && sgn(w[1]) > 0 && sgn(w[2]) > 0) f = g, bary = w;
   }
   ASSERT_GE(f, 0);
@@ -915,7 +914,7 @@ TEST(Geodesic, DirectTiesAgreeWithTheGeneralTest) {
     for (int j = -1; j <= 1; ++j)
       for (int i = 0; i <= 4; ++i) X.push_back({Rational(i), Rational(j), Rational(0)});
     X[7][1] = Rational(mpz_class(1), mpz_class(1) << 70);  // (2, 0)
-    std::swap(X[0], X[5]);                                  // the source (0, 0) is vertex 0
+    std::swap(X[0], X[5]);                                 // the source (0, 0) is vertex 0
     auto id = [](int i, int j) {
       const Index k = (j + 1) * 5 + i;
       return k == 5 ? 0 : k == 0 ? 5 : k;
@@ -946,7 +945,8 @@ TEST(Geodesic, DirectTiesAgreeWithTheGeneralTest) {
     T.push_back({p[0], p[1], p[2]});
   }
   test::midpoint_subdivide(X, T);
-  check(geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X), 50, "eight+sub");  // (all 78 of its replays are such ties)
+  check(geometry::Surface(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), T), X), 50,
+        "eight+sub");  // (all 78 of its replays are such ties)
   // Near ties of both kinds: every midpoint lifted by its own k·2^-90
   // (k = 1, 2, ...), which changes the metric (the moved cube above keeps
   // it, so its distance ties stay ties). A proof that always says zero for
@@ -1028,8 +1028,8 @@ TEST(Geodesic, MatchedTiesAgreeWithTheGeneralTest) {
       EXPECT_EQ(a.lower[v], b.lower[v]) << what << " " << v;
       EXPECT_EQ(a.upper[v], b.upper[v]) << what << " " << v;
     }
-    std::printf("%s: %zu replays, %zu matched, undecided %zu with and %zu without\n", what.c_str(), a.stats.replays,
-                a.stats.matched_ties, a.stats.undecided, b.stats.undecided);
+    std::printf("%s: %zu replays, %zu matched, undecided %zu with and %zu without\n", what.c_str(), a.stats.replays, a.stats.matched_ties,
+                a.stats.undecided, b.stats.undecided);
   }
 }
 
@@ -1173,8 +1173,8 @@ TEST(Geodesic, SourcesAtCornersAndSidesAreTheirVertexAndEdge) {
       const Index v = m.origin(hs[k]);
       same(SurfacePoint::in_face(f, corner), SurfacePoint::vertex(v), "corner " + std::to_string(k));
       const Index e = m.edge(hs[k]);
-      same(SurfacePoint::on_edge(e, hs[k] == mesh::HalfedgeMesh::halfedge(e) ? Rational(0) : Rational(1)),
-           SurfacePoint::vertex(v), "edge end " + std::to_string(k));
+      same(SurfacePoint::on_edge(e, hs[k] == mesh::HalfedgeMesh::halfedge(e) ? Rational(0) : Rational(1)), SurfacePoint::vertex(v),
+           "edge end " + std::to_string(k));
       // the side from corner k to corner k+1, a quarter of the way
       std::array<Rational, 3> side{0, 0, 0};
       side[static_cast<size_t>(k)] = Rational(3, 4);
@@ -1301,7 +1301,8 @@ TEST(Geodesic, PseudoSourceSectorsChangeNoDistance) {
     std::vector<SurfacePoint> q;
     for (Index f = 0; f < s.mesh().num_faces(); ++f)
       for (const auto& b : {std::array<Rational, 3>{Rational(1, 3), Rational(1, 3), Rational(1, 3)},
-                            {Rational(7, 10), Rational(1, 5), Rational(1, 10)}, {Rational(1, 20), Rational(1, 4), Rational(7, 10)}})
+                            {Rational(7, 10), Rational(1, 5), Rational(1, 10)},
+                            {Rational(1, 20), Rational(1, 4), Rational(7, 10)}})
         q.push_back(SurfacePoint::in_face(f, b));
     return q;
   };
@@ -1317,7 +1318,8 @@ TEST(Geodesic, PseudoSourceSectorsChangeNoDistance) {
     const geometry::Surface s = io::to_surface(io::read_input(test::shared_mesh("fandisk.off")));
     std::vector<SurfacePoint> points;
     const Rational third(1, 3);
-    for (Index f = 0; f < s.mesh().num_faces(); f += s.mesh().num_faces() / 40) points.push_back(SurfacePoint::in_face(f, {third, third, third}));
+    for (Index f = 0; f < s.mesh().num_faces(); f += s.mesh().num_faces() / 40)
+      points.push_back(SurfacePoint::in_face(f, {third, third, third}));
     compare(s, Mode::kFast, points, "fandisk, face points");
   }
   compare(surf("torus", {}), Mode::kExact, v0, "torus of revolution");
@@ -1331,7 +1333,8 @@ TEST(Geodesic, PseudoSourceSectorsChangeNoDistance) {
     compare(s, Mode::kExact, {SurfacePoint::on_edge(6, Rational(1, 2))}, std::string("glued polygon ") + sides, spread(s));
     // nearest to one corner, then to another (the corners are the one vertex)
     for (const auto& b : {std::array<Rational, 3>{Rational(1, 5), Rational(3, 5), Rational(1, 5)},
-                          {Rational(3, 5), Rational(1, 5), Rational(1, 5)}, {Rational(1, 5), Rational(1, 5), Rational(3, 5)}})
+                          {Rational(3, 5), Rational(1, 5), Rational(1, 5)},
+                          {Rational(1, 5), Rational(1, 5), Rational(3, 5)}})
       compare(s, Mode::kExact, {SurfacePoint::in_face(1, b)}, std::string("glued polygon ") + sides + ", face point", spread(s));
   }
   auto l = io::read_off(
@@ -1361,14 +1364,13 @@ TEST(Geodesic, PseudoSourceSectorsChangeNoDistance) {
       for (int i = 0; i < 3; ++i)
         if (i < 1 || j < 1) {
           ++cells;
-          quads += "4 " + std::to_string(id[{i, j}]) + " " + std::to_string(id[{i + 1, j}]) + " " +
-                   std::to_string(id[{i + 1, j + 1}]) + " " + std::to_string(id[{i, j + 1}]) + "\n";
+          quads += "4 " + std::to_string(id[{i, j}]) + " " + std::to_string(id[{i + 1, j}]) + " " + std::to_string(id[{i + 1, j + 1}]) +
+                   " " + std::to_string(id[{i, j + 1}]) + "\n";
         }
     off += std::to_string(id.size()) + " " + std::to_string(cells) + " 0\n" + pts + quads;
     const geometry::Surface big = io::to_surface(io::input_from_mesh(io::read_off(off, "big-l.off")));
     ASSERT_EQ(big.mesh().face_vertices(6), (std::array<Index, 3>{id[{0, 2}], id[{0, 1}], id[{1, 1}]}));
-    compare(big, Mode::kExact, {SurfacePoint::in_face(6, {Rational(3, 5), Rational(1, 5), Rational(1, 5)})},
-            "larger L-shape", spread(big));
+    compare(big, Mode::kExact, {SurfacePoint::in_face(6, {Rational(3, 5), Rational(1, 5), Rational(1, 5)})}, "larger L-shape", spread(big));
   }
 }
 
@@ -1388,9 +1390,9 @@ TEST(Geodesic, NearlyStraightEdgeRunsAreNotTies) {
                             " 0\n0 0 0\n4 0 0\n4 2 0\n0 2 0\n0 1 0\n4 1 0\n1.5 1.5 0\n2.5 1.5 0\n"
                             "3 1 2 0\n3 1 0 5\n3 2 6 0\n3 5 0 7\n3 5 7 4\n3 4 7 8\n3 4 8 3\n3 3 8 6\n3 8 0 6\n";
     const geometry::Surface s = io::to_surface(io::input_from_mesh(io::read_off(off, "strip.off")));
-    ASSERT_EQ(exact::compare(s.positions()[0][1], Expr(qy)), 0);  // Q read exactly
+    ASSERT_EQ(exact::compare(s.positions()[0][1], Expr(qy)), 0);              // Q read exactly
     const auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(5)});  // from P
-    EXPECT_EQ(d.stats.boundary_vertices, 3u);  // Q and the hole's other corners
+    EXPECT_EQ(d.stats.boundary_vertices, 3u);                                 // Q and the hole's other corners
     expect_exact_vertex(d, 6, Expr(4), "P to X, straight");
     if (e == 0) {
       EXPECT_GE(d.stats.matched_ties, 1u) << "the exact tie of the run and the straight way";

@@ -2,8 +2,8 @@
 #include <mpfr.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <set>
@@ -24,7 +24,9 @@ using geometry::Surface;
 using mesh::Index;
 
 namespace {
-Surface make(const std::string& kind, builtin::Params p = {}) { return io::to_surface(builtin::make(kind, p).input); }
+Surface make(const std::string& kind, builtin::Params p = {}) {
+  return io::to_surface(builtin::make(kind, p).input);
+}
 
 // Halfedges to cross for a strip of `faces` faces starting at face_halfedge(f0):
 // from each face leave through an edge not yet used, alternating sides, never
@@ -133,8 +135,7 @@ TEST(Geometry, GridVerticesClassifiedExactly) {
 
 TEST(Geometry, IcosphereIsConvexEverywhere) {
   Surface s = make("icosphere", {{"subdivisions", "1"}});
-  for (Index v = 0; v < s.mesh().num_vertices(); ++v)
-    EXPECT_EQ(geometry::classify_vertex(s, v), geometry::Curvature::kPositive);
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v) EXPECT_EQ(geometry::classify_vertex(s, v), geometry::Curvature::kPositive);
 }
 
 TEST(Geometry, StripTieOnFlatGridIsExact) {
@@ -186,7 +187,10 @@ struct MP {
   MP() { mpfr_init2(v, 2000); }
   explicit MP(const Rational& q) : MP() { mpfr_set_q(v, q.get_mpq_t(), MPFR_RNDN); }
   MP(const MP& o) : MP() { mpfr_set(v, o.v, MPFR_RNDN); }
-  MP& operator=(const MP& o) { mpfr_set(v, o.v, MPFR_RNDN); return *this; }
+  MP& operator=(const MP& o) {
+    mpfr_set(v, o.v, MPFR_RNDN);
+    return *this;
+  }
   ~MP() { mpfr_clear(v); }
 };
 MP op(const MP& a, const MP& b, int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t)) {
@@ -194,11 +198,23 @@ MP op(const MP& a, const MP& b, int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpf
   f(r.v, a.v, b.v, MPFR_RNDN);
   return r;
 }
-MP add(const MP& a, const MP& b) { return op(a, b, mpfr_add); }
-MP sub(const MP& a, const MP& b) { return op(a, b, mpfr_sub); }
-MP mul(const MP& a, const MP& b) { return op(a, b, mpfr_mul); }
-MP dvd(const MP& a, const MP& b) { return op(a, b, mpfr_div); }
-MP msqrt(const MP& a) { MP r; mpfr_sqrt(r.v, a.v, MPFR_RNDN); return r; }
+MP add(const MP& a, const MP& b) {
+  return op(a, b, mpfr_add);
+}
+MP sub(const MP& a, const MP& b) {
+  return op(a, b, mpfr_sub);
+}
+MP mul(const MP& a, const MP& b) {
+  return op(a, b, mpfr_mul);
+}
+MP dvd(const MP& a, const MP& b) {
+  return op(a, b, mpfr_div);
+}
+MP msqrt(const MP& a) {
+  MP r;
+  mpfr_sqrt(r.v, a.v, MPFR_RNDN);
+  return r;
+}
 
 // Plain-coordinate unfolding (first edge on the x axis, true lengths).
 MP mp_unfold_sq_distance(const Surface& s, Index h0, const std::vector<Index>& crossed) {
@@ -308,27 +324,25 @@ TEST(SurfacePoint, ParseValidateAndPosition) {
 // Both integer paths of the star tests: small coordinates (128-bit) and
 // larger ones (2^50, 2^100, 2^200/7: GMP).
 TEST(Geometry, SubdividedCreaseVerticesAreFlat) {
- for (Rational scale : {Rational(1), Rational(mpz_class(1) << 50), Rational(mpz_class(1) << 100),
-                        Rational(mpz_class("1") << 200, 7)}) {
-  std::vector<geometry::Point3> X = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  for (auto& p : X)
-    for (auto& c : p) c *= scale;
-  std::vector<std::array<Index, 3>> T = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  std::vector<std::array<Index, 3>> F = T;
-  systole::test::midpoint_subdivide(X, F);
-  Surface s(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), F), X);
-  for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
-    auto want = v < 6 ? geometry::Curvature::kPositive : geometry::Curvature::kFlat;
-    EXPECT_EQ(geometry::classify_vertex(s, v), want) << v;
-    geometry::AngleEnclosure e = geometry::cone_angle(s, v);
-    if (v >= 6) {
-      EXPECT_TRUE(e.lo <= 2 * M_PI + 1e-12 && e.hi >= 2 * M_PI - 1e-12) << v;
+  for (Rational scale : {Rational(1), Rational(mpz_class(1) << 50), Rational(mpz_class(1) << 100), Rational(mpz_class("1") << 200, 7)}) {
+    std::vector<geometry::Point3> X = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (auto& p : X)
+      for (auto& c : p) c *= scale;
+    std::vector<std::array<Index, 3>> T = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    std::vector<std::array<Index, 3>> F = T;
+    systole::test::midpoint_subdivide(X, F);
+    Surface s(mesh::HalfedgeMesh::from_triangles(static_cast<Index>(X.size()), F), X);
+    for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
+      auto want = v < 6 ? geometry::Curvature::kPositive : geometry::Curvature::kFlat;
+      EXPECT_EQ(geometry::classify_vertex(s, v), want) << v;
+      geometry::AngleEnclosure e = geometry::cone_angle(s, v);
+      if (v >= 6) {
+        EXPECT_TRUE(e.lo <= 2 * M_PI + 1e-12 && e.hi >= 2 * M_PI - 1e-12) << v;
+      }
     }
+    std::vector<geometry::Curvature> all = geometry::classify_vertices(s);
+    for (Index v = 0; v < s.mesh().num_vertices(); ++v) EXPECT_EQ(all[static_cast<size_t>(v)], geometry::classify_vertex(s, v)) << v;
   }
-  std::vector<geometry::Curvature> all = geometry::classify_vertices(s);
-  for (Index v = 0; v < s.mesh().num_vertices(); ++v)
-    EXPECT_EQ(all[static_cast<size_t>(v)], geometry::classify_vertex(s, v)) << v;
- }
 }
 
 // Planar stars that go around their vertex twice: every face lies in one
@@ -434,7 +448,7 @@ TEST(Geometry, WholeSurfaceCornerAndConeAnglesEncloseTheExactOnes) {
 // lifted by random heights, which makes convex, flat and saddle stars (cone
 // angles up to about 4π). Planar ones must be flat.
 TEST(Geometry, RandomFansClassifiedAsTheirCertifiedAngleSums) {
-  const std::vector<std::array<int, 2>> dirs = {{1, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 1}, {-1, 2}, {-1, 1}, {-2, 1},
+  const std::vector<std::array<int, 2>> dirs = {{1, 0},  {2, 1},   {1, 1},   {1, 2},   {0, 1},  {-1, 2}, {-1, 1}, {-2, 1},
                                                 {-1, 0}, {-2, -1}, {-1, -1}, {-1, -2}, {0, -1}, {1, -2}, {1, -1}, {2, -1}};
   std::mt19937 rng(20261215);
   int flat = 0, convex = 0, saddle = 0;
@@ -487,8 +501,8 @@ TEST(Geometry, EmbeddedSquaredLengthsAreExact) {
     const auto& m = s.mesh();
     for (Index e = 0; e < m.num_edges(); ++e) {
       const Index h = mesh::HalfedgeMesh::halfedge(e);
-      const Rational want = geometry::squared_distance(s.positions()[static_cast<size_t>(m.origin(h))],
-                                                       s.positions()[static_cast<size_t>(m.tip(h))]);
+      const Rational want =
+          geometry::squared_distance(s.positions()[static_cast<size_t>(m.origin(h))], s.positions()[static_cast<size_t>(m.tip(h))]);
       ASSERT_TRUE(s.squared_length(e).is_rational()) << what << " " << e;
       ASSERT_EQ(s.squared_length(e).rational(), want) << what << " " << e;
     }
@@ -553,7 +567,7 @@ TEST(Geometry, FandiskFlatVerticesAreFlatNotSaddles) {
     ++interior;
     geometry::AngleEnclosure c = cones[static_cast<size_t>(v)];
     if (!(c.lo > above || c.hi < below)) c = geometry::cone_angle(s, v);
-    const auto want = c.lo > above ? geometry::Curvature::kNegative
+    const auto want = c.lo > above   ? geometry::Curvature::kNegative
                       : c.hi < below ? geometry::Curvature::kPositive
                                      : geometry::Curvature::kFlat;
     EXPECT_EQ(verdict[static_cast<size_t>(v)], want) << "vertex " << v << " [" << c.lo << ", " << c.hi << "]";
@@ -561,8 +575,8 @@ TEST(Geometry, FandiskFlatVerticesAreFlatNotSaddles) {
     flat += verdict[static_cast<size_t>(v)] == geometry::Curvature::kFlat;
     within_1e5 += c.hi > 2 * M_PI - 1e-5;  // what the tolerance would call a saddle
   }
-  std::printf("fandisk: %zu interior vertices, %zu saddles, %zu flat; a 1e-5 tolerance: %zu saddles\n", interior, saddles,
-              flat, within_1e5);
+  std::printf("fandisk: %zu interior vertices, %zu saddles, %zu flat; a 1e-5 tolerance: %zu saddles\n", interior, saddles, flat,
+              within_1e5);
   // the tolerance would make pseudo-sources of the flat vertices, about twice the true saddles
   EXPECT_GT(flat, interior / 4);
   EXPECT_GE(within_1e5, saddles + flat);

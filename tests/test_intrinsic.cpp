@@ -90,9 +90,7 @@ void expect_straight_through_strip(IntrinsicTriangulation& t, Index h) {
   auto u = geometry::unfold_strip(s, cs.start, cs.crossed);
   const auto& P = u.points.front();
   const auto& Q = u.points.back();
-  auto orient = [&](const geometry::Point2& a) {
-    return exact::sign((Q.x - P.x) * (a.y - P.y) - (Q.y - P.y) * (a.x - P.x));
-  };
+  auto orient = [&](const geometry::Point2& a) { return exact::sign((Q.x - P.x) * (a.y - P.y) - (Q.y - P.y) * (a.x - P.x)); };
   // Point indices of the crossed edges' ends: replay the strip's bookkeeping.
   const auto& m = s.mesh();
   Index cur[3] = {cs.start, m.next(cs.start), m.prev(cs.start)};
@@ -113,9 +111,10 @@ void check_delaunay_on(const geometry::Surface& s, const std::string& label, boo
   IntrinsicTriangulation t(s);
   auto st = intrinsic::flip_to_delaunay(t);
   std::cerr << label << ": " << st.flips << " flips, min angle " << geometry::degrees_text(st.min_angle_before) << " -> "
-            << geometry::degrees_text(st.min_angle_after) << " deg, " << st.seconds << " s, max n = " << t.max_normal_coordinate().to_string()
-            << "; predicates " << t.counters().interval_decisions << " by intervals, " << t.counters().exact_decisions
-            << " exact; " << t.counters().unfolded_lengths << " lengths unfolded, " << t.counters().tightened << " tightened\n";
+            << geometry::degrees_text(st.min_angle_after) << " deg, " << st.seconds
+            << " s, max n = " << t.max_normal_coordinate().to_string() << "; predicates " << t.counters().interval_decisions
+            << " by intervals, " << t.counters().exact_decisions << " exact; " << t.counters().unfolded_lengths << " lengths unfolded, "
+            << t.counters().tightened << " tightened\n";
   Index bad = -1;
   EXPECT_TRUE(intrinsic::is_delaunay(t, &bad)) << label << ": edge " << bad;
   EXPECT_EQ(t.mesh().check_invariants(), "");
@@ -176,7 +175,7 @@ TEST(IntrinsicDelaunay, FibonacciTorusReachesTheSquareTorus) {
     // input edges u, v, u+v  Σ (|det(w, a)| - 1) times.
     mpz_class F[4];  // F(n-1), F(n), F(n+1), F(n+2)
     {
-      mpz_class a = 0, b = 1;  // F(0), F(1)
+      mpz_class a = 0, b = 1;                                   // F(0), F(1)
       for (int k = 1; k < n - 1; ++k) std::swap(a, b), b += a;  // b = F(n-1)
       if (n == 1) b = 0;
       F[0] = b;
@@ -192,8 +191,7 @@ TEST(IntrinsicDelaunay, FibonacciTorusReachesTheSquareTorus) {
       return sum.get_str();
     };
     std::vector<std::string> unit, diag;
-    for (Index e = 0; e < 3; ++e)
-      (t.exact_squared_length(e).rational() == 1 ? unit : diag).push_back(t.normal_coordinate(e).to_string());
+    for (Index e = 0; e < 3; ++e) (t.exact_squared_length(e).rational() == 1 ? unit : diag).push_back(t.normal_coordinate(e).to_string());
     std::sort(unit.begin(), unit.end());
     std::vector<std::string> want_unit = {crossings(1, 0), crossings(0, 1)};
     std::sort(want_unit.begin(), want_unit.end());
@@ -303,8 +301,8 @@ TEST(IntrinsicDelaunay, UnfoldedLengthsMatchChainedLawOfCosines) {
 }  // namespace
 }  // namespace systole
 
-#include "systole/geodesic/distance.hpp"
 #include "systole/geodesic/delaunay_geodesics.hpp"
+#include "systole/geodesic/distance.hpp"
 #include "systole/intrinsic/tracing.hpp"
 
 namespace systole {
@@ -381,8 +379,10 @@ TEST(IntrinsicTracing, GeodesicPathsOnTheDelaunayTriangulationTraceBack) {
       ASSERT_TRUE(p.reachable());
       std::vector<intrinsic::IntrinsicPoint> pts;
       for (const auto& q : p.points) {
-        if (q.kind == geometry::SurfacePoint::Kind::kVertex) pts.push_back({true, q.where.element, exact::Expr(0)});
-        else pts.push_back({false, q.element, exact::Expr(q.t_value == 0 ? exact::Rational(0) : exact::rational_from_double(q.t_value))});
+        if (q.kind == geometry::SurfacePoint::Kind::kVertex)
+          pts.push_back({true, q.where.element, exact::Expr(0)});
+        else
+          pts.push_back({false, q.element, exact::Expr(q.t_value == 0 ? exact::Rational(0) : exact::rational_from_double(q.t_value))});
       }
       auto c = intrinsic::trace_polyline(t, pts);
       if (std::getenv("SYSTOLE_DEBUG_TRACE")) {
@@ -418,12 +418,11 @@ TEST(IntrinsicCommonSubdivision, IsAConformingMeshOfTheSameSurface) {
     auto cs = intrinsic::common_subdivision(t);
     exact::Integer crossings(0);
     for (Index e = 0; e < t.mesh().num_edges(); ++e) crossings += t.normal_coordinate(e);
-    EXPECT_EQ(exact::Integer(static_cast<std::int64_t>(cs.vertices.size())),
-              exact::Integer(s.mesh().num_vertices()) + crossings);
+    EXPECT_EQ(exact::Integer(static_cast<std::int64_t>(cs.vertices.size())), exact::Integer(s.mesh().num_vertices()) + crossings);
     // An oriented manifold triangle mesh with the input's Euler characteristic.
     auto sub = mesh::HalfedgeMesh::from_triangles(static_cast<Index>(cs.vertices.size()), cs.triangles);
-    EXPECT_EQ(sub.num_vertices() - sub.num_edges() + sub.num_faces(),
-              s.mesh().num_vertices() - s.mesh().num_edges() + s.mesh().num_faces()) << name;
+    EXPECT_EQ(sub.num_vertices() - sub.num_edges() + sub.num_faces(), s.mesh().num_vertices() - s.mesh().num_edges() + s.mesh().num_faces())
+        << name;
     EXPECT_EQ(sub.num_boundary_loops(), s.mesh().num_boundary_loops());
     // Same area, every triangle proper.
     double area = 0, want = s.total_area().to_double();
@@ -647,8 +646,8 @@ namespace {
 // Found by fuzz_intrinsic_delaunay: input edges on the boundary coincide with
 // boundary halfedges, which the walk across the triangulation must accept.
 TEST(IntrinsicCommonSubdivision, BoundaryEdgesOfASingleTriangle) {
-  auto s = io::to_surface(io::input_from_intrinsic(
-      io::parse_intrinsic(R"J({"triangles": [[0, 1, "~2"]], "lengths": ["2"," 1","sqrt(3)"]})J", "t.json")));
+  auto s = io::to_surface(
+      io::input_from_intrinsic(io::parse_intrinsic(R"J({"triangles": [[0, 1, "~2"]], "lengths": ["2"," 1","sqrt(3)"]})J", "t.json")));
   IntrinsicTriangulation t(s, true);
   intrinsic::flip_to_delaunay(t);
   for (Index h = 0; h < s.mesh().num_halfedges(); ++h)

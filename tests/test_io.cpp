@@ -77,8 +77,9 @@ TEST(Ply, AsciiBinaryLittleAndBigEndianAgree) {
   auto le = io::read_mesh(path);
   EXPECT_EQ(le.positions[2][2], exact::rational_from_double(0.1));
   // Big-endian with float coordinates, a uchar colour and an extra element.
-  std::string be = "ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                   "property uchar red\nelement face 4\nproperty list uchar int vertex_indices\nelement extra 1\nproperty int w\nend_header\n";
+  std::string be =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nelement face 4\nproperty list uchar int vertex_indices\nelement extra 1\nproperty int w\nend_header\n";
   auto put_be = [&](const void* p, size_t n) {
     const unsigned char* c = static_cast<const unsigned char*>(p);
     for (size_t i = n; i-- > 0;) be.push_back(static_cast<char>(c[i]));
@@ -100,14 +101,16 @@ TEST(Ply, AsciiBinaryLittleAndBigEndianAgree) {
   ASSERT_EQ(bm.polygons.size(), 4u);
   EXPECT_EQ(bm.polygons[2], (std::vector<mesh::Index>{1, 2, 3}));
   EXPECT_EQ(bm.positions[2][2], exact::rational_from_double(static_cast<double>(0.1f)));
-  std::string ascii = "ply\nformat ascii 1.0\ncomment hi\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
-                      "property float nx\nelement face 1\nproperty list uchar uint vertex_index\nend_header\n"
-                      "0 0 0 1\n1 0 0 1\n0 1 0.5 1\n3 0 1 2\n";
+  std::string ascii =
+      "ply\nformat ascii 1.0\ncomment hi\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+      "property float nx\nelement face 1\nproperty list uchar uint vertex_index\nend_header\n"
+      "0 0 0 1\n1 0 0 1\n0 1 0.5 1\n3 0 1 2\n";
   auto am = io::read_ply(ascii, "a.ply");
   EXPECT_EQ(am.positions[2][2], Rational(1, 2));
   expect_error([&] { io::read_ply(ascii.substr(0, ascii.size() - 4), "a.ply"); }, {"a.ply", "ends inside"});
   expect_error([&] { io::read_ply(be.substr(0, be.size() - 20), "be.ply"); }, {"be.ply", "binary data ends"});
-  expect_error([] { io::read_ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n", "x.ply"); }, {"lacks x, y or z"});
+  expect_error([] { io::read_ply("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n", "x.ply"); },
+               {"lacks x, y or z"});
   expect_error([] { io::read_ply("plx\n", "x.ply"); }, {"magic"});
 }
 
@@ -135,7 +138,8 @@ TEST(Stl, AsciiAndBinaryWeldExactly) {
 
 TEST(Intrinsic, ParsesLabelsAndExactLengths) {
   auto d = io::parse_intrinsic(R"J({"triangles": [[0, 1, "~2"], [2, -1, "~1"]],
-      "lengths": ["1", "sqrt(1/2+1/2)", "sqrt(2)"], "vertex_names": [["o","o","o"],["o","o","o"]]})J", "t.json");
+      "lengths": ["1", "sqrt(1/2+1/2)", "sqrt(2)"], "vertex_names": [["o","o","o"],["o","o","o"]]})J",
+                               "t.json");
   EXPECT_EQ(d.num_edges, 3);
   EXPECT_EQ(d.triangles[0][2], -3);
   EXPECT_EQ(d.squared_lengths[2].rational(), Rational(2));
@@ -164,7 +168,8 @@ TEST(Intrinsic, BadInputsAreNamed) {
       {"vertex_names"});
   // Same-sign gluing that cannot be reoriented: refused as nonorientable.
   try {
-    io::to_surface(io::input_from_intrinsic(io::parse_intrinsic(R"J({"triangles": [[0,1,2],["~2","~0",1]], "lengths": [1,1,1]})J", "k.json")));
+    io::to_surface(
+        io::input_from_intrinsic(io::parse_intrinsic(R"J({"triangles": [[0,1,2],["~2","~0",1]], "lengths": [1,1,1]})J", "k.json")));
     ADD_FAILURE();
   } catch (const UnsupportedSurface& e) {
     EXPECT_NE(std::string(e.what()).find("not orientable"), std::string::npos);
@@ -194,8 +199,8 @@ TEST(Triangulate, PlanarPolygonsAreEarClippedNonplanarFanned) {
 
 TEST(Info, ExtremeCoordinatesAreExact) {
   for (const char* scale : {"1e300", "1e-300"}) {
-    std::string off = std::string("OFF\n4 4 6\n0 0 0\n") + scale + " 0 0\n0 " + scale + " 0\n0 0 " + scale +
-                      "\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+    std::string off =
+        std::string("OFF\n4 4 6\n0 0 0\n") + scale + " 0 0\n0 " + scale + " 0\n0 0 " + scale + "\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
     auto r = io::info(io::input_from_mesh(io::read_off(off, "x.off")));
     ASSERT_TRUE(r.geometry.has_value()) << r.geometry_skipped;
     EXPECT_EQ(r.components[0].genus, 0);
@@ -212,13 +217,12 @@ TEST(Info, ExtremeCoordinatesAreExact) {
 
 TEST(Info, ReportsStructuralProblemsWithoutRefusing) {
   // Degenerate (collinear) face plus a duplicate and an isolated vertex.
-  auto r = io::info(io::input_from_mesh(io::read_off(
-      "OFF\n6 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 1\n5 5 5\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n", "p.off")));
+  auto r = io::info(io::input_from_mesh(
+      io::read_off("OFF\n6 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 1\n5 5 5\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n", "p.off")));
   EXPECT_EQ(r.isolated_vertices, (std::vector<mesh::Index>{4, 5}));
   ASSERT_EQ(r.duplicate_vertices.size(), 1u);
   EXPECT_EQ(r.duplicate_vertices[0], (std::vector<mesh::Index>{3, 4}));
-  auto z = io::info(io::input_from_mesh(io::read_off(
-      "OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 2\n3 0 3 1\n", "z.off")));
+  auto z = io::info(io::input_from_mesh(io::read_off("OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 2\n3 0 3 1\n", "z.off")));
   ASSERT_TRUE(z.geometry.has_value());
   EXPECT_EQ(z.geometry->degenerate_faces, (std::vector<mesh::Index>{0}));
   auto bow = io::info(io::input_from_mesh(io::read_off("OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n", "b.off")));
@@ -262,8 +266,8 @@ TEST(Writers, AtomicAndRoundTrip) {
 }
 
 TEST(Info, SharedMeshesHaveTheirKnownGenus) {
-  const std::pair<const char*, long> cases[] = {{"elephant.off", 3}, {"cheese.off", 133}, {"knot1.off", 1},
-                                                {"eight.off", 2},    {"3torus.off", 3},   {"double-torus-example.off", 2},
+  const std::pair<const char*, long> cases[] = {{"elephant.off", 3},  {"cheese.off", 133}, {"knot1.off", 1},
+                                                {"eight.off", 2},     {"3torus.off", 3},   {"double-torus-example.off", 2},
                                                 {"sphere966.off", 0}, {"cube.off", 0}};
   for (auto [name, genus] : cases) {
     SYSTOLE_REQUIRE_SHARED(name);

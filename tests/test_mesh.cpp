@@ -13,7 +13,9 @@ using mesh::HalfedgeMesh;
 using mesh::Index;
 
 namespace {
-long euler(const HalfedgeMesh& m) { return long(m.num_vertices()) - m.num_edges() + m.num_faces(); }
+long euler(const HalfedgeMesh& m) {
+  return long(m.num_vertices()) - m.num_edges() + m.num_faces();
+}
 
 mesh::TriangleSoup soup(Index nv, std::vector<std::array<Index, 3>> t) {
   mesh::TriangleSoup s;

@@ -21,15 +21,15 @@ inline std::string shared_mesh(const std::string& name) {
   return std::string(SYSTOLE_SHARED_MESHES) + "/" + name;
 }
 
-#define SYSTOLE_REQUIRE_SHARED(name)                                                                  \
-  do {                                                                                                \
-    if (!std::filesystem::exists(::systole::test::shared_mesh(name))) {                               \
-      if (std::getenv("SYSTOLE_ALLOW_MISSING_SHARED"))                                                \
-        GTEST_SKIP() << "shared mesh " << ::systole::test::shared_mesh(name) << " is absent";        \
-      FAIL() << "shared mesh " << ::systole::test::shared_mesh(name)                                  \
-             << " is absent: the tests read real meshes from ../shared/meshes (configure with "       \
-                "-DSYSTOLE_SHARED_MESHES=DIR, or set SYSTOLE_ALLOW_MISSING_SHARED=1 to skip)";       \
-    }                                                                                                 \
+#define SYSTOLE_REQUIRE_SHARED(name)                                                            \
+  do {                                                                                          \
+    if (!std::filesystem::exists(::systole::test::shared_mesh(name))) {                         \
+      if (std::getenv("SYSTOLE_ALLOW_MISSING_SHARED"))                                          \
+        GTEST_SKIP() << "shared mesh " << ::systole::test::shared_mesh(name) << " is absent";   \
+      FAIL() << "shared mesh " << ::systole::test::shared_mesh(name)                            \
+             << " is absent: the tests read real meshes from ../shared/meshes (configure with " \
+                "-DSYSTOLE_SHARED_MESHES=DIR, or set SYSTOLE_ALLOW_MISSING_SHARED=1 to skip)";  \
+    }                                                                                           \
   } while (0)
 
 /// A fresh temporary directory for one test.

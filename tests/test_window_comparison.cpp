@@ -22,7 +22,9 @@ template <class U>
 d::WindowValues<U> window(double sx, double sy, double sigma) {
   return {U(sx), U(sy), U(0), U(1), U(sigma)};
 }
-int sign_double(double x) { return (x > 0) - (x < 0); }
+int sign_double(double x) {
+  return (x > 0) - (x < 0);
+}
 int sign_interval(const Interval& x) {  // as the engine's FilteredNum::sure
   if (x.inf() > 0) return 1;
   if (x.sup() < 0) return -1;
@@ -35,14 +37,14 @@ struct Pair {
   bool same_root;
 };
 bool beaten_double(const Pair& p) {
-  return d::beaten_on(window<double>(p.ax, p.ay, p.as), window<double>(p.bx, p.by, p.bs), p.same_root, p.ta, p.tb, p.L2,
-                      std::sqrt(p.L2), sign_double);
+  return d::beaten_on(window<double>(p.ax, p.ay, p.as), window<double>(p.bx, p.by, p.bs), p.same_root, p.ta, p.tb, p.L2, std::sqrt(p.L2),
+                      sign_double);
 }
 bool beaten_interval(const Pair& p) {
   d::RoundUpward up;
   const Interval L2(p.L2);
-  return d::beaten_on(window<Interval>(p.ax, p.ay, p.as), window<Interval>(p.bx, p.by, p.bs), p.same_root, Interval(p.ta),
-                      Interval(p.tb), L2, d::sqrt_up(L2), sign_interval);
+  return d::beaten_on(window<Interval>(p.ax, p.ay, p.as), window<Interval>(p.bx, p.by, p.bs), p.same_root, Interval(p.ta), Interval(p.tb),
+                      L2, d::sqrt_up(L2), sign_interval);
 }
 // min over [ta, tb] of d_a − d_b, sampled (long double)
 long double least_gap(const Pair& p, int samples = 1000) {

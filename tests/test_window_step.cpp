@@ -97,11 +97,13 @@ TEST(WindowStep, IntervalChildrenEncloseTheExactOnes) {
     for (int step = 0; step < 12; ++step) {
       const d::Side side = (rng() & 1) ? d::kLeft : d::kRight;
       const d::End e0 = (rng() & 1) ? d::kRayP0 : d::kZero, e1 = (rng() & 1) ? d::kRayP1 : d::kOne;
-      d::WindowValues<Expr> ce = d::child_values<Expr>(geoE, we, h, side, e0, e1, [] { return Expr(0); }, [] { return Expr(1); });
+      d::WindowValues<Expr> ce = d::child_values<Expr>(
+          geoE, we, h, side, e0, e1, [] { return Expr(0); }, [] { return Expr(1); });
       d::WindowValues<Interval> ci;
       {
         d::RoundUpward up;
-        ci = d::child_values<Interval>(geoI, wi, h, side, e0, e1, [] { return Interval(0); }, [] { return Interval(1); });
+        ci = d::child_values<Interval>(
+            geoI, wi, h, side, e0, e1, [] { return Interval(0); }, [] { return Interval(1); });
       }
       EXPECT_TRUE(encloses(ci.sx, ce.sx)) << trial << " " << step;
       EXPECT_TRUE(encloses(ci.sy, ce.sy)) << trial << " " << step;

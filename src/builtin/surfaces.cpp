@@ -238,8 +238,10 @@ MeshData icosphere(int subdivisions) {
           for (int k = 0; k < 3; ++k) u[k] = P[b][k] - P[a][k], v[k] = P[c][k] - P[a][k];
           n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
           double dot = n[0] * (P[a][0] + P[b][0] + P[c][0]) + n[1] * (P[a][1] + P[b][1] + P[c][1]) + n[2] * (P[a][2] + P[b][2] + P[c][2]);
-          if (dot > 0) T.push_back({Index(a), Index(b), Index(c)});
-          else T.push_back({Index(a), Index(c), Index(b)});
+          if (dot > 0)
+            T.push_back({Index(a), Index(b), Index(c)});
+          else
+            T.push_back({Index(a), Index(c), Index(b)});
         }
   for (int s = 0; s < subdivisions; ++s) {
     std::map<std::pair<Index, Index>, Index> mid;
@@ -342,16 +344,15 @@ Generated make(const std::string& kind, const Params& given) {
     int k = sides / 2;
     known["genus"] = std::to_string(k % 2 == 0 ? k / 2 : (k - 1) / 2);
     known["vertices"] = k % 2 == 0 ? "1" : "2";
-    known["cone_angles"] = k % 2 == 0 ? std::to_string(sides - 2) + "*pi at the single vertex"
-                                      : std::to_string(k - 1) + "*pi at each of the two vertices";
+    known["cone_angles"] =
+        k % 2 == 0 ? std::to_string(sides - 2) + "*pi at the single vertex" : std::to_string(k - 1) + "*pi at each of the two vertices";
     known["area"] = std::to_string(sides) + "/2*sin(2*pi/" + std::to_string(sides) + ") (unit circumradius)";
     d.path = "builtin:polygon";
     g.input = io::input_from_intrinsic(d);
   } else if (kind == "torus") {
     const long around = int_param(kind, p, "around", 3, 100000), tube = int_param(kind, p, "tube", 3, 100000);
     check_face_budget(kind, 2 * around * tube);
-    MeshData m = torus_of_revolution(real_param(kind, p, "R"), real_param(kind, p, "r"), static_cast<int>(around),
-                                     static_cast<int>(tube));
+    MeshData m = torus_of_revolution(real_param(kind, p, "R"), real_param(kind, p, "r"), static_cast<int>(around), static_cast<int>(tube));
     known["genus"] = "1";
     known["euler_characteristic"] = "0";
     g.input = io::input_from_mesh(m);
@@ -386,7 +387,9 @@ Generated make(const std::string& kind, const Params& given) {
   return g;
 }
 
-bool is_builtin_spec(const std::string& s) { return s.rfind("builtin:", 0) == 0; }
+bool is_builtin_spec(const std::string& s) {
+  return s.rfind("builtin:", 0) == 0;
+}
 
 Generated make_from_spec(const std::string& spec) {
   std::string rest = spec.substr(8);

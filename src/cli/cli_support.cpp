@@ -23,8 +23,7 @@ double parse_nonnegative(const std::string& text, const std::string& option, boo
     used = 0;
   }
   const bool ok = !text.empty() && used == text.size() && !std::isnan(x) && x >= 0 && (allow_inf || std::isfinite(x));
-  if (!ok)
-    throw UsageError(option + " " + quote_input(text) + ": expected a number >= 0" + (allow_inf ? " (or inf)" : ""));
+  if (!ok) throw UsageError(option + " " + quote_input(text) + ": expected a number >= 0" + (allow_inf ? " (or inf)" : ""));
   return x;
 }
 
@@ -51,10 +50,7 @@ std::string Certification::text() const {
 }
 
 nlohmann::ordered_json Certification::json() const {
-  return {{"certified", certified()},
-          {"mode", fast_mode ? "fast" : "exact"},
-          {"undecided", undecided},
-          {"probabilistic", probabilistic}};
+  return {{"certified", certified()}, {"mode", fast_mode ? "fast" : "exact"}, {"undecided", undecided}, {"probabilistic", probabilistic}};
 }
 
 int finish(const Certification& c, bool require_certified) {
@@ -66,9 +62,12 @@ int finish(const Certification& c, bool require_certified) {
 std::string seconds_text(double s) {
   char buf[32];
   if (!(s >= 0) || !std::isfinite(s)) return "? s";
-  if (s >= 1) std::snprintf(buf, sizeof buf, "%.2f s", s);
-  else if (s >= 1e-3) std::snprintf(buf, sizeof buf, "%.1f ms", s * 1e3);
-  else std::snprintf(buf, sizeof buf, "%.0f µs", s * 1e6);
+  if (s >= 1)
+    std::snprintf(buf, sizeof buf, "%.2f s", s);
+  else if (s >= 1e-3)
+    std::snprintf(buf, sizeof buf, "%.1f ms", s * 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f µs", s * 1e6);
   return buf;
 }
 

@@ -31,8 +31,7 @@ Runner add_delaunay(CLI::App& app) {
   sub->add_option("--subdivision", o->subdivision, "mesh file (.obj .off .ply): the common subdivision, triangulated");
   sub->add_option("--png", o->png, "PNG picture of the input with the intrinsic edges drawn on it (dark red)");
   sub->add_flag("--json", o->json, "print JSON on stdout");
-  sub->add_flag("--require-certified", o->require_certified,
-                "exit 4, writing nothing, when a flip was decided by a probabilistic tie");
+  sub->add_flag("--require-certified", o->require_certified, "exit 4, writing nothing, when a flip was decided by a probabilistic tie");
   sub->add_flag("--edges", o->edges,
                 "list every intrinsic edge: ends, normal coordinate, length, crossings per input edge, input edges crossed");
   sub->add_option("--crossing-limit", o->limit,
@@ -109,9 +108,12 @@ Runner add_delaunay(CLI::App& app) {
       j["min_angle_after_degrees"] = geometry::degrees(st.min_angle_after);
       j["seconds"] = st.seconds;
       j["delaunay"] = ok;
-      j["predicates"] = {{"by_intervals", c.interval_decisions}, {"exact", c.exact_decisions},
-                         {"lengths_unfolded", c.unfolded_lengths}, {"faces_unfolded", c.faces_unfolded},
-                         {"rational_lengths", c.rational_lengths}, {"intervals_tightened", c.tightened},
+      j["predicates"] = {{"by_intervals", c.interval_decisions},
+                         {"exact", c.exact_decisions},
+                         {"lengths_unfolded", c.unfolded_lengths},
+                         {"faces_unfolded", c.faces_unfolded},
+                         {"rational_lengths", c.rational_lengths},
+                         {"intervals_tightened", c.tightened},
                          {"probabilistic_ties", exact::decision_counters().probabilistic()}};
       j["certification"] = cert.json();
       j["warnings"] = cert.certified() ? nlohmann::ordered_json::array() : nlohmann::ordered_json::array({cert.text()});
@@ -153,14 +155,13 @@ Runner add_delaunay(CLI::App& app) {
       std::cout << j.dump(1) << "\n";
     } else {
       std::cout << "intrinsic Delaunay triangulation of " << spec << "\n"
-                << "  " << st.flips << (st.flips == 1 ? " flip in " : " flips in ") << seconds_text(st.seconds) << "; " << flipped
-                << " of " << s.mesh().num_edges() << " edges are not input edges\n"
+                << "  " << st.flips << (st.flips == 1 ? " flip in " : " flips in ") << seconds_text(st.seconds) << "; " << flipped << " of "
+                << s.mesh().num_edges() << " edges are not input edges\n"
                 << "  largest normal coordinate " << biggest.to_string() << " (" << biggest.bit_length()
-                << (biggest.bit_length() == 1 ? " bit)\n" : " bits)\n")
-                << "  minimum angle " << geometry::degrees_text(st.min_angle_before) << " -> "
-                << geometry::degrees_text(st.min_angle_after) << " degrees (certified)\n"
-                << "  predicates: " << c.interval_decisions << " settled by double intervals, " << c.exact_decisions
-                << " exactly; " << exact::decision_counters().probabilistic() << " probabilistic ties\n"
+                << (biggest.bit_length() == 1 ? " bit)\n" : " bits)\n") << "  minimum angle " << geometry::degrees_text(st.min_angle_before)
+                << " -> " << geometry::degrees_text(st.min_angle_after) << " degrees (certified)\n"
+                << "  predicates: " << c.interval_decisions << " settled by double intervals, " << c.exact_decisions << " exactly; "
+                << exact::decision_counters().probabilistic() << " probabilistic ties\n"
                 << "  " << cert.text() << "\n";
       if (!o->overlay.empty()) std::cout << "  wrote " << o->overlay << "\n";
       if (!o->png.empty()) std::cout << "  wrote " << o->png << "\n";

@@ -10,8 +10,8 @@
 #include "commands.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
-#include "systole/geodesic/distance.hpp"
 #include "systole/geodesic/delaunay_geodesics.hpp"
+#include "systole/geodesic/distance.hpp"
 #include "systole/geodesic/trace.hpp"
 #include "systole/geometry/angles.hpp"
 #include "systole/io/output_files.hpp"
@@ -95,7 +95,9 @@ struct Engine {
     }
     const auto& st = idt->delaunay_stats();
     j["triangulation"] = "intrinsic-delaunay";
-    j["delaunay"] = {{"flips", st.flips}, {"seconds", st.seconds}, {"min_angle_before_degrees", geometry::degrees(st.min_angle_before)},
+    j["delaunay"] = {{"flips", st.flips},
+                     {"seconds", st.seconds},
+                     {"min_angle_before_degrees", geometry::degrees(st.min_angle_before)},
                      {"min_angle_after_degrees", geometry::degrees(st.min_angle_after)}};
   }
   std::string text() const {
@@ -185,7 +187,8 @@ Runner add_distance(CLI::App& app) {
   auto radius = std::make_shared<std::string>("inf");
   add_common(sub, *c);
   sub->add_option("--source", *sources, "source point: v:ID, e:ID:T or f:ID:B0,B1,B2 (repeatable)")->required();
-  sub->add_option("--radius", *radius, "only vertices within this distance (>= 0) get their distance (others: null in JSON, inf in the PLY)");
+  sub->add_option("--radius", *radius,
+                  "only vertices within this distance (>= 0) get their distance (others: null in JSON, inf in the PLY)");
   sub->add_option("-o,--output", c->out, "PLY with per-vertex properties distance and source");
   sub->add_option("--png", c->png, "PNG picture of the distance field (blue near, red far)");
   return [=]() {
@@ -233,9 +236,12 @@ Runner add_distance(CLI::App& app) {
       j["sources"] = *sources;
       auto dist = nlohmann::ordered_json::array();
       for (Index v = 0; v < static_cast<Index>(d.value.size()); ++v) {
-        if (!std::isfinite(d.value[static_cast<size_t>(v)])) dist.push_back(nullptr);
-        else if (o.mode == geodesic::Mode::kExact) dist.push_back(d.digits(v, c->digits));
-        else dist.push_back(d.value[static_cast<size_t>(v)]);
+        if (!std::isfinite(d.value[static_cast<size_t>(v)]))
+          dist.push_back(nullptr);
+        else if (o.mode == geodesic::Mode::kExact)
+          dist.push_back(d.digits(v, c->digits));
+        else
+          dist.push_back(d.value[static_cast<size_t>(v)]);
       }
       j["distance"] = dist;
       j["nearest_source"] = d.nearest_source;
@@ -332,7 +338,8 @@ Runner add_path(CLI::App& app) {
       auto pts = nlohmann::ordered_json::array();
       for (auto& q : p.points) {
         if (q.kind == geometry::SurfacePoint::Kind::kEdge)
-          pts.push_back({{"edge", q.element}, {"t", o.mode == geodesic::Mode::kExact ? q.t.decimal(c->digits) : exact::double_text(q.t_value)}});
+          pts.push_back(
+              {{"edge", q.element}, {"t", o.mode == geodesic::Mode::kExact ? q.t.decimal(c->digits) : exact::double_text(q.t_value)}});
         else
           pts.push_back({{"point", q.where.to_string()}});
       }
@@ -391,7 +398,9 @@ Runner add_trace(CLI::App& app) {
     check_positions(in, *c);
     exact::reset_decision_counters();
     geodesic::TraceResult r = geodesic::trace_straightest(s, start, dx, dy, length, *max_crossings);
-    const char* why = r.end == geodesic::TraceResult::End::kLength ? "length" : r.end == geodesic::TraceResult::End::kBoundary ? "boundary" : "vertex";
+    const char* why = r.end == geodesic::TraceResult::End::kLength     ? "length"
+                      : r.end == geodesic::TraceResult::End::kBoundary ? "boundary"
+                                                                       : "vertex";
     if (!c->out.empty()) {
       io::MeshOutput m;
       std::vector<std::array<double, 3>> line;
@@ -428,7 +437,7 @@ Runner add_trace(CLI::App& app) {
       j["warnings"] = cert.certified() ? nlohmann::ordered_json::array() : nlohmann::ordered_json::array({cert.text()});
       std::cout << j.dump(1) << "\n";
     } else {
-      const std::string where = r.end == geodesic::TraceResult::End::kLength  ? "after travelling the whole length"
+      const std::string where = r.end == geodesic::TraceResult::End::kLength   ? "after travelling the whole length"
                                 : r.end == geodesic::TraceResult::End::kVertex ? "at vertex " + std::to_string(r.end_vertex)
                                                                                : "at the boundary";
       std::cout << "trace from " << *from << ": crossed " << r.edges_crossed.size() << (r.edges_crossed.size() == 1 ? " edge" : " edges")

@@ -36,8 +36,12 @@ void* checked_realloc(void* p, size_t n) {
   if (!q && n) out_of_memory();
   return q;
 }
-void* gmp_realloc(void* p, size_t, size_t n) { return checked_realloc(p, n); }
-void gmp_free(void* p, size_t) { std::free(p); }
+void* gmp_realloc(void* p, size_t, size_t n) {
+  return checked_realloc(p, n);
+}
+void gmp_free(void* p, size_t) {
+  std::free(p);
+}
 }  // namespace
 
 void install_out_of_memory_handlers() {

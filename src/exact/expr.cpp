@@ -57,11 +57,14 @@ std::uint64_t hash_rational(const Rational& q) {
   return h;
 }
 
-
-Interval interval_of(const Node* n) { return Interval(n->lo, n->hi); }
+Interval interval_of(const Node* n) {
+  return Interval(n->lo, n->hi);
+}
 
 // A square root node's interval from its operand's (shared with sqrt_enclosure).
-Interval sqrt_interval(const Interval& a) { return CGAL::sqrt(Interval((std::max)(0.0, a.inf()), (std::max)(0.0, a.sup()))); }
+Interval sqrt_interval(const Interval& a) {
+  return CGAL::sqrt(Interval((std::max)(0.0, a.inf()), (std::max)(0.0, a.sup())));
+}
 
 void compute_interval(Node* n) {
   if (n->op == Op::kRational) {
@@ -136,7 +139,9 @@ const Node* intern(Op op, const Node* a, const Node* b, const Rational* q) {
   return n;
 }
 
-const Node* make_rational(const Rational& q) { return intern(Op::kRational, nullptr, nullptr, &q); }
+const Node* make_rational(const Rational& q) {
+  return intern(Op::kRational, nullptr, nullptr, &q);
+}
 
 }  // namespace
 
@@ -175,7 +180,9 @@ void Node::operator delete(void* p) noexcept {
   ::operator delete(p);
 }
 
-void retain(const Node* n) { ++n->refs; }
+void retain(const Node* n) {
+  ++n->refs;
+}
 
 void release(const Node* n) {
   if (--n->refs != 0) return;  // the common case: no allocation, no work
@@ -266,8 +273,12 @@ bool scaled_sqrt(const Node* n, Rational& q, const Node*& x) {
 }
 }  // namespace
 
-HashConsingScope::HashConsingScope(bool enabled) : saved_(detail::g_hash_consing) { detail::g_hash_consing = enabled; }
-HashConsingScope::~HashConsingScope() { detail::g_hash_consing = saved_; }
+HashConsingScope::HashConsingScope(bool enabled) : saved_(detail::g_hash_consing) {
+  detail::g_hash_consing = enabled;
+}
+HashConsingScope::~HashConsingScope() {
+  detail::g_hash_consing = saved_;
+}
 
 namespace {
 // 0 and 1 are made everywhere (default values, bookkeeping): one node each,
@@ -281,14 +292,22 @@ const detail::Node* constant_node(int which) {
 }
 }  // namespace
 
-Expr::Expr() : node_(constant_node(0)) { detail::retain(node_); }
+Expr::Expr() : node_(constant_node(0)) {
+  detail::retain(node_);
+}
 Expr::Expr(long v) : node_(v == 0 || v == 1 ? constant_node(static_cast<int>(v)) : detail::make_rational(Rational(v))) {
   if (v == 0 || v == 1) detail::retain(node_);
 }
 Expr::Expr(const Rational& q) : node_(detail::make_rational(q)) {}
-Expr::Expr(const Node* n) : node_(n) { detail::retain(n); }
-Expr::Expr(const Expr& o) : node_(o.node_) { detail::retain(node_); }
-Expr::Expr(Expr&& o) noexcept : node_(o.node_) { detail::retain(node_); }
+Expr::Expr(const Node* n) : node_(n) {
+  detail::retain(n);
+}
+Expr::Expr(const Expr& o) : node_(o.node_) {
+  detail::retain(node_);
+}
+Expr::Expr(Expr&& o) noexcept : node_(o.node_) {
+  detail::retain(node_);
+}
 Expr& Expr::operator=(const Expr& o) {
   if (node_ != o.node_) {
     detail::retain(o.node_);
@@ -297,15 +316,31 @@ Expr& Expr::operator=(const Expr& o) {
   }
   return *this;
 }
-Expr& Expr::operator=(Expr&& o) noexcept { return *this = static_cast<const Expr&>(o); }
-Expr::~Expr() { detail::release(node_); }
+Expr& Expr::operator=(Expr&& o) noexcept {
+  return *this = static_cast<const Expr&>(o);
+}
+Expr::~Expr() {
+  detail::release(node_);
+}
 
-bool Expr::is_rational() const { return node_->op == Op::kRational; }
-const Rational& Expr::rational() const { return (*node_->q); }
-std::uint64_t Expr::node_id() const { return node_->serial; }
-std::uint32_t Expr::depth() const { return node_->depth; }
-double Expr::lo() const { return node_->lo; }
-double Expr::hi() const { return node_->hi; }
+bool Expr::is_rational() const {
+  return node_->op == Op::kRational;
+}
+const Rational& Expr::rational() const {
+  return (*node_->q);
+}
+std::uint64_t Expr::node_id() const {
+  return node_->serial;
+}
+std::uint32_t Expr::depth() const {
+  return node_->depth;
+}
+double Expr::lo() const {
+  return node_->lo;
+}
+double Expr::hi() const {
+  return node_->hi;
+}
 
 std::size_t live_expr_nodes() {
   auto& t = detail::table();

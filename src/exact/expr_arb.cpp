@@ -20,7 +20,9 @@ void free_arb_cache(ArbCache* c) {
 }
 
 namespace {
-bool ready(const Node* n, slong prec) { return n->arb && n->arb->prec >= prec; }
+bool ready(const Node* n, slong prec) {
+  return n->arb && n->arb->prec >= prec;
+}
 
 void compute(const Node* n, slong prec) {
   if (!n->arb) {
@@ -118,7 +120,9 @@ DecisionCounters& decision_counters() {
   static DecisionCounters c;
   return c;
 }
-void reset_decision_counters() { decision_counters() = DecisionCounters(); }
+void reset_decision_counters() {
+  decision_counters() = DecisionCounters();
+}
 FilterOptions& filter_options() {
   static FilterOptions o;
   return o;
@@ -127,8 +131,12 @@ FilterOptions& filter_options() {
 namespace {
 thread_local int certified_only_depth = 0;
 }
-CertifiedOnlyScope::CertifiedOnlyScope() { ++certified_only_depth; }
-CertifiedOnlyScope::~CertifiedOnlyScope() { --certified_only_depth; }
+CertifiedOnlyScope::CertifiedOnlyScope() {
+  ++certified_only_depth;
+}
+CertifiedOnlyScope::~CertifiedOnlyScope() {
+  --certified_only_depth;
+}
 
 namespace {
 Decision record(Decision d) {
@@ -174,8 +182,8 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
   // Nested square roots are first eliminated by squaring (expr_nested.cpp).
   detail::ZeroTest z = detail::ZeroTest::kUnknown;
   bool eliminated = false;
-  const detail::ExactZeroLimits limits{{opt.field_max_base, opt.field_max_terms, opt.field_max_bits}, opt.nested_max_eliminations,
-                                       opt.nested_max_nodes};
+  const detail::ExactZeroLimits limits{
+      {opt.field_max_base, opt.field_max_terms, opt.field_max_bits}, opt.nested_max_eliminations, opt.nested_max_nodes};
   if (zero_first) {
     z = detail::exact_zero_test(n, limits, &eliminated);
     if (z == detail::ZeroTest::kZero) return record({0, eliminated ? Method::kTower : Method::kField, 0});
@@ -212,8 +220,8 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
     detail::ExactZeroLimits wide = limits;
     wide.field.max_terms = (std::max)(limits.field.max_terms, opt.field_max_terms_last_resort);
     bool wide_eliminated = false;
-    const detail::ZeroTest exact = wide.field.max_terms > limits.field.max_terms ? detail::exact_zero_test(n, wide, &wide_eliminated)
-                                                                                : detail::ZeroTest::kUnknown;
+    const detail::ZeroTest exact =
+        wide.field.max_terms > limits.field.max_terms ? detail::exact_zero_test(n, wide, &wide_eliminated) : detail::ZeroTest::kUnknown;
     if (exact == detail::ZeroTest::kZero) return record({0, wide_eliminated ? Method::kTower : Method::kField, cap});
     if (exact == detail::ZeroTest::kNonzero) z = exact;
   }
@@ -229,14 +237,18 @@ Decision decide_sign_from(const Expr& x, bool zero_first) {
 }
 }  // namespace
 
-Decision decide_sign(const Expr& x) { return decide_sign_from(x, false); }
+Decision decide_sign(const Expr& x) {
+  return decide_sign_from(x, false);
+}
 
 std::optional<Rational> as_rational(const Expr& x) {
   if (x.is_rational()) return x.rational();
   const FilterOptions& opt = filter_options();
   return detail::multiquadratic_rational(x.node(), {opt.field_max_base, opt.field_max_terms, opt.field_max_bits});
 }
-Decision decide_sign_of_suspected_tie(const Expr& x) { return decide_sign_from(x, true); }
+Decision decide_sign_of_suspected_tie(const Expr& x) {
+  return decide_sign_from(x, true);
+}
 
 Decision decide_compare(const Expr& a, const Expr& b) {
   if (a.same_node(b)) return record({0, Method::kIdentical, 0});

@@ -45,7 +45,10 @@ struct Field {
   u64 p;  // a prime just below 2^61
   Fp2 nu{0, 0};
   u64 c = (u64{1} << 61) - p;  // 2^61 ≡ c (mod p), c small
-  u64 add(u64 x, u64 y) const { u64 s = x + y; return s >= p ? s - p : s; }
+  u64 add(u64 x, u64 y) const {
+    u64 s = x + y;
+    return s >= p ? s - p : s;
+  }
   u64 sub(u64 x, u64 y) const { return x >= y ? x - y : x + p - y; }
   // x·y mod p by folding at 2^61 (a 128-bit division is a library call,
   // a tenth of a 208K-face exact run's tie tests)
@@ -70,9 +73,7 @@ struct Field {
   u64 inv(u64 x) const { return pow(x, p - 2); }
   Fp2 add(Fp2 x, Fp2 y) const { return {add(x.a, y.a), add(x.b, y.b)}; }
   Fp2 sub(Fp2 x, Fp2 y) const { return {sub(x.a, y.a), sub(x.b, y.b)}; }
-  Fp2 mul(Fp2 x, Fp2 y) const {
-    return {sub(mul(x.a, y.a), mul(x.b, y.b)), add(mul(x.a, y.b), mul(x.b, y.a))};
-  }
+  Fp2 mul(Fp2 x, Fp2 y) const { return {sub(mul(x.a, y.a), mul(x.b, y.b)), add(mul(x.a, y.b), mul(x.b, y.a))}; }
   bool zero(Fp2 x) const { return x.a == 0 && x.b == 0; }
   // (a+bi)^-1 = (a-bi)/(a²+b²); a²+b² ≠ 0 for x ≠ 0 because -1 is a non-residue.
   Fp2 inv(Fp2 x) const {
@@ -164,8 +165,7 @@ const std::vector<u64>& primes_3_mod_4() {
     std::vector<u64> out;
     mpz_class c = (mpz_class(1) << 61) - 1;
     while (out.size() < 16) {
-      if (mpz_fdiv_ui(c.get_mpz_t(), 4) == 3 && mpz_probab_prime_p(c.get_mpz_t(), 40))
-        out.push_back(mpz_get_ui(c.get_mpz_t()));
+      if (mpz_fdiv_ui(c.get_mpz_t(), 4) == 3 && mpz_probab_prime_p(c.get_mpz_t(), 40)) out.push_back(mpz_get_ui(c.get_mpz_t()));
       c -= 2;
     }
     return out;
@@ -317,10 +317,12 @@ std::vector<RadicalForm> radical_forms(const std::vector<Rational>& qs, std::vec
     for (const mpz_class& b : big) product *= b;
   }
   std::map<mpz_class, long> whole;  // input cofactors that are base elements as they are
-  std::vector<long> pieces;        // elements from splits
+  std::vector<long> pieces;         // elements from splits
   for (size_t k = 0; k < big.size(); ++k) {
-    if (derived[k]) pieces.push_back(static_cast<long>(k));
-    else whole.emplace(big[k], static_cast<long>(k));
+    if (derived[k])
+      pieces.push_back(static_cast<long>(k));
+    else
+      whole.emplace(big[k], static_cast<long>(k));
   }
   // The base: the small primes used, then the cofactors' base.
   base.clear();

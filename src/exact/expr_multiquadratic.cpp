@@ -6,8 +6,8 @@
 // all its coordinates are. Unlike Calcium it never factors an integer (the
 // base comes from gcds), which is what made Calcium slow on mesh ties.
 #include <algorithm>
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -260,6 +260,5 @@ std::optional<Rational> multiquadratic_rational(const Node* root, const FieldLim
   q.canonicalize();
   return q;
 }
-
 
 }  // namespace systole::exact::detail

@@ -30,7 +30,9 @@
 namespace systole::exact::detail {
 
 namespace {
-bool is_zero(const Expr& e) { return e.is_rational() && sgn(e.rational()) == 0; }
+bool is_zero(const Expr& e) {
+  return e.is_rational() && sgn(e.rational()) == 0;
+}
 
 // While one lives, signs decided are not counted: the caller's decision
 // counts stay as they were.
@@ -45,7 +47,9 @@ class KeepDecisionCounters {
   DecisionCounters saved_;
 };
 
-bool nested_root(const Node* n) { return n->op == Op::kSqrt && n->a->op != Op::kRational; }
+bool nested_root(const Node* n) {
+  return n->op == Op::kSqrt && n->a->op != Op::kRational;
+}
 
 // A nested root of the graph inside no other's radicand (prefer `hint`, the
 // one the field test stopped at, or a root whose radicand holds it).
@@ -168,8 +172,10 @@ std::optional<Expr> root_of_square(const Node* s, const ExactZeroLimits& lim) {
     if (x && y) {
       ExactZeroLimits sub = lim;
       sub.nested_max_eliminations = 0;  // a cheap check: the field test only
-      if (exact_zero_test(y, sub, nullptr) == ZeroTest::kZero) a = x;
-      else if (exact_zero_test(x, sub, nullptr) == ZeroTest::kZero) a = y;
+      if (exact_zero_test(y, sub, nullptr) == ZeroTest::kZero)
+        a = x;
+      else if (exact_zero_test(x, sub, nullptr) == ZeroTest::kZero)
+        a = y;
     }
   }
   if (!a) return std::nullopt;

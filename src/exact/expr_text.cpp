@@ -136,9 +136,12 @@ class Parser {
     if (++nesting_ > 10000) error("nesting too deep");
     Expr e = term();
     for (;;) {
-      if (eat('+')) e = e + term();
-      else if (eat('-')) e = e - term();
-      else break;
+      if (eat('+'))
+        e = e + term();
+      else if (eat('-'))
+        e = e - term();
+      else
+        break;
     }
     --nesting_;
     return e;
@@ -206,6 +209,8 @@ class Parser {
 };
 }  // namespace
 
-Expr parse_expr(std::string_view text) { return Parser(text).parse(); }
+Expr parse_expr(std::string_view text) {
+  return Parser(text).parse();
+}
 
 }  // namespace systole::exact

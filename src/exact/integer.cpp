@@ -15,7 +15,9 @@ mpz_class from_int64(std::int64_t v) {
 }
 }  // namespace
 
-Integer::Integer(const mpz_class& v) : big_(v) { normalize(); }
+Integer::Integer(const mpz_class& v) : big_(v) {
+  normalize();
+}
 
 void Integer::normalize() {
   if (big_ && mpz_fits_slong_p(big_->get_mpz_t())) {
@@ -29,9 +31,13 @@ std::optional<std::int64_t> Integer::to_int64() const {
   return std::nullopt;
 }
 
-mpz_class Integer::to_mpz() const { return big_ ? *big_ : from_int64(small_); }
+mpz_class Integer::to_mpz() const {
+  return big_ ? *big_ : from_int64(small_);
+}
 
-std::string Integer::to_string() const { return big_ ? big_->get_str() : std::to_string(small_); }
+std::string Integer::to_string() const {
+  return big_ ? big_->get_str() : std::to_string(small_);
+}
 
 int Integer::sign() const {
   if (big_) return sgn(*big_);
@@ -71,7 +77,9 @@ Integer& Integer::operator*=(const Integer& o) {
   return *this;
 }
 
-Integer Integer::operator-() const { return Integer(0) - *this; }
+Integer Integer::operator-() const {
+  return Integer(0) - *this;
+}
 
 Integer Integer::half() const {
   if (!big_) {

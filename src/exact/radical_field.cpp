@@ -68,8 +68,10 @@ RadicalField::Elem combine(const RadicalField::Elem& a, const RadicalField::Elem
       if (negate_b) mpz_neg(r.t.back().second.get_mpz_t(), r.t.back().second.get_mpz_t());
     } else {
       mpz_class c = a.t[i].second;
-      if (negate_b) c -= b.t[j].second;
-      else c += b.t[j].second;
+      if (negate_b)
+        c -= b.t[j].second;
+      else
+        c += b.t[j].second;
       if (sgn(c) != 0) r.t.push_back({a.t[i].first, std::move(c)});
       ++i, ++j;
     }
@@ -78,8 +80,12 @@ RadicalField::Elem combine(const RadicalField::Elem& a, const RadicalField::Elem
 }
 }  // namespace
 
-RadicalField::Elem RadicalField::add(const Elem& a, const Elem& b) { return combine(a, b, false); }
-RadicalField::Elem RadicalField::sub(const Elem& a, const Elem& b) { return combine(a, b, true); }
+RadicalField::Elem RadicalField::add(const Elem& a, const Elem& b) {
+  return combine(a, b, false);
+}
+RadicalField::Elem RadicalField::sub(const Elem& a, const Elem& b) {
+  return combine(a, b, true);
+}
 
 RadicalField::Elem RadicalField::scale(const Elem& a, const mpz_class& k) {
   if (sgn(k) == 0) return {};
@@ -102,8 +108,10 @@ Terms multiply_terms(const Terms& a, const Terms& b, const std::vector<mpz_class
   Terms r;
   r.reserve(all.size());
   for (auto& x : all) {
-    if (!r.empty() && r.back().first == x.first) r.back().second += x.second;
-    else r.push_back(std::move(x));
+    if (!r.empty() && r.back().first == x.first)
+      r.back().second += x.second;
+    else
+      r.push_back(std::move(x));
   }
   r.erase(std::remove_if(r.begin(), r.end(), [](const auto& x) { return sgn(x.second) == 0; }), r.end());
   return r;

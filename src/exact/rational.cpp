@@ -123,8 +123,8 @@ double to_double(const Rational& q) {
   if (!std::isfinite(d)) return d;
   Rational qd = rational_from_double(d);
   if (qd == q) return d;
-  double other = qd < q ? std::nextafter(d, std::numeric_limits<double>::infinity())
-                        : std::nextafter(d, -std::numeric_limits<double>::infinity());
+  double other =
+      qd < q ? std::nextafter(d, std::numeric_limits<double>::infinity()) : std::nextafter(d, -std::numeric_limits<double>::infinity());
   if (!std::isfinite(other)) return d;
   Rational qo = rational_from_double(other);
   Rational e1 = abs(q - qd), e2 = abs(q - qo);
@@ -137,7 +137,9 @@ std::string double_text(double d) {
   return std::string(buf, res.ptr);
 }
 
-std::string exact_text(const Rational& q) { return q.get_str(); }
+std::string exact_text(const Rational& q) {
+  return q.get_str();
+}
 
 bool rational_sqrt(const Rational& q, Rational* root) {
   if (sgn(q) < 0) return false;

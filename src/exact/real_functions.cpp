@@ -28,8 +28,7 @@ void sum_atan2(arb_t out, const std::vector<std::pair<Expr, Expr>>& yx, slong pr
 Enclosure enclose(const Expr& x, long bits) {
   for (slong prec = bits + x.depth() / 8; prec < (1L << 20); prec *= 2) {
     const arb_struct* b = detail::eval_arb(x.node(), prec);
-    if (arb_rel_accuracy_bits(b) >= bits || arb_is_exact(b) || prec > 16 * (bits + x.depth() / 8))
-      return bounds_of(b);
+    if (arb_rel_accuracy_bits(b) >= bits || arb_is_exact(b) || prec > 16 * (bits + x.depth() / 8)) return bounds_of(b);
   }
   return {x.lo(), x.hi()};
 }

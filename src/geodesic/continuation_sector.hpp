@@ -34,9 +34,9 @@ inline constexpr double kSumCap = 8;
 // from bounds widened well beyond their rounding (the engine widens by
 // 1e-12), and capped past kSumCap, so they stay upper bounds (a capped sum
 // is still more than π).
-inline void continuation_sector(const std::vector<double>& corner_hi, std::size_t j, double beta_lo, double beta_hi,
-                                bool boundary, std::vector<char>& face, std::vector<char>& edge,
-                                std::vector<double>& ahead_end, std::vector<double>& behind_start) {
+inline void continuation_sector(const std::vector<double>& corner_hi, std::size_t j, double beta_lo, double beta_hi, bool boundary,
+                                std::vector<char>& face, std::vector<char>& edge, std::vector<double>& ahead_end,
+                                std::vector<double>& behind_start) {
   const std::size_t m = corner_hi.size();
   face.assign(m, 0);
   edge.assign(boundary ? m + 1 : m, 0);

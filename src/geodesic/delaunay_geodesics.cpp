@@ -8,8 +8,8 @@ namespace systole::geodesic {
 namespace {
 void require_vertex(const SurfacePoint& p, const char* what) {
   if (p.kind != SurfacePoint::Kind::kVertex)
-    throw InvalidInput(std::string("geodesics on the intrinsic Delaunay triangulation: the ") + what + " " +
-                       p.to_string() + " is not a vertex (use the input triangulation for edge and face points)");
+    throw InvalidInput(std::string("geodesics on the intrinsic Delaunay triangulation: the ") + what + " " + p.to_string() +
+                       " is not a vertex (use the input triangulation for edge and face points)");
 }
 
 PathPoint from_input_point(const intrinsic::InputPoint& q) {
@@ -55,8 +55,7 @@ Path to_input(const intrinsic::IntrinsicTriangulation& t, const Path& p, Mode mo
 }
 }  // namespace
 
-DelaunayGeodesics::DelaunayGeodesics(const Surface& input)
-    : input_(input), t_(std::make_unique<intrinsic::IntrinsicTriangulation>(input)) {
+DelaunayGeodesics::DelaunayGeodesics(const Surface& input) : input_(input), t_(std::make_unique<intrinsic::IntrinsicTriangulation>(input)) {
   stats_ = intrinsic::flip_to_delaunay(*t_);
   is_ = std::make_unique<Surface>(t_->surface());
   solver_ = std::make_unique<GeodesicSolver>(*is_);

@@ -8,17 +8,17 @@
 namespace systole::geodesic {
 
 namespace {
-using engine::Engine;
-using mesh::HalfedgeMesh;
 using detail::ExactNum;
 using detail::FastNum;
 using detail::FilteredNum;
 using detail::RoundingFor;
 using detail::ToNearest;
+using engine::Engine;
+using mesh::HalfedgeMesh;
 
 template <class N>
-void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::vector<SurfacePoint>& sources,
-                const Options& opt, DistanceField& out) {
+void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::vector<SurfacePoint>& sources, const Options& opt,
+                DistanceField& out) {
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.checks.prune);
   e.max_windows_ = opt.max_windows;
@@ -130,8 +130,10 @@ DistanceField GeodesicSolver::solve(const std::vector<SurfacePoint>& sources, co
   out.mode = opt.mode;
   switch (opt.mode) {
     case Mode::kExact:
-      if (opt.checks.filter) solve_with<FilteredNum>(s_, pseudo_, sources, opt, out);
-      else solve_with<ExactNum>(s_, pseudo_, sources, opt, out);
+      if (opt.checks.filter)
+        solve_with<FilteredNum>(s_, pseudo_, sources, opt, out);
+      else
+        solve_with<ExactNum>(s_, pseudo_, sources, opt, out);
       break;
     case Mode::kFast: solve_with<FastNum>(s_, pseudo_, sources, opt, out); break;
   }

@@ -21,68 +21,68 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
-#include <array>
-#include <chrono>
-#include <cmath>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
 
-#include "systole/errors.hpp"
 #include "../exact/ball.hpp"
+#include "../exact/radical_field.hpp"
+#include "../support/chunked_vector.hpp"
+#include "../support/huge_pages.hpp"
+#include "../support/indexed_heap.hpp"
+#include "continuation_sector.hpp"
+#include "engine_interval.hpp"
+#include "number_policies.hpp"
+#include "per_element.hpp"
+#include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/geometry/angles.hpp"
-#include "../exact/radical_field.hpp"
-#include "../support/chunked_vector.hpp"
-#include "continuation_sector.hpp"
-#include "engine_interval.hpp"
-#include "../support/huge_pages.hpp"
-#include "../support/indexed_heap.hpp"
-#include "number_policies.hpp"
-#include "per_element.hpp"
 #include "window_comparison.hpp"
 #include "window_records.hpp"
 #include "window_step.hpp"
 
 namespace systole::geodesic::engine {
 
-using mesh::HalfedgeMesh;
-using support::ArenaAllocator;
-using detail::Interval;
-using support::Table;
-using detail::frame_length;
-using detail::frame_length_times;
-using detail::squared;
-using detail::times_pos;
-using detail::WindowValues;
-using detail::sqrt_up;
-using detail::ToNearest;
-using exact::Rational;
+using detail::child_values;
+using detail::End;
 using detail::ExactNum;
 using detail::FastNum;
 using detail::FilteredNum;
-using detail::RoundingFor;
-using detail::PerElement;
+using detail::frame_length;
+using detail::frame_length_times;
 using detail::Geo;
 using detail::Image;
-using detail::End;
-using detail::Side;
-using detail::kZero;
+using detail::Interval;
+using detail::kLeft;
 using detail::kOne;
 using detail::kRayP0;
 using detail::kRayP1;
-using detail::kRoot;
-using detail::kLeft;
 using detail::kRight;
-using detail::child_values;
+using detail::kRoot;
+using detail::kZero;
 using detail::map_image;
+using detail::PerElement;
+using detail::RoundingFor;
+using detail::Side;
+using detail::sqrt_up;
+using detail::squared;
+using detail::times_pos;
+using detail::ToNearest;
+using detail::WindowValues;
+using exact::Rational;
+using mesh::HalfedgeMesh;
+using support::ArenaAllocator;
+using support::Table;
 
 template <class N>
 class Engine {
@@ -96,8 +96,8 @@ class Engine {
     W v;  // image (y < 0), interval, σ
     int src;
     std::int32_t hist;
-    std::int32_t next;   // next window of the same list (-1: last)
-    std::int32_t root;   // which spawn (or point source) it descends from: same root, same σ
+    std::int32_t next;      // next window of the same list (-1: last)
+    std::int32_t root;      // which spawn (or point source) it descends from: same root, same σ
     std::uint32_t crossed;  // edges its geodesics cross from the root to its edge (1 on a root's)
     // Its last steps turning round one vertex: +k after k left children in a
     // row (round the origin of its halfedge), -k after k right ones (round
@@ -131,9 +131,7 @@ class Engine {
     std::int32_t a = -1;  // kFromVertex: the vertex; kFromPoint: source index; kWindow: history record
   };
   // Events: a window list (by halfedge) or a vertex, as one id of the queue.
-  static std::uint32_t event_id(Index id, bool is_vertex) {
-    return 2 * static_cast<std::uint32_t>(id) + (is_vertex ? 1 : 0);
-  }
+  static std::uint32_t event_id(Index id, bool is_vertex) { return 2 * static_cast<std::uint32_t>(id) + (is_vertex ? 1 : 0); }
   struct Query {
     std::size_t index;
     Index f;
@@ -186,14 +184,20 @@ class Engine {
   std::size_t reachable_vertices() const;
   // Certified ends of a value (fast mode: the double itself).
   static double lower_of(const T& x) {
-    if constexpr (std::is_same_v<T, Interval>) return x.inf();
-    else if constexpr (std::is_same_v<T, double>) return x;
-    else return x.lo();
+    if constexpr (std::is_same_v<T, Interval>)
+      return x.inf();
+    else if constexpr (std::is_same_v<T, double>)
+      return x;
+    else
+      return x.lo();
   }
   static double upper_of(const T& x) {
-    if constexpr (std::is_same_v<T, Interval>) return x.sup();
-    else if constexpr (std::is_same_v<T, double>) return x;
-    else return x.hi();
+    if constexpr (std::is_same_v<T, Interval>)
+      return x.sup();
+    else if constexpr (std::is_same_v<T, double>)
+      return x;
+    else
+      return x.hi();
   }
   // A lower bound of every distance the work left can give: of each window
   // still in a list (its σ plus the distance from its image to its
@@ -221,8 +225,10 @@ class Engine {
   bool reached(Index v) const { return dist_[static_cast<size_t>(v)].has_value(); }
   /// Exact distance of vertex v (replayed from its record when filtered).
   Expr exact_vertex(Index v) {
-    if constexpr (std::is_same_v<T, Expr>) return *dist_[static_cast<size_t>(v)];
-    else return exact_dr(dr_[static_cast<size_t>(v)]);
+    if constexpr (std::is_same_v<T, Expr>)
+      return *dist_[static_cast<size_t>(v)];
+    else
+      return exact_dr(dr_[static_cast<size_t>(v)]);
   }
   // A certified enclosure [lo, hi] of vertex v's distance and the double
   // reported for it (exact modes). The interval the engine carried is used
@@ -284,9 +290,12 @@ class Engine {
     return len_[static_cast<size_t>(e)];
   }
   Expr exact_or_value(const T& d, std::int32_t dr) {
-    if constexpr (std::is_same_v<T, Expr>) return d;
-    else if constexpr (std::is_same_v<T, Interval>) return exact_dr(dr);
-    else return Expr(exact::rational_from_double(d));
+    if constexpr (std::is_same_v<T, Expr>)
+      return d;
+    else if constexpr (std::is_same_v<T, Interval>)
+      return exact_dr(dr);
+    else
+      return Expr(exact::rational_from_double(d));
   }
   std::int32_t new_dr(DistanceRecord r) {
     if (!keep_history_) return -1;  // nothing will be replayed or traced
@@ -301,8 +310,7 @@ class Engine {
     using U = typename P::T;
     std::vector<std::pair<Index, std::array<U, 3>>> out;
     if (p.kind == SurfacePoint::Kind::kFace) {
-      out.push_back({m_.face_halfedge(p.element),
-                     {P::from(Expr(p.bary[0])), P::from(Expr(p.bary[1])), P::from(Expr(p.bary[2]))}});
+      out.push_back({m_.face_halfedge(p.element), {P::from(Expr(p.bary[0])), P::from(Expr(p.bary[1])), P::from(Expr(p.bary[2]))}});
     } else if (p.kind == SurfacePoint::Kind::kEdge) {
       Index h = HalfedgeMesh::halfedge(p.element);
       U t = P::from(Expr(p.t)), u = P::from(Expr(exact::Rational(1) - p.t));
@@ -407,8 +415,7 @@ class Engine {
   // nearest memoised ancestor (iteratively: chains are long).
   // conv: exact constants to U. σ is left 0 (sigma_dr gives it).
   template <class U, class Conv>
-  const WindowValues<U>& replay(std::int32_t r, std::unordered_map<std::int32_t, WindowValues<U>>& memo, const Geo<U>& geo,
-                                Conv conv) {
+  const WindowValues<U>& replay(std::int32_t r, std::unordered_map<std::int32_t, WindowValues<U>>& memo, const Geo<U>& geo, Conv conv) {
     auto it = memo.find(r);
     if (it != memo.end()) return it->second;
     std::vector<std::int32_t> chain;
@@ -423,14 +430,13 @@ class Engine {
         v.sigma = U(0);  // not replayed: sigma_dr
       } else {
         const WindowValues<U>& parent = memo.at(hr.parent);
-        v = child_values(geo, parent, hist_[static_cast<size_t>(hr.parent)].h, hr.side, hr.e0, hr.e1, [] { return U(0); },
-                         [] { return U(1); });
+        v = child_values(
+            geo, parent, hist_[static_cast<size_t>(hr.parent)].h, hr.side, hr.e0, hr.e1, [] { return U(0); }, [] { return U(1); });
       }
       memo.emplace(chain[i], std::move(v));
     }
     return memo.at(r);
   }
-
 
   // The source image of a root record.
   template <class U, class Conv>
@@ -452,8 +458,7 @@ class Engine {
   // The source image of window record r alone: the frame maps composed
   // along its chain, without the interval ends a full replay forms.
   template <class U, class Conv>
-  const Image<U>& replay_image(std::int32_t r, std::unordered_map<std::int32_t, Image<U>>& memo, const Geo<U>& geo,
-                               Conv conv) {
+  const Image<U>& replay_image(std::int32_t r, std::unordered_map<std::int32_t, Image<U>>& memo, const Geo<U>& geo, Conv conv) {
     auto it = memo.find(r);
     if (it != memo.end()) return it->second;
     std::vector<std::int32_t> chain;  // records that change the frame, leaf first
@@ -487,8 +492,10 @@ class Engine {
   // an interval that is a single double encloses only that double, so the
   // end is known exactly without a replay.
   static bool is_point(const T& p) {
-    if constexpr (std::is_same_v<T, Interval>) return p.inf() == p.sup();
-    else return false;
+    if constexpr (std::is_same_v<T, Interval>)
+      return p.inf() == p.sup();
+    else
+      return false;
   }
   Expr exact_end(std::int32_t r, bool first, const T& p);
   exact::Ball ball_end(std::int32_t r, bool first, const T& p);
@@ -518,8 +525,10 @@ class Engine {
     std::size_t lo = 0, hi = t.size();
     while (lo < hi) {
       const std::size_t mid = lo + (hi - lo) / 2;
-      if (t[mid].hist < r) lo = mid + 1;
-      else hi = mid;
+      if (t[mid].hist < r)
+        lo = mid + 1;
+      else
+        hi = mid;
     }
     return t[lo];
   }
@@ -563,8 +572,10 @@ class Engine {
   void sector_ends(size_t k, Index g, const T& sx, const T& sy, double& p0, double& p1);
   static Interval to_interval(const T& x) { return Interval(lower_of(x), upper_of(x)); }
   static T of_double(double x) {
-    if constexpr (std::is_same_v<T, Expr>) return Expr(exact::rational_from_double(x));
-    else return T(x);
+    if constexpr (std::is_same_v<T, Expr>)
+      return Expr(exact::rational_from_double(x));
+    else
+      return T(x);
   }
   struct Angle {
     double lo, hi;
@@ -610,7 +621,8 @@ class Engine {
   // Xin–Wang filter: the window (on edge(g)) is useless when, at the end of
   // its interval farthest from an endpoint X of the edge, going through X is
   // already strictly shorter (d(X) is a length of a real path to X).
-  [[gnu::always_inline]] bool dominated(Index g, const W& v, std::int32_t hist);  // (inlined into add_window, as it always was: 2% of a solve)
+  [[gnu::always_inline]] bool dominated(Index g, const W& v,
+                                        std::int32_t hist);  // (inlined into add_window, as it always was: 2% of a solve)
 
   void add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn);
 
@@ -679,7 +691,8 @@ class Engine {
   // replayed as an expression.
   int orientation(Index h, const T& o, std::int32_t hist, bool first, const T& p) {
     if (direct_tie(o, [&] { return orientation_is_zero(h, hist, first, p); })) return 0;
-    return N::decide(o, [&] { return orient_exact(h, hist, first, p, nullptr); }, st_);
+    return N::decide(
+        o, [&] { return orient_exact(h, hist, first, p, nullptr); }, st_);
   }
   // Exact mode: x is a value its interval cannot settle and `proof` shows
   // it exactly zero (the ties below) — a replay decided without the general
@@ -777,7 +790,8 @@ class Engine {
                 2 * z.s * L2};
       // (dx ux − dy cy, dx cy + dy ux)/L2 with d = z − C, u = (L2 − cx, cy):
       // over 4·s·L2, 2s·d = (2x − s·cx2, 2y − s·cy2) and 2u = (2L2 − cx2, cy2)
-      const FieldElem dx = Field::sub(Field::scale(z.x, 2), Field::integer(z.s * cx2)), dy = Field::sub(Field::scale(z.y, 2), Field::scale(cy2, z.s));
+      const FieldElem dx = Field::sub(Field::scale(z.x, 2), Field::integer(z.s * cx2)),
+                      dy = Field::sub(Field::scale(z.y, 2), Field::scale(cy2, z.s));
       const mpz_class ux = 2 * L2 - cx2;
       return {Field::sub(Field::scale(dx, ux), field_->mul(dy, cy2)), Field::add(field_->mul(dx, cy2), Field::scale(dy, ux)), 4 * z.s * L2};
     }
@@ -884,20 +898,18 @@ class Engine {
   // the processing order). Such a "crossing" at an edge's end (t exactly 0
   // or 1) is the vertex itself: the path passes it.
   void snap_crossings_at_vertices(Path& path);
-  static Index edges_or_none(const Path& path, size_t i) {
-    return i < path.edges_crossed.size() ? path.edges_crossed[i] : mesh::kNone;
-  }
+  static Index edges_or_none(const Path& path, size_t i) { return i < path.edges_crossed.size() ? path.edges_crossed[i] : mesh::kNone; }
 
   const bool keep_history_;
   const bool prune_;
 
  public:
-  bool sectors_ = true;       // Checks::pseudo_source_sectors
+  bool sectors_ = true;  // Checks::pseudo_source_sectors
   std::size_t max_windows_ = 0;
   std::uint32_t max_crossed_ = UINT32_MAX;  // embedded surfaces: the number of edges (emit_children)
-  std::vector<std::uint32_t> turn_limit_;    // by vertex: its corners if interior, else no limit (emit_children)
-  bool direct_ties_ = true;   // Checks::direct_ties
-  bool matched_ties_ = true;  // Checks::matched_ties
+  std::vector<std::uint32_t> turn_limit_;   // by vertex: its corners if interior, else no limit (emit_children)
+  bool direct_ties_ = true;                 // Checks::direct_ties
+  bool matched_ties_ = true;                // Checks::matched_ties
 
  private:
   const Surface& s_;

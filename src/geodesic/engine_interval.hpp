@@ -37,7 +37,9 @@ struct RoundUpward {
 using exact::detail::sqrt_up;  // (the FPU rounding upward)
 
 // x² (tighter than x·x, which does not know both factors are the same).
-inline Interval square(const Interval& x) { return exact::detail::square_up(x); }
+inline Interval square(const Interval& x) {
+  return exact::detail::square_up(x);
+}
 
 // s·x for a double s.
 inline Interval scale(double s, const Interval& x) {
@@ -47,7 +49,9 @@ inline Interval scale(double s, const Interval& x) {
 
 // a·b for b ≥ 0 (b.inf() ≥ 0) and a of any sign: each end from one product
 // (the engine's apex heights and squared lengths are such b).
-inline Interval times_by_positive(const Interval& a, const Interval& b) { return exact::detail::times_positive_up(a, b); }
+inline Interval times_by_positive(const Interval& a, const Interval& b) {
+  return exact::detail::times_positive_up(a, b);
+}
 
 // a / b for b > 0 (b.inf() > 0: the engine's squared lengths).
 inline Interval over_positive(const Interval& a, const Interval& b) {
@@ -64,9 +68,12 @@ inline Interval over_positive(const Interval& a, const Interval& b) {
 template <class Up, class Down>
 Interval scaled_length(const Interval& dx, const Interval& dy, Up&& up, Down&& down) {
   auto abs_ends = [](const Interval& x, double& lo, double& hi) {
-    if (x.inf() >= 0) lo = x.inf(), hi = x.sup();
-    else if (x.sup() <= 0) lo = -x.sup(), hi = -x.inf();
-    else lo = 0, hi = (std::max)(-x.inf(), x.sup());
+    if (x.inf() >= 0)
+      lo = x.inf(), hi = x.sup();
+    else if (x.sup() <= 0)
+      lo = -x.sup(), hi = -x.inf();
+    else
+      lo = 0, hi = (std::max)(-x.inf(), x.sup());
   };
   double xl, xh, yl, yh;
   abs_ends(dx, xl, xh);
@@ -81,15 +88,19 @@ Interval scaled_length(const Interval& dx, const Interval& dy, Up&& up, Down&& d
 }
 // √((dx² + dy²)/L2) for L2 > 0.
 inline Interval length_over(const Interval& dx, const Interval& dy, const Interval& L2) {
-  return scaled_length(dx, dy, [&](double x) { return x / L2.inf(); }, [&](double n) { return n / L2.sup(); });
+  return scaled_length(
+      dx, dy, [&](double x) { return x / L2.inf(); }, [&](double n) { return n / L2.sup(); });
 }
 // The same from an enclosure inv of 1/L2 (inv.inf() > 0): products instead
 // of quotients (the quotient's latency is on the path of every distance the
 // engine forms).
 inline Interval length_times(const Interval& dx, const Interval& dy, const Interval& inv) {
-  return scaled_length(dx, dy, [&](double x) { return x * inv.sup(); }, [&](double n) { return n * inv.inf(); });
+  return scaled_length(
+      dx, dy, [&](double x) { return x * inv.sup(); }, [&](double n) { return n * inv.inf(); });
 }
 // An enclosure of 1/L2 for L2 > 0 (the FPU rounding upward: the lower end through a negation).
-inline Interval reciprocal_positive(const Interval& L2) { return Interval(-((-1.0) / L2.sup()), 1.0 / L2.inf()); }
+inline Interval reciprocal_positive(const Interval& L2) {
+  return Interval(-((-1.0) / L2.sup()), 1.0 / L2.inf());
+}
 
 }  // namespace systole::geodesic::detail

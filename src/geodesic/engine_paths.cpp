@@ -42,7 +42,8 @@ auto Engine<N>::source_point(std::int32_t si) -> PathPoint {
 }
 
 template <class N>
-auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) -> std::int32_t {
+auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges)
+    -> std::int32_t {
   std::vector<std::int32_t> chain;
   // one record per edge crossed
   for (std::int32_t k = r; k >= 0; k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
@@ -179,14 +180,15 @@ auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void {
     if (path.points[i].kind == SurfacePoint::Kind::kVertex) path.vertices_passed.push_back(path.points[i].element);
 }
 
-#define SYSTOLE_ENGINE_INSTANTIATE(N) \
-  template auto Engine<N>::vertex_path(Index v) -> Path; \
-  template auto Engine<N>::query_path(size_t i) -> Path; \
-  template auto Engine<N>::vertex_point(Index v) -> PathPoint; \
-  template auto Engine<N>::source_point(std::int32_t si) -> PathPoint; \
-  template auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) -> std::int32_t; \
-  template auto Engine<N>::trace(Provenance how, const SurfacePoint& target, const std::optional<Expr>& d, int src) -> Path; \
-  template auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void;
+#define SYSTOLE_ENGINE_INSTANTIATE(N)                                                                                                      \
+  template auto Engine<N>::vertex_path(Index v)->Path;                                                                                     \
+  template auto Engine<N>::query_path(size_t i)->Path;                                                                                     \
+  template auto Engine<N>::vertex_point(Index v)->PathPoint;                                                                               \
+  template auto Engine<N>::source_point(std::int32_t si)->PathPoint;                                                                       \
+  template auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) \
+      ->std::int32_t;                                                                                                                      \
+  template auto Engine<N>::trace(Provenance how, const SurfacePoint& target, const std::optional<Expr>& d, int src)->Path;                 \
+  template auto Engine<N>::snap_crossings_at_vertices(Path& path)->void;
 SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::FastNum)

@@ -27,7 +27,8 @@ auto Engine<N>::spawn(Index v) -> void {
     for (const Query& q : queries_in(m_.face(h))) {
       Weights at_v{N::one(), N::zero(), N::zero()};
       T d = sigma + straight_in_face(geo_, h, at_v, rotate_to(h, q.h0, q.w), [](const T& x) { return N::sqrt(x); });
-      offer_query(q.index, d, src, {Provenance::kFromVertex, v}, new_dr({DistanceRecord::kQueryVertex, vdr, h, static_cast<std::int32_t>(q.index)}));
+      offer_query(q.index, d, src, {Provenance::kFromVertex, v},
+                  new_dr({DistanceRecord::kQueryVertex, vdr, h, static_cast<std::int32_t>(q.index)}));
     }
     Index g = HalfedgeMesh::twin(m_.next(h));
     if (m_.is_boundary(g)) continue;
@@ -100,8 +101,7 @@ auto Engine<N>::continuation_sector(Index v) -> bool {
   if (j == m) return false;
   sector_j_ = j;
   ToNearest n;
-  detail::continuation_sector(corner_hi_, j, beta_lo, beta_hi, boundary, sector_face_, sector_edge_, ahead_end_,
-                              behind_start_);
+  detail::continuation_sector(corner_hi_, j, beta_lo, beta_hi, boundary, sector_face_, sector_edge_, ahead_end_, behind_start_);
   // by place in out_: corner c is face(out_[c + first]); edge e starts corner e, and on a boundary edge m is out_[0]
   keep_face_.assign(deg, 0);
   keep_edge_.assign(deg, 0);
@@ -114,8 +114,7 @@ template <class N>
 auto Engine<N>::sector_ends(size_t k, Index g, const T& sx, const T& sy, double& p0, double& p1) -> void {
   const bool boundary = m_.is_boundary(out_[0]);
   if (boundary && k == 0) return;
-  const detail::CornerDirections d =
-      detail::sector_in_corner(boundary ? k - 1 : k, sector_j_, boundary, ahead_end_, behind_start_);
+  const detail::CornerDirections d = detail::sector_in_corner(boundary ? k - 1 : k, sector_j_, boundary, ahead_end_, behind_start_);
   if (d.lo <= 0 && !(d.hi < M_PI)) return;
   const Interval X = to_interval(sx), Y = to_interval(sy), L2 = to_interval(geo_.sq(g));
   detail::RoundUpward up;
@@ -138,10 +137,10 @@ auto Engine<N>::sector_ends(size_t k, Index g, const T& sx, const T& sy, double&
   if (d.hi < M_PI && hit(d.hi, lo, hi) && lo > 0) p0 = (std::min)(lo, 1.0);
 }
 
-#define SYSTOLE_ENGINE_INSTANTIATE(N) \
-  template auto Engine<N>::spawn(Index v) -> void; \
-  template auto Engine<N>::continuation_sector(Index v) -> bool; \
-  template auto Engine<N>::sector_ends(size_t k, Index g, const T& sx, const T& sy, double& p0, double& p1) -> void;
+#define SYSTOLE_ENGINE_INSTANTIATE(N)                          \
+  template auto Engine<N>::spawn(Index v)->void;               \
+  template auto Engine<N>::continuation_sector(Index v)->bool; \
+  template auto Engine<N>::sector_ends(size_t k, Index g, const T& sx, const T& sy, double& p0, double& p1)->void;
 SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::FastNum)

@@ -173,19 +173,19 @@ auto Engine<N>::orient_exact(Index h, std::int32_t hist, bool first, const T& p,
   return (ex - e.x) * (qy - e.y) - (ey - e.y) * (qx - e.x);  // cross(X − S, Q − S)
 }
 
-#define SYSTOLE_ENGINE_INSTANTIATE(N) \
-  template auto Engine<N>::parent_dr(std::int32_t id) const -> std::int32_t; \
-  template auto Engine<N>::local_exact(std::int32_t id) -> Expr; \
-  template auto Engine<N>::local_ball(std::int32_t id) -> exact::Ball; \
-  template auto Engine<N>::ball_dr(std::int32_t id) -> exact::Ball; \
-  template auto Engine<N>::exact_end(std::int32_t r, bool first, const T& p) -> Expr; \
-  template auto Engine<N>::ball_end(std::int32_t r, bool first, const T& p) -> exact::Ball; \
-  template auto Engine<N>::exact_dr(std::int32_t id) -> Expr; \
-  template auto Engine<N>::query_weights_exact(size_t qi, Index h) -> std::array<Expr, 3>; \
-  template auto Engine<N>::exact_anchor(std::int32_t r, bool first) -> Image<Expr>; \
-  template auto Engine<N>::anchor_t(std::int32_t k, bool first) const -> Rational; \
-  template auto Engine<N>::anchor_record(std::int32_t r, bool first, std::vector<std::int32_t>& frames) const -> std::int32_t; \
-  template auto Engine<N>::orient_exact(Index h, std::int32_t hist, bool first, const T& p, const std::array<Expr, 3>* qw) -> Expr;
+#define SYSTOLE_ENGINE_INSTANTIATE(N)                                                                                        \
+  template auto Engine<N>::parent_dr(std::int32_t id) const->std::int32_t;                                                   \
+  template auto Engine<N>::local_exact(std::int32_t id)->Expr;                                                               \
+  template auto Engine<N>::local_ball(std::int32_t id)->exact::Ball;                                                         \
+  template auto Engine<N>::ball_dr(std::int32_t id)->exact::Ball;                                                            \
+  template auto Engine<N>::exact_end(std::int32_t r, bool first, const T& p)->Expr;                                          \
+  template auto Engine<N>::ball_end(std::int32_t r, bool first, const T& p)->exact::Ball;                                    \
+  template auto Engine<N>::exact_dr(std::int32_t id)->Expr;                                                                  \
+  template auto Engine<N>::query_weights_exact(size_t qi, Index h)->std::array<Expr, 3>;                                     \
+  template auto Engine<N>::exact_anchor(std::int32_t r, bool first)->Image<Expr>;                                            \
+  template auto Engine<N>::anchor_t(std::int32_t k, bool first) const->Rational;                                             \
+  template auto Engine<N>::anchor_record(std::int32_t r, bool first, std::vector<std::int32_t>& frames) const->std::int32_t; \
+  template auto Engine<N>::orient_exact(Index h, std::int32_t hist, bool first, const T& p, const std::array<Expr, 3>* qw)->Expr;
 SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::FastNum)

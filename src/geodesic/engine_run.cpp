@@ -4,16 +4,17 @@
 namespace systole::geodesic::engine {
 
 template <class N>
-Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, bool keep_history, bool prune) : keep_history_(keep_history || std::is_same_v<T, Interval>),
-        prune_(prune),
-        s_(s),
-        m_(s.mesh()),
-        pseudo_(pseudo),
-        st_(st),
-        geo_{m_, sq_, root_h_},
-        geo_exact_{m_, sq_exact_, root_exact_},
-        geo_ball_{m_, sq_ball_, root_ball_},
-        hist_(s.mesh().num_halfedges()) {
+Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, bool keep_history, bool prune)
+    : keep_history_(keep_history || std::is_same_v<T, Interval>),
+      prune_(prune),
+      s_(s),
+      m_(s.mesh()),
+      pseudo_(pseudo),
+      st_(st),
+      geo_{m_, sq_, root_h_},
+      geo_exact_{m_, sq_exact_, root_exact_},
+      geo_ball_{m_, sq_ball_, root_ball_},
+      hist_(s.mesh().num_halfedges()) {
   const size_t E = static_cast<size_t>(m_.num_edges()), F = static_cast<size_t>(m_.num_faces());
   turn_limit_.assign(static_cast<size_t>(m_.num_vertices()), 0);
   for (Index h = 0; h < m_.num_halfedges(); ++h)  // corners, then no limit at boundary vertices
@@ -23,8 +24,10 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   Table<T> sq(in_arena()), roots(in_arena());
   sq.reserve(E);
   for (Index e = 0; e < m_.num_edges(); ++e) {
-    if constexpr (std::is_same_v<T, Expr>) sq.push_back(s.squared_length(e));
-    else sq.push_back(N::from(s.squared_length_bounds(e)));  // (one array, not the expressions' nodes)
+    if constexpr (std::is_same_v<T, Expr>)
+      sq.push_back(s.squared_length(e));
+    else
+      sq.push_back(N::from(s.squared_length_bounds(e)));  // (one array, not the expressions' nodes)
   }
   sq_.assign(std::move(sq));
   sq_exact_.make_on_use(E, [&s](size_t e) { return s.squared_length(static_cast<Index>(e)); });
@@ -48,9 +51,12 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   inv_sq_.reserve(E);
   for (size_t e = 0; e < E; ++e) inv_sq_.push_back(detail::reciprocal(sq_[e]));
   for (Index f = 0; f < m_.num_faces(); ++f) {
-    if constexpr (std::is_same_v<T, double>) roots.push_back(fast_root(f));  // no expression needed
-    else if constexpr (std::is_same_v<T, Expr>) roots.push_back(root_exact_[static_cast<size_t>(f)]);
-    else roots.push_back(interval_root(f));
+    if constexpr (std::is_same_v<T, double>)
+      roots.push_back(fast_root(f));  // no expression needed
+    else if constexpr (std::is_same_v<T, Expr>)
+      roots.push_back(root_exact_[static_cast<size_t>(f)]);
+    else
+      roots.push_back(interval_root(f));
   }
   root_h_.assign(std::move(roots));
   // The apex of a face in the frame of one of its halfedges is made where
@@ -152,8 +158,10 @@ auto Engine<N>::run(const Options& opt) -> void {
   std::vector<char> is_target(static_cast<size_t>(m_.num_vertices()), 0);
   for (Index v : opt.targets) {
     if (v < 0 || v >= m_.num_vertices()) throw InvalidInput("target vertex " + std::to_string(v) + " out of range");
-    if (!is_target[static_cast<size_t>(v)]) is_target[static_cast<size_t>(v)] = 1;
-    else --targets_left;
+    if (!is_target[static_cast<size_t>(v)])
+      is_target[static_cast<size_t>(v)] = 1;
+    else
+      --targets_left;
   }
   // Point queries need the whole propagation (their faces may be reached late).
   const bool stop_at_targets = !opt.targets.empty() && opt.query_points.empty();
@@ -318,11 +326,14 @@ auto Engine<N>::window_lower_bound(Index h, const W& w) -> double {
 }
 
 template <class N>
-auto Engine<N>::interval_window_lower_bound(const Interval& L2, const Interval& sx, const Interval& sy, const Interval& p0, const Interval& p1, const Interval& sigma) -> double {
+auto Engine<N>::interval_window_lower_bound(const Interval& L2, const Interval& sx, const Interval& sy, const Interval& p0,
+                                            const Interval& p1, const Interval& sigma) -> double {
   const Interval a = p0 * L2, b = p1 * L2;  // the interval's ends on the axis, enclosed
   double gx = 0;                            // the gaps from the box to the segment, as lower bounds
-  if (sx.sup() < a.inf()) gx = (a - sx).inf();
-  else if (sx.inf() > b.sup()) gx = (sx - b).inf();
+  if (sx.sup() < a.inf())
+    gx = (a - sx).inf();
+  else if (sx.inf() > b.sup())
+    gx = (sx - b).inf();
   const double gy = sy.sup() < 0 ? -sy.sup() : sy.inf() > 0 ? sy.inf() : 0;
   return (sigma + detail::length_over(Interval((std::max)(gx, 0.0)), Interval(gy), L2)).inf();
 }
@@ -330,8 +341,8 @@ auto Engine<N>::interval_window_lower_bound(const Interval& L2, const Interval& 
 template <class N>
 auto Engine<N>::bound_replay_memos() -> void {
   if constexpr (!std::is_same_v<T, Interval>) return;  // only the filtered engine replays
-  if (exact_images_.size() + exact_windows_.size() + exact_drs_.size() + ball_images_.size() + ball_windows_.size() +
-          ball_drs_.size() <= kMemoLimit)
+  if (exact_images_.size() + exact_windows_.size() + exact_drs_.size() + ball_images_.size() + ball_windows_.size() + ball_drs_.size() <=
+      kMemoLimit)
     return;
   exact_images_.clear();
   exact_windows_.clear();
@@ -371,20 +382,22 @@ auto Engine<N>::value(Index v, double& lo, double& hi) -> double {
   }
 }
 
-#define SYSTOLE_ENGINE_INSTANTIATE(N) \
-  template Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, bool keep_history, bool prune); \
-  template auto Engine<N>::add_source(const SurfacePoint& given, int src) -> void; \
-  template auto Engine<N>::add_query(const SurfacePoint& given) -> void; \
-  template auto Engine<N>::run(const Options& opt) -> void; \
-  template auto Engine<N>::finish_early(const Options& opt, Stop why, double& more) -> bool; \
-  template auto Engine<N>::forget_unless_final(const Options& opt, double L) -> void; \
-  template auto Engine<N>::reachable_vertices() const -> std::size_t; \
-  template auto Engine<N>::remaining_lower_bound() -> double; \
-  template auto Engine<N>::window_lower_bound(Index h, const W& w) -> double; \
-  template auto Engine<N>::interval_window_lower_bound(const Interval& L2, const Interval& sx, const Interval& sy, const Interval& p0, const Interval& p1, const Interval& sigma) -> double; \
-  template auto Engine<N>::bound_replay_memos() -> void; \
-  template auto Engine<N>::vertex_digits(Index v, int n) -> std::string; \
-  template auto Engine<N>::value(Index v, double& lo, double& hi) -> double;
+#define SYSTOLE_ENGINE_INSTANTIATE(N)                                                                                                  \
+  template Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, bool keep_history, bool prune);             \
+  template auto Engine<N>::add_source(const SurfacePoint& given, int src)->void;                                                       \
+  template auto Engine<N>::add_query(const SurfacePoint& given)->void;                                                                 \
+  template auto Engine<N>::run(const Options& opt)->void;                                                                              \
+  template auto Engine<N>::finish_early(const Options& opt, Stop why, double& more)->bool;                                             \
+  template auto Engine<N>::forget_unless_final(const Options& opt, double L)->void;                                                    \
+  template auto Engine<N>::reachable_vertices() const->std::size_t;                                                                    \
+  template auto Engine<N>::remaining_lower_bound()->double;                                                                            \
+  template auto Engine<N>::window_lower_bound(Index h, const W& w)->double;                                                            \
+  template auto Engine<N>::interval_window_lower_bound(const Interval& L2, const Interval& sx, const Interval& sy, const Interval& p0, \
+                                                       const Interval& p1, const Interval& sigma)                                      \
+      ->double;                                                                                                                        \
+  template auto Engine<N>::bound_replay_memos()->void;                                                                                 \
+  template auto Engine<N>::vertex_digits(Index v, int n)->std::string;                                                                 \
+  template auto Engine<N>::value(Index v, double& lo, double& hi)->double;
 SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::FastNum)

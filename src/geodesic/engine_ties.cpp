@@ -59,8 +59,10 @@ auto Engine<N>::orientation_is_zero(Index h, std::int32_t hist, bool first, cons
   }
   const FieldPoint C = u.apex(h);
   // cross(X − S, C − S) = cross(X·sS − S·sX, C·sS − S·sC) / (sX·sS²·sC)
-  const FieldElem ax = Field::sub(Field::scale(X.x, S.s), Field::scale(S.x, X.s)), ay = Field::sub(Field::scale(X.y, S.s), Field::scale(S.y, X.s));
-  const FieldElem bx = Field::sub(Field::scale(C.x, S.s), Field::scale(S.x, C.s)), by = Field::sub(Field::scale(C.y, S.s), Field::scale(S.y, C.s));
+  const FieldElem ax = Field::sub(Field::scale(X.x, S.s), Field::scale(S.x, X.s)),
+                  ay = Field::sub(Field::scale(X.y, S.s), Field::scale(S.y, X.s));
+  const FieldElem bx = Field::sub(Field::scale(C.x, S.s), Field::scale(S.x, C.s)),
+                  by = Field::sub(Field::scale(C.y, S.s), Field::scale(S.y, C.s));
   const bool zero = Field::sub(u.field().mul(ax, by), u.field().mul(ay, bx)).is_zero();
   return zero && !u.field().overflowed();
 }
@@ -87,7 +89,8 @@ auto Engine<N>::offer_tie_is_zero(std::int32_t a, std::int32_t b) -> bool {
   // norm of 2s·(C − S) = (cx2·s − 2x, cy2·s − 2y)
   auto numerator = [&](const FieldPoint& S, Index h) {
     const FieldPoint C = u.apex(h);
-    const FieldElem dx = Field::sub(Field::scale(C.x, S.s), Field::scale(S.x, C.s)), dy = Field::sub(Field::scale(C.y, S.s), Field::scale(S.y, C.s));
+    const FieldElem dx = Field::sub(Field::scale(C.x, S.s), Field::scale(S.x, C.s)),
+                    dy = Field::sub(Field::scale(C.y, S.s), Field::scale(S.y, C.s));
     return Field::add(u.field().mul(dx, dx), u.field().mul(dy, dy));
   };
   const FieldPoint Sa = u.image(ca), Sb = u.image(cb);
@@ -184,15 +187,15 @@ auto Engine<N>::term_square(std::int32_t k) -> std::optional<Expr> {
   return (dx * dx + dy * dy) / exact_sq(h);
 }
 
-#define SYSTOLE_ENGINE_INSTANTIATE(N) \
-  template auto Engine<N>::direct_chain(std::int32_t r, std::vector<std::int32_t>& chain) const -> bool; \
-  template auto Engine<N>::root_weights(std::int32_t root) const -> std::array<Rational, 3>; \
-  template auto Engine<N>::orientation_is_zero(Index h, std::int32_t hist, bool first, const T& p) -> bool; \
-  template auto Engine<N>::offer_tie_is_zero(std::int32_t a, std::int32_t b) -> bool; \
-  template auto Engine<N>::terms_tie(std::int32_t a, std::int32_t b) -> bool; \
-  template auto Engine<N>::collinear_tie(const std::vector<std::int32_t>& apex, const std::vector<std::int32_t>& edges) -> bool; \
-  template auto Engine<N>::two_term_tie(const std::vector<std::int32_t>& one, const std::vector<std::int32_t>& two) -> bool; \
-  template auto Engine<N>::term_square(std::int32_t k) -> std::optional<Expr>;
+#define SYSTOLE_ENGINE_INSTANTIATE(N)                                                                                          \
+  template auto Engine<N>::direct_chain(std::int32_t r, std::vector<std::int32_t>& chain) const->bool;                         \
+  template auto Engine<N>::root_weights(std::int32_t root) const->std::array<Rational, 3>;                                     \
+  template auto Engine<N>::orientation_is_zero(Index h, std::int32_t hist, bool first, const T& p)->bool;                      \
+  template auto Engine<N>::offer_tie_is_zero(std::int32_t a, std::int32_t b)->bool;                                            \
+  template auto Engine<N>::terms_tie(std::int32_t a, std::int32_t b)->bool;                                                    \
+  template auto Engine<N>::collinear_tie(const std::vector<std::int32_t>& apex, const std::vector<std::int32_t>& edges)->bool; \
+  template auto Engine<N>::two_term_tie(const std::vector<std::int32_t>& one, const std::vector<std::int32_t>& two)->bool;     \
+  template auto Engine<N>::term_square(std::int32_t k)->std::optional<Expr>;
 SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::FastNum)

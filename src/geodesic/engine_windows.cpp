@@ -39,7 +39,9 @@ inline auto Engine<N>::offer_query(size_t i, const T& d, int src, Provenance how
   auto& cur = qdist_[i];
   if (cur) {
     T diff = d - *cur;
-    if (N::decide(diff, [&] { return exact_difference(dr, Expr(0), qdr_[i], Expr(0)); }, st_) >= 0) return;
+    if (N::decide(
+            diff, [&] { return exact_difference(dr, Expr(0), qdr_[i], Expr(0)); }, st_) >= 0)
+      return;
   }
   cur = d;
   qdr_[i] = dr;
@@ -70,7 +72,8 @@ inline auto Engine<N>::face_source(Index h0, const Weights& w, int src) -> void 
     if (offer_vertex(m_.origin(h), frame_length(dx, sy, L2), src, how, new_dr({DistanceRecord::kPointCorner, src, h0, k, 1})))
       point_ways_.push_back({m_.origin(h), h, L2 - sx, -sy});
     if (!m_.is_boundary(g)) {
-      std::int32_t hr = new_root({-1, g, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, -1 - src, new_dr({DistanceRecord::kAtSource}), h0);
+      std::int32_t hr =
+          new_root({-1, g, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, -1 - src, new_dr({DistanceRecord::kAtSource}), h0);
       add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0, 1, 0);  // root 0: σ = 0
     }
   }
@@ -138,7 +141,8 @@ inline auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool
 }
 
 template <class N>
-inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn) -> void {
+inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn)
+    -> void {
   if (!N::usable(v.p0) || !N::usable(v.p1)) return;
   if constexpr (std::is_same_v<T, Interval>) {
     // Intervals widen along long chains of windows; re-tighten them from
@@ -166,7 +170,8 @@ inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std:
       v = t;
     }
   }
-  if (N::decide(v.p1 - v.p0, [&] { return exact_end(hist, false, v.p1) - exact_end(hist, true, v.p0); }, st_) <= 0)
+  if (N::decide(
+          v.p1 - v.p0, [&] { return exact_end(hist, false, v.p1) - exact_end(hist, true, v.p0); }, st_) <= 0)
     return;  // empty
   if (dominated(g, v, hist)) {
     ++st_.windows_filtered;
@@ -174,8 +179,7 @@ inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std:
   }
   // Key: smallest distance over the interval, approximately (order only).
   const T& L2 = geo_.sq(g);
-  double lx = N::approx(L2), inv = N::approx(inv_sq(g)), x = N::approx(v.sx), y = N::approx(v.sy), a = N::approx(v.p0),
-         b = N::approx(v.p1);
+  double lx = N::approx(L2), inv = N::approx(inv_sq(g)), x = N::approx(v.sx), y = N::approx(v.sy), a = N::approx(v.p0), b = N::approx(v.p1);
   double foot = x * inv;
   double q = foot < a ? a : foot > b ? b : foot;
   double dx = x - q * lx;
@@ -423,8 +427,10 @@ inline auto Engine<N>::offer_queries(Index h, const Window& w) -> void {
       if (!qe) qe = query_weights_exact(q.index, h);
       return orient_exact(h, w.hist, first, first ? v.p0 : v.p1, &*qe);
     };
-    if (N::decide(geo_.orient(v.sx, v.sy, p0x, qx, qy), [&] { return qexact(true); }, st_) <= 0 &&
-        N::decide(geo_.orient(v.sx, v.sy, p1x, qx, qy), [&] { return qexact(false); }, st_) >= 0) {
+    if (N::decide(
+            geo_.orient(v.sx, v.sy, p0x, qx, qy), [&] { return qexact(true); }, st_) <= 0 &&
+        N::decide(
+            geo_.orient(v.sx, v.sy, p1x, qx, qy), [&] { return qexact(false); }, st_) >= 0) {
       T dx = qx - v.sx, dy = qy - v.sy;
       offer_query(q.index, v.sigma + frame_length(dx, dy, L2), w.src, {Provenance::kWindow, w.hist},
                   new_dr({DistanceRecord::kQueryWindow, w.hist, static_cast<std::int32_t>(q.index)}));
@@ -460,7 +466,7 @@ inline auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Wi
     Index g = HalfedgeMesh::twin(m_.prev(h));
     if (!m_.is_boundary(g)) {
       End e0 = N::is_exact_zero(v.p0) ? kZero : kRayP0;  // ray through A
-      End e1 = split ? kOne : kRayP1;                      // ray through C
+      End e1 = split ? kOne : kRayP1;                    // ray through C
       std::int32_t hr = new_hist({w.hist, g, -1, kLeft, e0, e1});
       add_window(g, child_values<T>(geo_, v, h, cx, cy, kLeft, e0, e1, zero, one), w.src, hr, w.root, w.crossed + 1, left_turn);
     }
@@ -476,19 +482,21 @@ inline auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Wi
   }
 }
 
-#define SYSTOLE_ENGINE_INSTANTIATE(N) \
-  template auto Engine<N>::offer_vertex(Index v, const T& d, int src, Provenance how, std::int32_t dr) -> bool; \
-  template auto Engine<N>::offer_query(size_t i, const T& d, int src, Provenance how, std::int32_t dr) -> void; \
-  template auto Engine<N>::face_source(Index h0, const Weights& w, int src) -> void; \
-  template auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool; \
-  template auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn) -> void; \
-  template auto Engine<N>::propagate_list(Index h) -> void; \
-  template auto Engine<N>::prune_dominated(Index h) -> void; \
-  template auto Engine<N>::bent_to_apex(Index h, const Item& it, const T& cx, const T& cy) -> T; \
-  template auto Engine<N>::bent_to_apex_approx(Index h, const Item& it, const T& cx, const T& cy) const -> double; \
-  template auto Engine<N>::no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& cx, const T& cy) -> bool; \
-  template auto Engine<N>::offer_queries(Index h, const Window& w) -> void; \
-  template auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Window& w, bool split, bool left, bool right) -> void;
+#define SYSTOLE_ENGINE_INSTANTIATE(N)                                                                                     \
+  template auto Engine<N>::offer_vertex(Index v, const T& d, int src, Provenance how, std::int32_t dr)->bool;             \
+  template auto Engine<N>::offer_query(size_t i, const T& d, int src, Provenance how, std::int32_t dr)->void;             \
+  template auto Engine<N>::face_source(Index h0, const Weights& w, int src)->void;                                        \
+  template auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist)->bool;                                       \
+  template auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, \
+                                      std::int32_t turn)                                                                  \
+      ->void;                                                                                                             \
+  template auto Engine<N>::propagate_list(Index h)->void;                                                                 \
+  template auto Engine<N>::prune_dominated(Index h)->void;                                                                \
+  template auto Engine<N>::bent_to_apex(Index h, const Item& it, const T& cx, const T& cy)->T;                            \
+  template auto Engine<N>::bent_to_apex_approx(Index h, const Item& it, const T& cx, const T& cy) const->double;          \
+  template auto Engine<N>::no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& cx, const T& cy)->bool;         \
+  template auto Engine<N>::offer_queries(Index h, const Window& w)->void;                                                 \
+  template auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Window& w, bool split, bool left, bool right)->void;
 SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::FastNum)

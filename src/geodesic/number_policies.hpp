@@ -10,11 +10,11 @@
 #include <cmath>
 #include <cstddef>
 
+#include "engine_interval.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
 #include "systole/geodesic/distance.hpp"
-#include "engine_interval.hpp"
 
 namespace systole::geodesic::detail {
 
@@ -115,7 +115,8 @@ struct FilteredNum {
   // list rules' approximations, 3.7% of fandisk's exact run out of line)
   [[gnu::always_inline]] static double approx(const T& x) {
     const double m = 0.5 * (x.inf() + x.sup());
-    if (std::isfinite(m)) [[likely]] return m;
+    if (std::isfinite(m)) [[likely]]
+      return m;
     return approx_unbounded(x);
   }
   [[gnu::noinline]] static double approx_unbounded(const T& x) {

@@ -11,7 +11,9 @@ using geometry::Point2;
 using mesh::HalfedgeMesh;
 
 namespace {
-Expr cross(const Expr& ax, const Expr& ay, const Expr& bx, const Expr& by) { return ax * by - ay * bx; }
+Expr cross(const Expr& ax, const Expr& ay, const Expr& bx, const Expr& by) {
+  return ax * by - ay * bx;
+}
 }  // namespace
 
 TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const Expr& dx, const Expr& dy, const Expr& length,

@@ -25,18 +25,24 @@ template <class U>
 U squared(const U& x) {
   return x * x;
 }
-inline Interval squared(const Interval& x) { return square(x); }
+inline Interval squared(const Interval& x) {
+  return square(x);
+}
 template <class U>
 U div_positive(const U& a, const U& b) {
   return a / b;
 }
-inline Interval div_positive(const Interval& a, const Interval& b) { return over_positive(a, b); }
+inline Interval div_positive(const Interval& a, const Interval& b) {
+  return over_positive(a, b);
+}
 // a·b where b > 0 is known (apex heights, squared lengths)
 template <class U>
 U times_pos(const U& a, const U& b) {
   return a * b;
 }
-inline Interval times_pos(const Interval& a, const Interval& b) { return times_by_positive(a, b); }
+inline Interval times_pos(const Interval& a, const Interval& b) {
+  return times_by_positive(a, b);
+}
 
 // |(dx, dy)| in true length for (dx, dy) in a frame scaled by √L2 (every
 // frame of the engine: engine.hpp, Geo), in any number type:
@@ -71,7 +77,9 @@ template <class U>
 U reciprocal(const U& L2) {
   return U(1) / L2;
 }
-inline Interval reciprocal(const Interval& L2) { return reciprocal_positive(L2); }
+inline Interval reciprocal(const Interval& L2) {
+  return reciprocal_positive(L2);
+}
 
 // Exact mode keeps the source image S also as a disc: rotating a box (two
 // coordinate intervals) from frame to frame over-covers it by up to √2 per
@@ -126,8 +134,8 @@ Bisector<U> bisector_quadratic(const WindowValues<U>& w1, const WindowValues<U>&
 // the same σ. sure(x): the sign of x where the number type settles it, else
 // 2; an unsettled sign means "no" (no pruning), never a guess.
 template <class U, class Sure>
-bool beaten_on(const WindowValues<U>& a, const WindowValues<U>& b, bool same_root, const U& ta, const U& tb, const U& L2,
-               const U& len, Sure&& sure) {
+bool beaten_on(const WindowValues<U>& a, const WindowValues<U>& b, bool same_root, const U& ta, const U& tb, const U& L2, const U& len,
+               Sure&& sure) {
   const WindowValues<U>& w1 = a;
   const WindowValues<U>& w2 = b;
   auto pos = [&](const U& x) { return sure(x) == 1; };

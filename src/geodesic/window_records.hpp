@@ -48,9 +48,12 @@ class WindowRecords {
     std::uint32_t h = hi & kLowMask;
     if (wide_) h |= static_cast<std::uint32_t>(high_[i]) << 24;
     const std::uint32_t small = hi >> 24;
-    return {static_cast<std::int32_t>(static_cast<std::uint32_t>(p)), static_cast<mesh::Index>(h),
-            static_cast<std::int8_t>(static_cast<int>(small & 3) - 1), static_cast<Side>((small >> 2) & 3),
-            static_cast<End>((small >> 4) & 3), static_cast<End>((small >> 6) & 3)};
+    return {static_cast<std::int32_t>(static_cast<std::uint32_t>(p)),
+            static_cast<mesh::Index>(h),
+            static_cast<std::int8_t>(static_cast<int>(small & 3) - 1),
+            static_cast<Side>((small >> 2) & 3),
+            static_cast<End>((small >> 4) & 3),
+            static_cast<End>((small >> 6) & 3)};
   }
   std::size_t size() const { return packed_.size(); }
 

@@ -8,9 +8,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "systole/mesh/halfedge_mesh.hpp"
 #include "engine_interval.hpp"
 #include "per_element.hpp"
+#include "systole/mesh/halfedge_mesh.hpp"
 #include "window_comparison.hpp"
 
 namespace systole::geodesic::detail {
@@ -22,8 +22,12 @@ template <class U>
 U halve(const U& x) {
   return x / U(2);
 }
-inline double halve(double x) { return 0.5 * x; }
-inline Interval halve(const Interval& x) { return detail::scale(0.5, x); }  // exact scaling
+inline double halve(double x) {
+  return 0.5 * x;
+}
+inline Interval halve(const Interval& x) {
+  return detail::scale(0.5, x);
+}  // exact scaling
 
 // ---- geometry of one step, for any number type U ---------------------------
 // Frames: frame(h) puts origin(h) at (0,0) and tip(h) at (|h|², 0), i.e. the
@@ -71,13 +75,9 @@ struct Geo {
   }
   // Parameter on an edge of squared length L2c (its x axis) where the ray from
   // S through R crosses it: (sx·ry − sy·rx)/((ry − sy)·L2c), one division.
-  U hit(const U& sx, const U& sy, const U& rx, const U& ry, const U& L2c) const {
-    return (sx * ry - sy * rx) / ((ry - sy) * L2c);
-  }
+  U hit(const U& sx, const U& sy, const U& rx, const U& ry, const U& L2c) const { return (sx * ry - sy * rx) / ((ry - sy) * L2c); }
   // orient(S, (px, 0), Q) = cross(P - S, Q - S)
-  U orient(const U& sx, const U& sy, const U& px, const U& qx, const U& qy) const {
-    return (px - sx) * (qy - sy) + sy * (qx - sx);
-  }
+  U orient(const U& sx, const U& sy, const U& px, const U& qx, const U& qy) const { return (px - sx) * (qy - sy) + sy * (qx - sx); }
 };
 
 // The disc around a box's centre through its corners. Plain doubles: the
@@ -122,8 +122,10 @@ template <class U>
 void map_image(const Geo<U>& geo, Index h, Side side, const U& x, const U& y, U& X, U& Y) {
   U cx, cy;
   geo.apex_of(h, cx, cy);
-  if (side == kLeft) geo.map_left(cx, cy, geo.sq(h), x, y, X, Y);
-  else geo.map_right(cx, cy, geo.sq(h), x, y, X, Y);
+  if (side == kLeft)
+    geo.map_left(cx, cy, geo.sq(h), x, y, X, Y);
+  else
+    geo.map_right(cx, cy, geo.sq(h), x, y, X, Y);
 }
 
 // A point (x, y) given by doubles, in frame(h), mapped to the frame of h's
@@ -131,8 +133,8 @@ void map_image(const Geo<U>& geo, Index h, Side side, const U& x, const U& y, U&
 // the right map, C·conj(B − C)/L2 = (cx − |CA|², cy), folded in; shift =
 // |CA|² − cx, used on the right only). inv_L2 encloses 1/L2: products by it
 // instead of quotients by L2 (a division's latency is several products').
-inline void map_point(Side side, const Interval& cx, const Interval& cy, const Interval& L2, const Interval& inv_L2,
-                      const Interval& shift, double x, double y, Interval& X, Interval& Y) {
+inline void map_point(Side side, const Interval& cx, const Interval& cy, const Interval& L2, const Interval& inv_L2, const Interval& shift,
+                      double x, double y, Interval& X, Interval& Y) {
   using detail::scale;
   using detail::times_by_positive;
   if (side == kLeft) {
@@ -158,8 +160,8 @@ U affine(const U& a, const U& b, const U& p) {
 // (cx, cy) is the apex of h's face in frame(h) (Geo::apex_of), which the
 // engine makes once for the whole list.
 template <class U, class Z, class O>
-WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, const U& cx, const U& cy, Side side,
-                             End e0, End e1, Z zero, O one) {
+WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, const U& cx, const U& cy, Side side, End e0, End e1,
+                             Z zero, O one) {
   const U& L2 = geo.sq(h);
   // On the right, the axis point p·L2 lands at (p(L2 − cx) + |CA|² − cx, ·)
   // (|C|² = L2·|CA|², frame(h) being the plane scaled by |h|): the shift
@@ -169,8 +171,10 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
   WindowValues<U> c;
   c.sigma = w.sigma;
   auto map = [&](const U& x, const U& y, U& X, U& Y) {
-    if (side == kLeft) geo.map_left(cx, cy, L2, x, y, X, Y);
-    else geo.map_right(cx, cy, L2, x, y, X, Y);
+    if (side == kLeft)
+      geo.map_left(cx, cy, L2, x, y, X, Y);
+    else
+      geo.map_right(cx, cy, L2, x, y, X, Y);
   };
   if constexpr (std::is_same_v<U, Interval>) {
     const Disc d = w.disc.r >= 0 ? w.disc : disc_of_box(w.sx, w.sy);
@@ -180,8 +184,8 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
       // 1/L2 (L2 > 0; with the rounding upward, the lower end through a
       // negation); |M| = |C|/L2 = √(|CA|²/L2) (left) or |B − C|/L2 =
       // √(|CB|²/L2) (right), rounded upward
-      const Interval inv_L2 = geo.inv_sq_by_edge ? (*geo.inv_sq_by_edge)[static_cast<size_t>(HalfedgeMesh::edge(h))]
-                                                 : reciprocal_positive(L2);
+      const Interval inv_L2 =
+          geo.inv_sq_by_edge ? (*geo.inv_sq_by_edge)[static_cast<size_t>(HalfedgeMesh::edge(h))] : reciprocal_positive(L2);
       const double mabs = std::sqrt(geo.sq(side == kLeft ? geo.m.prev(h) : geo.m.next(h)).sup() * inv_L2.sup());
       auto centre = [&](double x, double y, Interval& X, Interval& Y) { map_point(side, cx, cy, L2, inv_L2, shift, x, y, X, Y); };
       c.disc = map_disc(d, mabs, centre, c.sx, c.sy);
@@ -247,8 +251,7 @@ WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index 
   return c;
 }
 template <class U, class Z, class O>
-WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, Side side, End e0, End e1, Z zero,
-                             O one) {
+WindowValues<U> child_values(const Geo<U>& geo, const WindowValues<U>& w, Index h, Side side, End e0, End e1, Z zero, O one) {
   U cx, cy;
   geo.apex_of(h, cx, cy);
   return child_values(geo, w, h, cx, cy, side, e0, e1, zero, one);

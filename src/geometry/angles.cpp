@@ -6,20 +6,20 @@
 #include <array>
 #include <cfenv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <numbers>
-#include <cstdint>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <unordered_map>
 #include <vector>
 
+#include "../exact/upward_interval.hpp"
+#include "scaled_coordinates.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
-#include "../exact/upward_interval.hpp"
-#include "scaled_coordinates.hpp"
 
 namespace systole::geometry {
 
@@ -56,10 +56,10 @@ struct StarGeometry {
   using V3 = std::array<I, 3>;
   explicit StarGeometry(const Surface& surface) : s(surface) {}
   const Surface& s;
-  std::vector<V3> z;                        // all vertices, or
-  std::unordered_map<Index, V3> local;      // just one vertex's closed star
-  std::vector<Index> out_;  // scratch, reused from vertex to vertex (no allocation per vertex)
-  std::vector<V3> r_;       // r_[i]: tip(out_[i]) relative to the vertex
+  std::vector<V3> z;                    // all vertices, or
+  std::unordered_map<Index, V3> local;  // just one vertex's closed star
+  std::vector<Index> out_;              // scratch, reused from vertex to vertex (no allocation per vertex)
+  std::vector<V3> r_;                   // r_[i]: tip(out_[i]) relative to the vertex
   std::vector<std::array<double, 3>> rd_;
 
   bool too_far = false;  // a difference reached 2^40 (128-bit only): the results are void
@@ -84,9 +84,7 @@ struct StarGeometry {
     }
     return d;
   }
-  static V3 cross(const V3& u, const V3& w) {
-    return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-  }
+  static V3 cross(const V3& u, const V3& w) { return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}; }
   static I dot(const V3& u, const V3& w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; }
   static int sign(const I& x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
   static bool is_zero(const V3& u) { return sign(u[0]) == 0 && sign(u[1]) == 0 && sign(u[2]) == 0; }
@@ -214,8 +212,10 @@ class ScaledStar {
         for (size_t i = 0; i < vs.size(); ++i) g.local.emplace(vs[i], z[i]);
       }
     };
-    if (sc.small) fill(small_.emplace(StarGeometry<Int128>{s}), sc.narrow);
-    else fill(big_.emplace(StarGeometry<mpz_class>{s}), sc.wide);
+    if (sc.small)
+      fill(small_.emplace(StarGeometry<Int128>{s}), sc.narrow);
+    else
+      fill(big_.emplace(StarGeometry<mpz_class>{s}), sc.wide);
   }
   bool flat_star(Index v) {
     if (!small_) return big_->flat(v);
@@ -340,8 +340,7 @@ Quick quick_cone_angle(const Surface& s, Index v, bool boundary) {
       I r = re * x - exact::detail::times_positive_up(im, y), i = exact::detail::times_positive_up(re, y) + im * x;
       // Rescale by a power of two (exact): the argument is unchanged and the
       // product never overflows.
-      const double big = (std::max)((std::max)(std::fabs(r.inf()), std::fabs(r.sup())),
-                                    (std::max)(std::fabs(i.inf()), std::fabs(i.sup())));
+      const double big = (std::max)((std::max)(std::fabs(r.inf()), std::fabs(r.sup())), (std::max)(std::fabs(i.inf()), std::fabs(i.sup())));
       if (!(big > 0) || !std::isfinite(big)) return Quick::kUnknown;
       if (big > 0x1p256 || big < 0x1p-256) {
         int e = 0;
@@ -365,10 +364,14 @@ Quick quick_cone_angle(const Surface& s, Index v, bool boundary) {
         // reaches 2πm + π only from just below 2πm, right of the imaginary
         // axis; from its left it is just past 2πm − π, with no pass.
         now_below = false;
-        if (!below) pass = false;
-        else if (prev_re.inf() > 0) pass = true;
-        else if (prev_re.sup() < 0) pass = false;
-        else return Quick::kUnknown;
+        if (!below)
+          pass = false;
+        else if (prev_re.inf() > 0)
+          pass = true;
+        else if (prev_re.sup() < 0)
+          pass = false;
+        else
+          return Quick::kUnknown;
       } else if (last && re.inf() > 0) {
         // 2π·m with m = turns + 1: from below the axis the last corner either
         // passed 2π·(turns + 1) or stopped just short of it; from above it
@@ -389,8 +392,8 @@ Quick quick_cone_angle(const Surface& s, Index v, bool boundary) {
   // The angle is 2π·turns + θ, θ in (0, 2π) and not near 0 or 2π.
   if (!boundary) return turns == 0 ? Quick::kPositive : Quick::kNegative;
   if (turns > 0 || below) return Quick::kNegative;  // beyond 2π, or θ in (π, 2π)
-  if (im.inf() > 0) return Quick::kPositive;         // θ in (0, π)
-  return Quick::kUnknown;                            // near π
+  if (im.inf() > 0) return Quick::kPositive;        // θ in (0, π)
+  return Quick::kUnknown;                           // near π
 }
 }  // namespace
 
@@ -472,10 +475,11 @@ std::vector<AngleEnclosure> corner_angles(const Surface& s) {
     for (Index h = h0; h < h1; ++h) {
       const auto& [ylo, yhi, xlo, xhi] = box[static_cast<size_t>(h - h0)];
       if (!(ylo > 0)) continue;
-      const AngleEnclosure a{(std::max)(0.0, std::atan2(ylo, xhi) * (1 - 2e-15) - 1e-322),
-                             std::atan2(yhi, xlo) * (1 + 2e-15) + 1e-322};
-      if (a.hi - a.lo <= 1e-9 * a.hi) out[static_cast<size_t>(h)] = a;
-      else if (!m.is_boundary(h)) exact_ones.push_back(h);
+      const AngleEnclosure a{(std::max)(0.0, std::atan2(ylo, xhi) * (1 - 2e-15) - 1e-322), std::atan2(yhi, xlo) * (1 + 2e-15) + 1e-322};
+      if (a.hi - a.lo <= 1e-9 * a.hi)
+        out[static_cast<size_t>(h)] = a;
+      else if (!m.is_boundary(h))
+        exact_ones.push_back(h);
     }
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -24,8 +24,7 @@ Unfolding layout_face(const Surface& s, Index h) {
   Unfolding u;
   u.scale2 = s.squared_length(m.edge(h));
   Point2 p0{Expr(0), Expr(0)}, p1{u.scale2, Expr(0)};
-  Point2 p2 = apex(p0, p1, u.scale2, s.squared_length(m.edge(m.prev(h))), s.squared_length(m.edge(m.next(h))),
-                   s.sqrt_heron16(m.face(h)));
+  Point2 p2 = apex(p0, p1, u.scale2, s.squared_length(m.edge(m.prev(h))), s.squared_length(m.edge(m.next(h))), s.sqrt_heron16(m.face(h)));
   u.points = {p0, p1, p2};
   u.vertices = {m.origin(h), m.tip(h), m.origin(m.prev(h))};
   u.faces = {m.face(h)};

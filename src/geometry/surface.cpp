@@ -6,9 +6,9 @@
 
 #include <stdexcept>
 
+#include "scaled_coordinates.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
-#include "scaled_coordinates.hpp"
 
 namespace systole::geometry {
 
@@ -21,8 +21,7 @@ Rational squared_distance(const Point3& a, const Point3& b) {
   return s;
 }
 
-Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions)
-    : mesh_(std::move(m)), positions_(std::move(positions)) {
+Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions) : mesh_(std::move(m)), positions_(std::move(positions)) {
   // Over one common denominator D, |p - q|² = S / D² with S an integer sum
   // of squares and one gcd per edge; rational arithmetic paid a gcd per
   // operation (3.4G instructions for the 312K edges of a 208K-face mesh).
@@ -33,8 +32,8 @@ Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions)
   if (!sc) {
     for (Index e = 0; e < mesh_.num_edges(); ++e) {
       Index h = mesh::HalfedgeMesh::halfedge(e);
-      sq_len_.emplace_back(squared_distance(positions_[static_cast<size_t>(mesh_.origin(h))],
-                                            positions_[static_cast<size_t>(mesh_.tip(h))]));
+      sq_len_.emplace_back(
+          squared_distance(positions_[static_cast<size_t>(mesh_.origin(h))], positions_[static_cast<size_t>(mesh_.tip(h))]));
     }
     keep_bounds();
     return;
@@ -65,14 +64,11 @@ void Surface::keep_bounds() {
   }
 }
 
-Surface::Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths)
-    : mesh_(std::move(m)), sq_len_(std::move(squared_lengths)) {
+Surface::Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths) : mesh_(std::move(m)), sq_len_(std::move(squared_lengths)) {
   if (static_cast<Index>(sq_len_.size()) != mesh_.num_edges())
-    throw InvalidInput("expected " + std::to_string(mesh_.num_edges()) + " edge lengths, got " +
-                       std::to_string(sq_len_.size()));
+    throw InvalidInput("expected " + std::to_string(mesh_.num_edges()) + " edge lengths, got " + std::to_string(sq_len_.size()));
   for (Index e = 0; e < mesh_.num_edges(); ++e)
-    if (exact::sign(sq_len_[static_cast<size_t>(e)]) <= 0)
-      throw InvalidInput("edge " + std::to_string(e) + " has a non-positive length");
+    if (exact::sign(sq_len_[static_cast<size_t>(e)]) <= 0) throw InvalidInput("edge " + std::to_string(e) + " has a non-positive length");
   keep_bounds();
   check_triangles();
 }
@@ -170,7 +166,9 @@ void Surface::set_sqrt_heron16(std::vector<Expr> roots) {
   sqrt_h16_ = std::move(roots);
 }
 
-Expr Surface::area(Index f) const { return sqrt_heron16(f) / Expr(4); }
+Expr Surface::area(Index f) const {
+  return sqrt_heron16(f) / Expr(4);
+}
 
 Expr Surface::total_area() const {
   // Pairwise summation keeps the graph shallow (depth log F, not F).

@@ -29,9 +29,7 @@ std::string SurfacePoint::to_string() const {
   switch (kind) {
     case Kind::kVertex: return "v:" + std::to_string(element);
     case Kind::kEdge: return "e:" + std::to_string(element) + ":" + t.get_str();
-    case Kind::kFace:
-      return "f:" + std::to_string(element) + ":" + bary[0].get_str() + "," + bary[1].get_str() + "," +
-             bary[2].get_str();
+    case Kind::kFace: return "f:" + std::to_string(element) + ":" + bary[0].get_str() + "," + bary[1].get_str() + "," + bary[2].get_str();
   }
   return "?";
 }
@@ -89,8 +87,7 @@ void validate(const SurfacePoint& p, const Surface& s) {
   switch (p.kind) {
     case SurfacePoint::Kind::kVertex:
       if (p.element < 0 || p.element >= m.num_vertices())
-        throw InvalidInput(what + "vertex id out of range (the surface has " + std::to_string(m.num_vertices()) +
-                           " vertices)");
+        throw InvalidInput(what + "vertex id out of range (the surface has " + std::to_string(m.num_vertices()) + " vertices)");
       break;
     case SurfacePoint::Kind::kEdge:
       if (p.element < 0 || p.element >= m.num_edges())
@@ -150,8 +147,7 @@ Point3 position(const SurfacePoint& p, const Surface& s) {
     }
     case SurfacePoint::Kind::kFace: {
       auto vs = m.face_vertices(p.element);
-      for (size_t i = 0; i < 3; ++i)
-        r[i] = p.bary[0] * at(vs[0])[i] + p.bary[1] * at(vs[1])[i] + p.bary[2] * at(vs[2])[i];
+      for (size_t i = 0; i < 3; ++i) r[i] = p.bary[0] * at(vs[0])[i] + p.bary[1] * at(vs[1])[i] + p.bary[2] * at(vs[2])[i];
       return r;
     }
   }

@@ -12,7 +12,6 @@ namespace systole::intrinsic {
 namespace {
 using HM = mesh::HalfedgeMesh;
 
-
 // A place on the boundary of one input face: corner k (0..2, in the order
 // of face_halfedge) or a crossing vertex on a side.
 struct Slot {
@@ -49,7 +48,9 @@ P2 apex_d(P2 p, P2 q, double pq2, double to_p, double to_q) {
   double dx = q.x - p.x, dy = q.y - p.y;
   return {p.x + t * dx - u * dy, p.y + t * dy + u * dx};
 }
-double crs(P2 a, P2 b) { return a.x * b.y - a.y * b.x; }
+double crs(P2 a, P2 b) {
+  return a.x * b.y - a.y * b.x;
+}
 }  // namespace
 
 std::array<double, 3> CommonSubdivision::position(const Surface& s, size_t i) const {
@@ -272,9 +273,7 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
         auto collinear = [&](int a, int b, int c) {
           for (int x : sides[static_cast<size_t>(b)])
             if (x >= 0) {
-              auto on = [&](int q) {
-                return sides[static_cast<size_t>(q)][0] == x || sides[static_cast<size_t>(q)][1] == x;
-              };
+              auto on = [&](int q) { return sides[static_cast<size_t>(q)][0] == x || sides[static_cast<size_t>(q)][1] == x; };
               if (on(a) && on(c)) return true;
             }
           return false;

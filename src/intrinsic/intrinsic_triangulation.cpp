@@ -39,7 +39,9 @@ using Protect = CGAL::Protect_FPU_rounding<true>;
 // value, so the filter does not decay along chains of flips.
 constexpr double kWide = 1e-7;
 
-Interval iv(const Bounds& b) { return Interval(b.lo, b.hi); }
+Interval iv(const Bounds& b) {
+  return Interval(b.lo, b.hi);
+}
 Interval isqrt(const Interval& x) {
   if (x.sup() <= 0) return Interval(0);
   return CGAL::sqrt(x.inf() < 0 ? Interval(0, x.sup()) : x);
@@ -49,8 +51,12 @@ template <class T>
 T heron16(const T& a, const T& b, const T& c) {
   return T(2) * (a * b + b * c + c * a) - (a * a + b * b + c * c);
 }
-Integer max0(const Integer& x) { return x.sign() > 0 ? x : Integer(0); }
-Integer imin(const Integer& a, const Integer& b) { return a < b ? a : b; }
+Integer max0(const Integer& x) {
+  return x.sign() > 0 ? x : Integer(0);
+}
+Integer imin(const Integer& a, const Integer& b) {
+  return a < b ? a : b;
+}
 std::int64_t small(const Integer& x, const char* what) {
   auto v = x.to_int64();
   if (!v) throw NumericLimit(std::string("intrinsic tracing: ") + what + " does not fit in 64 bits");
@@ -65,8 +71,7 @@ FlipCounts flip_counts(const CornerCounts& A, const CornerCounts& B, bool diagon
   const Integer &cBj = B.corner[0], &cBi = B.corner[1], &cBl = B.corner[2];
   const Integer &eBj = B.emanating[0], &eBi = B.emanating[1], &eBl = B.emanating[2];
   FlipCounts r;
-  r.n = cAk + eAi + eAj + cBl + eBi + eBj + max0(cAi - cBi - eBl) + max0(cBi - cAi - eAk) +
-        Integer(diagonal_shared ? 1 : 0);
+  r.n = cAk + eAi + eAj + cBl + eBi + eBj + max0(cAi - cBi - eBl) + max0(cBi - cAi - eAk) + Integer(diagonal_shared ? 1 : 0);
   // Arcs from k and from l meeting on ij are one input edge: kl itself.
   r.shared = (imin(cAi + eAk, cBi + eBl) - (cAi < cBi ? cBi : cAi)).sign() > 0;
   // Roundabouts: arcs from k that pass ij on the i half of kl come before kl
@@ -80,8 +85,7 @@ IntrinsicTriangulation::IntrinsicTriangulation(const Surface& input, bool per_in
   const auto& m = input.mesh();
   Protect guard;
   if (Index f = input.first_zero_area_face(); f != mesh::kNone)
-    throw UnsupportedSurface("face " + std::to_string(f) +
-                             " has zero area: an intrinsic triangulation needs non-degenerate triangles");
+    throw UnsupportedSurface("face " + std::to_string(f) + " has zero area: an intrinsic triangulation needs non-degenerate triangles");
   // A flat lattice metric — rational squared lengths, every face's 16·area²
   // in one square class r·Q² (r = 1: planar lattices; r = 3: hexagonal
   // tori) — keeps both under flips, so new lengths are made exactly by the
@@ -162,7 +166,7 @@ Index IntrinsicTriangulation::walk_to_origin(Index s, std::int64_t p) const {
     } else if (p <= c0 + e2) {  // starts at the corner opposite s
       Index g = mesh_.prev(s);
       return input_outgoing(mesh_.origin(g), roundabout(g) + (shared(HalfedgeMesh::edge(g)) ? 1 : 0) + (p - c0 - 1));
-    } else {  // cuts off tip(s): continue across next(s)
+    } else {                                                             // cuts off tip(s): continue across next(s)
       std::int64_t q = small(side_n(s), "a normal coordinate") - p + 1;  // from tip(s)
       Index g = mesh_.next(s);
       p = small(side_n(g), "a normal coordinate") - q + 1;
@@ -306,8 +310,7 @@ int IntrinsicTriangulation::cot_pair_sign(Index e, int which) {
   Index h = HalfedgeMesh::halfedge(e), t = HalfedgeMesh::twin(h);
   if (mesh_.is_boundary(h) || mesh_.is_boundary(t)) return 1;
   // a = ij, b = jk, c = ki (face of h); d = il, f = lj (face of t).
-  const Index ids[5] = {e, mesh_.edge(mesh_.next(h)), mesh_.edge(mesh_.prev(h)), mesh_.edge(mesh_.next(t)),
-                        mesh_.edge(mesh_.prev(t))};
+  const Index ids[5] = {e, mesh_.edge(mesh_.next(h)), mesh_.edge(mesh_.prev(h)), mesh_.edge(mesh_.next(t)), mesh_.edge(mesh_.prev(t))};
   auto numerators = [which](const auto& a, const auto& b, const auto& c, const auto& d, const auto& f) {
     using T = std::decay_t<decltype(a)>;
     if (which == 0) return std::pair<T, T>(b + c - a, d + f - a);
@@ -339,7 +342,9 @@ int IntrinsicTriangulation::cot_pair_sign(Index e, int which) {
   return exact::sign_sum_sqrt(nA, hB, nB, hA);
 }
 
-int IntrinsicTriangulation::delaunay_sign(Index e) { return cot_pair_sign(e, 0); }
+int IntrinsicTriangulation::delaunay_sign(Index e) {
+  return cot_pair_sign(e, 0);
+}
 
 bool IntrinsicTriangulation::flippable(Index e) {
   Index h = HalfedgeMesh::halfedge(e), t = HalfedgeMesh::twin(h);
@@ -360,10 +365,8 @@ void IntrinsicTriangulation::flip(Index e) {
   if (new_shared && n_new.sign() != 0) throw std::logic_error("flip: a shared edge with crossings");
   const Integer &before_k = fc.before_k, &before_l = fc.before_l;
   if (per_input_) update_per_input(e, n_new);
-  std::int64_t r_kl = (roundabout(s2) + (shared(mesh_.edge(s2)) ? 1 : 0) + before_k.mod(input_degree(k))) %
-                      input_degree(k);
-  std::int64_t r_lk = (roundabout(t2) + (shared(mesh_.edge(t2)) ? 1 : 0) + before_l.mod(input_degree(l))) %
-                      input_degree(l);
+  std::int64_t r_kl = (roundabout(s2) + (shared(mesh_.edge(s2)) ? 1 : 0) + before_k.mod(input_degree(k))) % input_degree(k);
+  std::int64_t r_lk = (roundabout(t2) + (shared(mesh_.edge(t2)) ? 1 : 0) + before_l.mod(input_degree(l))) % input_degree(l);
 
   // Geometry of the quad before the flip: a = ij, b = jk, c = ki, d = il, f = lj.
   const Index ids[5] = {e, mesh_.edge(mesh_.next(h)), mesh_.edge(s2), mesh_.edge(mesh_.next(t)), mesh_.edge(t2)};
@@ -408,8 +411,7 @@ void IntrinsicTriangulation::flip(Index e) {
   exact_[static_cast<size_t>(e)] = exact_new;
   if (exact_new) {
     len2_[static_cast<size_t>(e)] = {exact_new->lo(), exact_new->hi()};
-    if (len2_[static_cast<size_t>(e)].hi - len2_[static_cast<size_t>(e)].lo > kWide * len2_[static_cast<size_t>(e)].hi)
-      tighten(e);
+    if (len2_[static_cast<size_t>(e)].hi - len2_[static_cast<size_t>(e)].lo > kWide * len2_[static_cast<size_t>(e)].hi) tighten(e);
     return;
   }
   if (new_shared) {
@@ -464,9 +466,12 @@ Surface IntrinsicTriangulation::surface() {
       auto n = side_n(g).to_int64();
       return n && static_cast<std::uint64_t>(*n) <= kDefaultCrossingLimit;
     };
-    if (h.is_rational() && exact::rational_sqrt(h.rational(), &q)) roots[static_cast<size_t>(f)] = Expr(q);
-    else if (n_ok(a) && n_ok(mesh_.rotate_ccw(a))) roots[static_cast<size_t>(f)] = intrinsic_sqrt_heron16(*this, f);
-    else roots[static_cast<size_t>(f)] = exact::sqrt(h);
+    if (h.is_rational() && exact::rational_sqrt(h.rational(), &q))
+      roots[static_cast<size_t>(f)] = Expr(q);
+    else if (n_ok(a) && n_ok(mesh_.rotate_ccw(a)))
+      roots[static_cast<size_t>(f)] = intrinsic_sqrt_heron16(*this, f);
+    else
+      roots[static_cast<size_t>(f)] = exact::sqrt(h);
   }
   s.set_sqrt_heron16(std::move(roots));
   s.name = input_->name;

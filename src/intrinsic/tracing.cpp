@@ -15,10 +15,18 @@ using geometry::Point2;
 using geometry::StripBuilder;
 using HM = mesh::HalfedgeMesh;
 
-Expr cross(const Point2& a, const Point2& b) { return a.x * b.y - a.y * b.x; }
-Point2 sub(const Point2& a, const Point2& b) { return {a.x - b.x, a.y - b.y}; }
-Point2 scale(const Expr& t, const Point2& a) { return {t * a.x, t * a.y}; }
-int orient(const Point2& a, const Point2& b, const Point2& c) { return exact::sign(cross(sub(b, a), sub(c, a))); }
+Expr cross(const Point2& a, const Point2& b) {
+  return a.x * b.y - a.y * b.x;
+}
+Point2 sub(const Point2& a, const Point2& b) {
+  return {a.x - b.x, a.y - b.y};
+}
+Point2 scale(const Expr& t, const Point2& a) {
+  return {t * a.x, t * a.y};
+}
+int orient(const Point2& a, const Point2& b, const Point2& c) {
+  return exact::sign(cross(sub(b, a), sub(c, a)));
+}
 
 InputPoint vertex_point(Index v) {
   InputPoint p;
@@ -89,8 +97,7 @@ InputPoint walk(const Surface& s, StripBuilder& b, const Point2& X, const Point2
     int exit = -1;
     for (int k = 0; k < 3 && exit < 0; ++k) {
       if (k == entered) continue;
-      if (orient(X, Y, b.corner(k)) < 0 && orient(X, Y, b.corner((k + 1) % 3)) > 0 &&
-          orient(b.corner(k), b.corner((k + 1) % 3), Y) < 0)
+      if (orient(X, Y, b.corner(k)) < 0 && orient(X, Y, b.corner((k + 1) % 3)) > 0 && orient(b.corner(k), b.corner((k + 1) % 3), Y) < 0)
         exit = k;
     }
     if (exit < 0) throw std::logic_error("intrinsic tracing: a segment inside an intrinsic face meets an input vertex");
@@ -188,7 +195,9 @@ InputCurve reversed(InputCurve c) {
 }
 
 // Edge-point parameter along halfedge h (given along 2e).
-Expr along(Index h, const Expr& t_on_edge) { return (h & 1) ? Expr(1) - t_on_edge : t_on_edge; }
+Expr along(Index h, const Expr& t_on_edge) {
+  return (h & 1) ? Expr(1) - t_on_edge : t_on_edge;
+}
 
 }  // namespace
 
@@ -324,8 +333,10 @@ InputCurve trace_polyline(const IntrinsicTriangulation& t, const std::vector<Int
   std::vector<IntrinsicPoint> pts = given;
   for (auto& p : pts) {
     if (p.is_vertex) continue;
-    if (exact::sign(p.t) == 0) p = {true, im.origin(HM::halfedge(p.element)), Expr(0)};
-    else if (exact::compare(p.t, Expr(1)) == 0) p = {true, im.tip(HM::halfedge(p.element)), Expr(0)};
+    if (exact::sign(p.t) == 0)
+      p = {true, im.origin(HM::halfedge(p.element)), Expr(0)};
+    else if (exact::compare(p.t, Expr(1)) == 0)
+      p = {true, im.tip(HM::halfedge(p.element)), Expr(0)};
   }
   InputCurve out;
   if (pts.size() == 1) out.points.push_back(locate(t, pts[0]));
@@ -338,8 +349,7 @@ InputCurve trace_polyline(const IntrinsicTriangulation& t, const std::vector<Int
       Index best = mesh::kNone;
       for (Index h : im.outgoing(A.element))
         if (im.tip(h) == B.element &&
-            (best == mesh::kNone || exact::compare(t.exact_squared_length(HM::edge(h)),
-                                                   t.exact_squared_length(HM::edge(best))) < 0))
+            (best == mesh::kNone || exact::compare(t.exact_squared_length(HM::edge(h)), t.exact_squared_length(HM::edge(best))) < 0))
           best = h;
       if (best == mesh::kNone)
         throw InvalidInput("polyline: vertices " + std::to_string(A.element) + " and " + std::to_string(B.element) +
@@ -361,9 +371,12 @@ InputCurve trace_polyline(const IntrinsicTriangulation& t, const std::vector<Int
       if (!V.is_vertex || X.is_vertex) continue;
       Index h = HM::halfedge(X.element);
       InputCurve c;
-      if (im.origin(h) == V.element) c = edge_piece(t, h, Expr(0), X.t);
-      else if (im.tip(h) == V.element) c = reversed(edge_piece(t, h, X.t, Expr(1)));
-      else continue;
+      if (im.origin(h) == V.element)
+        c = edge_piece(t, h, Expr(0), X.t);
+      else if (im.tip(h) == V.element)
+        c = reversed(edge_piece(t, h, X.t, Expr(1)));
+      else
+        continue;
       piece = flip ? reversed(std::move(c)) : std::move(c);
       done = true;
     }

@@ -139,8 +139,7 @@ InfoReport info(const Input& in) {
     if (in.kind == Input::Kind::kIntrinsic && r.problems.empty()) r.problems.push_back(r.geometry_skipped);
     if (in.kind == Input::Kind::kIntrinsic && r.orientable) r.manifold = false;
   }
-  if (r.geometry && !r.geometry->degenerate_faces.empty())
-    r.problems.push_back("zero-area faces: " + list(r.geometry->degenerate_faces));
+  if (r.geometry && !r.geometry->degenerate_faces.empty()) r.problems.push_back("zero-area faces: " + list(r.geometry->degenerate_faces));
   auto& c = exact::decision_counters();
   r.decisions = c.total();
   r.escalated = c.escalated();
@@ -148,20 +147,20 @@ InfoReport info(const Input& in) {
   return r;
 }
 
-
 std::string info_text(const InfoReport& r) {
   std::ostringstream o;
   o << r.path << " (" << r.kind << ")\n";
   o << "  vertices " << r.vertices << ", edges " << r.edges << ", faces " << r.faces;
   if (r.kind == "mesh" && r.input_polygons != r.faces) o << " (from " << r.input_polygons << " polygons)";
-  o << "\n  components " << r.components.size() << ", boundary loops " << r.boundary_loops << ", Euler characteristic "
-    << r.euler << "\n";
+  o << "\n  components " << r.components.size() << ", boundary loops " << r.boundary_loops << ", Euler characteristic " << r.euler << "\n";
   for (size_t i = 0; i < r.components.size(); ++i) {
     const auto& c = r.components[i];
-    o << "  component " << i << ": V " << c.vertices << " E " << c.edges << " F " << c.faces << ", chi " << c.euler
-      << ", boundary loops " << c.boundary_loops << ", ";
-    if (!c.manifold) o << "nonmanifold (genus undefined)\n";
-    else o << (c.orientable ? "orientable, genus " : "nonorientable, genus ") << c.genus << "\n";
+    o << "  component " << i << ": V " << c.vertices << " E " << c.edges << " F " << c.faces << ", chi " << c.euler << ", boundary loops "
+      << c.boundary_loops << ", ";
+    if (!c.manifold)
+      o << "nonmanifold (genus undefined)\n";
+    else
+      o << (c.orientable ? "orientable, genus " : "nonorientable, genus ") << c.genus << "\n";
   }
   o << "  orientable: " << (r.orientable ? "yes" : "no") << ", manifold: " << (r.manifold ? "yes" : "no") << "\n";
   if (r.reoriented_faces) o << "  faces with inconsistent orientation (would be flipped): " << r.reoriented_faces << "\n";
@@ -177,13 +176,12 @@ std::string info_text(const InfoReport& r) {
   if (r.geometry) {
     const auto& g = *r.geometry;
     o << "  area " << g.area << "\n";
-    o << "  corner angles (degrees): min in [" << g.min_corner_deg[0] << ", " << g.min_corner_deg[1] << "], max in ["
-      << g.max_corner_deg[0] << ", " << g.max_corner_deg[1] << "]\n";
+    o << "  corner angles (degrees): min in [" << g.min_corner_deg[0] << ", " << g.min_corner_deg[1] << "], max in [" << g.max_corner_deg[0]
+      << ", " << g.max_corner_deg[1] << "]\n";
     if (g.min_cone_vertex != mesh::kNone)
-      o << "  cone angles / pi: min " << g.min_cone_over_pi << " (vertex " << g.min_cone_vertex << "), max "
-        << g.max_cone_over_pi << " (vertex " << g.max_cone_vertex << ")\n"
-        << "  vertices (exact): flat " << g.flat_vertices << ", convex " << g.convex_vertices << ", saddle "
-        << g.saddle_vertices << "\n";
+      o << "  cone angles / pi: min " << g.min_cone_over_pi << " (vertex " << g.min_cone_vertex << "), max " << g.max_cone_over_pi
+        << " (vertex " << g.max_cone_vertex << ")\n"
+        << "  vertices (exact): flat " << g.flat_vertices << ", convex " << g.convex_vertices << ", saddle " << g.saddle_vertices << "\n";
   } else if (!r.geometry_skipped.empty()) {
     o << "  geometry not computed: " << r.geometry_skipped << "\n";
   }
@@ -214,15 +212,18 @@ std::string info_json(const InfoReport& r) {
     cj["boundary_loops"] = c.boundary_loops;
     cj["orientable"] = c.orientable;
     cj["manifold"] = c.manifold;
-    if (c.manifold) cj["genus"] = c.genus;
-    else cj["genus"] = nullptr;
+    if (c.manifold)
+      cj["genus"] = c.genus;
+    else
+      cj["genus"] = nullptr;
     comps.push_back(cj);
   }
   j["components"] = comps;
   // The genus of the whole surface: the sum over its components (each
   // orientable, or each nonorientable); null when a component has none.
   j["genus"] = nullptr;
-  if (std::all_of(r.components.begin(), r.components.end(), [&](const auto& c) { return c.manifold && c.orientable == r.components[0].orientable; }) &&
+  if (std::all_of(r.components.begin(), r.components.end(),
+                  [&](const auto& c) { return c.manifold && c.orientable == r.components[0].orientable; }) &&
       !r.components.empty()) {
     long total = 0;
     for (auto& c : r.components) total += c.genus;

@@ -28,7 +28,9 @@ std::string extension(const std::string& path) {
 }
 
 namespace {
-bool known_format(const std::string& f) { return f == "off" || f == "obj" || f == "ply" || f == "stl" || f == "json"; }
+bool known_format(const std::string& f) {
+  return f == "off" || f == "obj" || f == "ply" || f == "stl" || f == "json";
+}
 
 // Editors on some systems start text files with a UTF-8 byte order mark.
 void strip_byte_order_mark(std::string& text) {
@@ -37,8 +39,8 @@ void strip_byte_order_mark(std::string& text) {
 
 std::string unknown_format(const std::string& path, const std::string& ext, const char* accepted) {
   const std::string what = ext.empty() ? "has no extension" : "has the unknown extension \"." + ext + "\"";
-  return path + ": " + what + "; systole reads " + accepted + " files (name the format with a prefix for other names, e.g. off:" +
-         path + ")";
+  return path + ": " + what + "; systole reads " + accepted + " files (name the format with a prefix for other names, e.g. off:" + path +
+         ")";
 }
 }  // namespace
 
@@ -138,7 +140,8 @@ geometry::Surface to_surface(const Input& in) {
       Index h = hm.face_halfedge(f);
       for (int k = 0; k < 3; ++k, h = hm.next(h)) {
         std::string& slot = s.vertex_names[static_cast<size_t>(hm.origin(h))];
-        if (slot.empty()) slot = names[static_cast<size_t>(k)];
+        if (slot.empty())
+          slot = names[static_cast<size_t>(k)];
         else if (slot != names[static_cast<size_t>(k)])
           throw InvalidInput(what + ": vertex_names[" + std::to_string(f) + "] names corner " + std::to_string(k) + " \"" +
                              names[static_cast<size_t>(k)] + "\" but the gluing identifies it with \"" + slot + "\"");
@@ -152,6 +155,8 @@ geometry::Surface to_surface(const Input& in) {
   return s;
 }
 
-geometry::Surface load_surface(const std::string& path) { return to_surface(read_input(path)); }
+geometry::Surface load_surface(const std::string& path) {
+  return to_surface(read_input(path));
+}
 
 }  // namespace systole::io

@@ -58,15 +58,16 @@ inline exact::Rational number(std::string_view tok, const std::string& path, lon
   std::string why;
   auto q = exact::parse_rational(tok, &why);
   if (!q || tok.find('/') != std::string_view::npos)
-    fail(path, line, std::string(what) + ": \"" + std::string(tok) + "\" is not a finite decimal number" +
-                         (why.empty() ? "" : " (" + why + ")"));
+    fail(path, line,
+         std::string(what) + ": \"" + std::string(tok) + "\" is not a finite decimal number" + (why.empty() ? "" : " (" + why + ")"));
   return *q;
 }
 
 inline long integer(std::string_view tok, const std::string& path, long line, const char* what) {
   bool neg = !tok.empty() && tok[0] == '-';
   size_t i = neg || (!tok.empty() && tok[0] == '+') ? 1 : 0;
-  if (i >= tok.size() || tok.size() - i > 12) fail(path, line, std::string(what) + ": \"" + std::string(tok) + "\" is not an integer (or is too large)");
+  if (i >= tok.size() || tok.size() - i > 12)
+    fail(path, line, std::string(what) + ": \"" + std::string(tok) + "\" is not an integer (or is too large)");
   long v = 0;
   for (; i < tok.size(); ++i) {
     if (tok[i] < '0' || tok[i] > '9') fail(path, line, std::string(what) + ": \"" + std::string(tok) + "\" is not an integer");

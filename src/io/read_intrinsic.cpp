@@ -16,7 +16,9 @@ namespace systole::io {
 
 namespace {
 // The JSON library's messages quote the offending token whole.
-std::string cut(const std::string& message) { return message.size() <= 200 ? message : message.substr(0, 160) + "... (cut)"; }
+std::string cut(const std::string& message) {
+  return message.size() <= 200 ? message : message.substr(0, 160) + "... (cut)";
+}
 }  // namespace
 using detail::fail;
 using nlohmann::json;
@@ -42,8 +44,7 @@ Index parse_label(const json& j, const std::string& path, const std::string& whe
 
 exact::Expr parse_length(const json& j, const std::string& path, const std::string& where) {
   if (j.is_number_integer()) return exact::Expr(static_cast<long>(j.get<long long>()));
-  if (j.is_number())
-    fail(path, 0, where + ": write non-integer lengths as strings (\"0.1\", \"sqrt(2)\") so they stay exact");
+  if (j.is_number()) fail(path, 0, where + ": write non-integer lengths as strings (\"0.1\", \"sqrt(2)\") so they stay exact");
   if (!j.is_string()) fail(path, 0, where + ": a length must be a string expression or an integer");
   try {
     return exact::parse_expr(j.get<std::string>());
@@ -97,11 +98,11 @@ IntrinsicData parse_intrinsic(const std::string& text, const std::string& path) 
     for (Index l : d.triangles[f]) {
       Index e = l >= 0 ? l : -l - 1;
       if (e >= d.num_edges)
-        fail(path, 0, "triangles[" + std::to_string(f) + "] uses edge " + std::to_string(e) + " but only " +
-                          std::to_string(d.num_edges) + " lengths are given");
+        fail(path, 0,
+             "triangles[" + std::to_string(f) + "] uses edge " + std::to_string(e) + " but only " + std::to_string(d.num_edges) +
+                 " lengths are given");
       if (++uses[static_cast<size_t>(e)] > 2)
-        fail(path, 0, "edge " + std::to_string(e) + " is used by more than two triangle sides (triangles[" +
-                          std::to_string(f) + "])");
+        fail(path, 0, "edge " + std::to_string(e) + " is used by more than two triangle sides (triangles[" + std::to_string(f) + "])");
     }
   for (Index e = 0; e < d.num_edges; ++e)
     if (uses[static_cast<size_t>(e)] == 0) fail(path, 0, "edge " + std::to_string(e) + " has a length but no triangle uses it");
@@ -122,6 +123,8 @@ IntrinsicData parse_intrinsic(const std::string& text, const std::string& path) 
   return d;
 }
 
-IntrinsicData read_intrinsic(const std::string& path) { return parse_intrinsic(read_file(path), path); }
+IntrinsicData read_intrinsic(const std::string& path) {
+  return parse_intrinsic(read_file(path), path);
+}
 
 }  // namespace systole::io

@@ -14,8 +14,8 @@ Index obj_index(std::string_view tok, long nv, const std::string& path, long lin
   if (v == 0) fail(path, line, std::string(what) + ": vertex index 0 (OBJ indices start at 1)");
   long idx = v > 0 ? v - 1 : nv + v;
   if (idx < 0 || idx >= nv)
-    fail(path, line, std::string(what) + ": vertex index " + std::to_string(v) + " refers to no vertex (" +
-                         std::to_string(nv) + " defined so far)");
+    fail(path, line,
+         std::string(what) + ": vertex index " + std::to_string(v) + " refers to no vertex (" + std::to_string(nv) + " defined so far)");
   return static_cast<Index>(idx);
 }
 }  // namespace

@@ -16,8 +16,8 @@ MeshData read_off(const std::string& text, const std::string& path) {
   std::vector<std::string_view> tok;
   if (!lines.next(tok)) fail(path, 0, "empty file (expected an OFF header)");
   std::string_view head = tok[0];
-  bool known = head == "OFF" || head == "COFF" || head == "NOFF" || head == "CNOFF" || head == "STOFF" ||
-               head == "STCOFF" || head == "STNOFF" || head == "STCNOFF" || head == "CSTOFF";
+  bool known = head == "OFF" || head == "COFF" || head == "NOFF" || head == "CNOFF" || head == "STOFF" || head == "STCOFF" ||
+               head == "STNOFF" || head == "STCNOFF" || head == "CSTOFF";
   // Some files glue the counts to the header line: "OFF 8 6 12".
   if (!known) {
     if (head.size() >= 3 && head.substr(head.size() - 3) == "OFF")
@@ -39,8 +39,7 @@ MeshData read_off(const std::string& text, const std::string& path) {
   // bytes), so a lying header cannot make us allocate gigabytes.
   m.positions.reserve((std::min)(static_cast<size_t>(nv), text.size() / 6));
   for (long i = 0; i < nv; ++i) {
-    if (!lines.next(tok))
-      fail(path, lines.line(), "file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    if (!lines.next(tok)) fail(path, lines.line(), "file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
     if (tok.size() < 3) fail(path, lines.line(), "vertex " + std::to_string(i) + " needs three coordinates");
     Point3 p;
     for (size_t k = 0; k < 3; ++k) p[k] = detail::number(tok[k], path, lines.line(), ("vertex " + std::to_string(i)).c_str());
@@ -48,8 +47,7 @@ MeshData read_off(const std::string& text, const std::string& path) {
   }
   m.polygons.reserve((std::min)(static_cast<size_t>(nf), text.size() / 6));
   for (long f = 0; f < nf; ++f) {
-    if (!lines.next(tok))
-      fail(path, lines.line(), "file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    if (!lines.next(tok)) fail(path, lines.line(), "file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
     std::string what = "face " + std::to_string(f);
     long n = detail::integer(tok[0], path, lines.line(), what.c_str());
     if (n < 3) fail(path, lines.line(), what + " has " + std::to_string(n) + " vertices (at least 3 needed)");

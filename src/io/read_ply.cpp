@@ -1,8 +1,8 @@
 // PLY reader: ascii, binary_little_endian and binary_big_endian; every
 // scalar type; extra properties and elements are read past and ignored.
 // Binary floats convert to exact rationals.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 
@@ -30,14 +30,20 @@ bool parse_type(std::string_view s, Type& t) {
 }
 size_t type_size(Type t) {
   switch (t) {
-    case Type::kI8: case Type::kU8: return 1;
-    case Type::kI16: case Type::kU16: return 2;
-    case Type::kI32: case Type::kU32: case Type::kF32: return 4;
+    case Type::kI8:
+    case Type::kU8: return 1;
+    case Type::kI16:
+    case Type::kU16: return 2;
+    case Type::kI32:
+    case Type::kU32:
+    case Type::kF32: return 4;
     case Type::kF64: return 8;
   }
   return 1;
 }
-bool is_float(Type t) { return t == Type::kF32 || t == Type::kF64; }
+bool is_float(Type t) {
+  return t == Type::kF32 || t == Type::kF64;
+}
 
 struct Prop {
   std::string name;
@@ -54,8 +60,7 @@ struct Element {
 // Reads values from the body, ascii or binary.
 class Body {
  public:
-  Body(const std::string& bytes, size_t start, int format, const std::string& path)
-      : b_(bytes), pos_(start), format_(format), path_(path) {
+  Body(const std::string& bytes, size_t start, int format, const std::string& path) : b_(bytes), pos_(start), format_(format), path_(path) {
     if (format_ == 0) {
       ascii_text_ = bytes.substr(start);
       lines_ = std::make_unique<detail::Lines>(ascii_text_, false);
@@ -77,12 +82,32 @@ class Body {
     bool little = format_ == 1;
     if (!little) std::reverse(raw, raw + n);  // this machine is little-endian (checked in CMake)
     switch (t) {
-      case Type::kI8: { std::int8_t v; std::memcpy(&v, raw, 1); return exact::Rational(static_cast<long>(v)); }
+      case Type::kI8: {
+        std::int8_t v;
+        std::memcpy(&v, raw, 1);
+        return exact::Rational(static_cast<long>(v));
+      }
       case Type::kU8: return exact::Rational(static_cast<unsigned long>(raw[0]));
-      case Type::kI16: { std::int16_t v; std::memcpy(&v, raw, 2); return exact::Rational(static_cast<long>(v)); }
-      case Type::kU16: { std::uint16_t v; std::memcpy(&v, raw, 2); return exact::Rational(static_cast<unsigned long>(v)); }
-      case Type::kI32: { std::int32_t v; std::memcpy(&v, raw, 4); return exact::Rational(static_cast<long>(v)); }
-      case Type::kU32: { std::uint32_t v; std::memcpy(&v, raw, 4); return exact::Rational(static_cast<unsigned long>(v)); }
+      case Type::kI16: {
+        std::int16_t v;
+        std::memcpy(&v, raw, 2);
+        return exact::Rational(static_cast<long>(v));
+      }
+      case Type::kU16: {
+        std::uint16_t v;
+        std::memcpy(&v, raw, 2);
+        return exact::Rational(static_cast<unsigned long>(v));
+      }
+      case Type::kI32: {
+        std::int32_t v;
+        std::memcpy(&v, raw, 4);
+        return exact::Rational(static_cast<long>(v));
+      }
+      case Type::kU32: {
+        std::uint32_t v;
+        std::memcpy(&v, raw, 4);
+        return exact::Rational(static_cast<unsigned long>(v));
+      }
       case Type::kF32: {
         float v;
         std::memcpy(&v, raw, 4);
@@ -150,10 +175,14 @@ MeshData read_ply(const std::string& bytes, const std::string& path) {
     if (tok[0] == "ply" || tok[0] == "comment" || tok[0] == "obj_info" || tok[0] == "end_header") continue;
     if (tok[0] == "format") {
       if (tok.size() < 2) fail(path, ln, "format line needs a format name");
-      if (tok[1] == "ascii") format = 0;
-      else if (tok[1] == "binary_little_endian") format = 1;
-      else if (tok[1] == "binary_big_endian") format = 2;
-      else fail(path, ln, "unknown PLY format \"" + std::string(tok[1]) + "\"");
+      if (tok[1] == "ascii")
+        format = 0;
+      else if (tok[1] == "binary_little_endian")
+        format = 1;
+      else if (tok[1] == "binary_big_endian")
+        format = 2;
+      else
+        fail(path, ln, "unknown PLY format \"" + std::string(tok[1]) + "\"");
     } else if (tok[0] == "element") {
       if (tok.size() != 3) fail(path, ln, "element line must be \"element NAME COUNT\"");
       Element e;

@@ -41,8 +41,7 @@ MeshData read_stl(const std::string& bytes, const std::string& path) {
     std::uint32_t n;
     std::memcpy(&n, bytes.data() + 80, 4);
     if (bytes.size() < 84 + 50ull * n)
-      fail(path, 0, "binary STL declares " + std::to_string(n) + " triangles but holds only " +
-                        std::to_string((bytes.size() - 84) / 50));
+      fail(path, 0, "binary STL declares " + std::to_string(n) + " triangles but holds only " + std::to_string((bytes.size() - 84) / 50));
     for (std::uint32_t t = 0; t < n; ++t) {
       const char* rec = bytes.data() + 84 + 50ull * t + 12;  // skip the normal
       std::vector<Index> tri;

@@ -32,8 +32,7 @@ std::array<unsigned char, 3> colormap(double t) {
   int i = std::min(3, static_cast<int>(t));
   double f = t - i;
   std::array<unsigned char, 3> c{};
-  for (int k = 0; k < 3; ++k)
-    c[static_cast<size_t>(k)] = static_cast<unsigned char>(255 * ((1 - f) * stops[i][k] + f * stops[i + 1][k]));
+  for (int k = 0; k < 3; ++k) c[static_cast<size_t>(k)] = static_cast<unsigned char>(255 * ((1 - f) * stops[i][k] + f * stops[i + 1][k]));
   return c;
 }
 }  // namespace

@@ -11,7 +11,9 @@ namespace systole::io {
 namespace {
 using exact::Rational;
 
-int sgn3(const Rational& q) { return sgn(q); }
+int sgn3(const Rational& q) {
+  return sgn(q);
+}
 
 // Twice the signed area of (a, b, c) projected by dropping coordinate `drop`.
 Rational orient(const Point3& a, const Point3& b, const Point3& c, int drop) {
@@ -21,8 +23,7 @@ Rational orient(const Point3& a, const Point3& b, const Point3& c, int drop) {
 }
 
 bool inside_closed(const Point3& p, const Point3& a, const Point3& b, const Point3& c, int drop, int s) {
-  return s * sgn3(orient(a, b, p, drop)) >= 0 && s * sgn3(orient(b, c, p, drop)) >= 0 &&
-         s * sgn3(orient(c, a, p, drop)) >= 0;
+  return s * sgn3(orient(a, b, p, drop)) >= 0 && s * sgn3(orient(b, c, p, drop)) >= 0 && s * sgn3(orient(c, a, p, drop)) >= 0;
 }
 }  // namespace
 
@@ -122,10 +123,8 @@ mesh::TriangleSoup triangulate(const MeshData& m, std::vector<std::string>* warn
     if (rest.size() == 3) emit(rest[0], rest[1], rest[2], f);
   }
   if (warnings) {
-    if (nonplanar)
-      warnings->push_back(std::to_string(nonplanar) + " nonplanar polygons were triangulated as fans from their first vertex");
-    if (degenerate)
-      warnings->push_back(std::to_string(degenerate) + " polygons had collinear remainders and produced zero-area triangles");
+    if (nonplanar) warnings->push_back(std::to_string(nonplanar) + " nonplanar polygons were triangulated as fans from their first vertex");
+    if (degenerate) warnings->push_back(std::to_string(degenerate) + " polygons had collinear remainders and produced zero-area triangles");
   }
   return soup;
 }

@@ -14,9 +14,13 @@
 namespace systole::io {
 
 namespace {
-std::string num(double d) { return exact::double_text(d); }
+std::string num(double d) {
+  return exact::double_text(d);
+}
 
-void put_le(std::string& out, const void* p, size_t n) { out.append(static_cast<const char*>(p), n); }
+void put_le(std::string& out, const void* p, size_t n) {
+  out.append(static_cast<const char*>(p), n);
+}
 }  // namespace
 
 std::string mesh_bytes(const std::string& path, const MeshOutput& m) {
@@ -64,7 +68,9 @@ std::string mesh_bytes(const std::string& path, const MeshOutput& m) {
   throw UsageError(path + ": cannot write format \"." + ext + "\" (use .off, .obj or .ply)");
 }
 
-void write_mesh(const std::string& path, const MeshOutput& m) { write_file_atomic(path, mesh_bytes(path, m)); }
+void write_mesh(const std::string& path, const MeshOutput& m) {
+  write_file_atomic(path, mesh_bytes(path, m));
+}
 
 MeshOutput mesh_output(const MeshData& m, const mesh::TriangleSoup& soup) {
   MeshOutput out;
@@ -107,6 +113,8 @@ std::string intrinsic_json(const IntrinsicData& d) {
   return j.dump(1) + "\n";
 }
 
-void write_intrinsic(const std::string& path, const IntrinsicData& d) { write_file_atomic(path, intrinsic_json(d)); }
+void write_intrinsic(const std::string& path, const IntrinsicData& d) {
+  write_file_atomic(path, intrinsic_json(d));
+}
 
 }  // namespace systole::io

@@ -4,7 +4,9 @@
 
 namespace systole::mesh {
 
-std::array<Index, 3> reverse_face(const std::array<Index, 3>& f) { return {-f[2] - 1, -f[1] - 1, -f[0] - 1}; }
+std::array<Index, 3> reverse_face(const std::array<Index, 3>& f) {
+  return {-f[2] - 1, -f[1] - 1, -f[0] - 1};
+}
 
 GluingReport analyze_gluing(Index num_edges, std::vector<std::array<Index, 3>>& faces, bool reorient) {
   GluingReport r;

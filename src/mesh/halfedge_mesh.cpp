@@ -140,8 +140,7 @@ HalfedgeMesh HalfedgeMesh::from_triangles(Index num_vertices, const std::vector<
   }
   if (conflict < valid) {
     const std::uint32_t p = conflict;
-    throw UnsupportedSurface("edge (" + std::to_string(from(p)) + "," + std::to_string(to(p)) + ") of face " +
-                             std::to_string(p / 3) +
+    throw UnsupportedSurface("edge (" + std::to_string(from(p)) + "," + std::to_string(to(p)) + ") of face " + std::to_string(p / 3) +
                              " is used twice in the same direction: nonmanifold edge or inconsistent orientation");
   }
   if (valid < P) {
@@ -271,8 +270,8 @@ Index HalfedgeMesh::split_edge(Index e) {
   if (vertex_he_[static_cast<size_t>(b)] == t) vertex_he_[static_cast<size_t>(b)] = T;
   // Side of h (a→m→b), then side of t (b→m→a).
   for (int side = 0; side < 2; ++side) {
-    Index x = side == 0 ? h : T;   // first half on this side, ends at m
-    Index y = side == 0 ? H : t;   // second half on this side, starts at m
+    Index x = side == 0 ? h : T;     // first half on this side, ends at m
+    Index y = side == 0 ? H : t;     // second half on this side, starts at m
     Index orig = side == 0 ? h : t;  // the halfedge that carried the face before
     Index f = face(orig);
     if (f == kNone) {

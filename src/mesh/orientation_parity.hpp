@@ -12,8 +12,7 @@ namespace systole::mesh::detail {
 /// direction by both when same = 1 (then one of them must be flipped).
 /// Fills parity (1 = flip) and returns the faces where a conflict was found
 /// (empty iff every component is orientable).
-inline std::vector<Index> orientation_parity(const std::vector<std::vector<std::pair<Index, int>>>& adj,
-                                             std::vector<int>& parity) {
+inline std::vector<Index> orientation_parity(const std::vector<std::vector<std::pair<Index, int>>>& adj, std::vector<int>& parity) {
   std::vector<Index> conflicts;
   parity.assign(adj.size(), -1);
   for (size_t s = 0; s < adj.size(); ++s) {

@@ -30,13 +30,12 @@ std::string ids(const std::vector<Index>& v, size_t limit) {
 
 std::vector<std::string> SoupReport::problems(size_t limit) const {
   std::vector<std::string> out;
-  if (!repeated_vertex_faces.empty())
-    out.push_back("faces with a repeated vertex: " + ids(repeated_vertex_faces, limit));
+  if (!repeated_vertex_faces.empty()) out.push_back("faces with a repeated vertex: " + ids(repeated_vertex_faces, limit));
   if (!nonmanifold_edges.empty()) {
     std::string s = "nonmanifold edges (more than two faces): ";
     for (size_t i = 0; i < nonmanifold_edges.size() && i < limit; ++i)
-      s += (i ? ", " : "") + std::string("(") + std::to_string(nonmanifold_edges[i][0]) + "," +
-           std::to_string(nonmanifold_edges[i][1]) + ")";
+      s += (i ? ", " : "") + std::string("(") + std::to_string(nonmanifold_edges[i][0]) + "," + std::to_string(nonmanifold_edges[i][1]) +
+           ")";
     if (nonmanifold_edges.size() > limit) s += ", ... (" + std::to_string(nonmanifold_edges.size()) + " in all)";
     out.push_back(s);
   }
@@ -54,8 +53,7 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
   for (size_t f = 0; f < F; ++f) {
     const auto& t = T[f];
     for (Index v : t) {
-      if (v < 0 || v >= V)
-        throw InvalidInput("face " + std::to_string(f) + " has a vertex index out of range (" + std::to_string(v) + ")");
+      if (v < 0 || v >= V) throw InvalidInput("face " + std::to_string(f) + " has a vertex index out of range (" + std::to_string(v) + ")");
       used[static_cast<size_t>(v)] = 1;
     }
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
@@ -84,7 +82,7 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
     for (size_t i = 0; i < 3; ++i)
       for (size_t j = i + 1; j < 3; ++j)
         if (T[f][i] == T[f][j]) corner.unite(static_cast<Index>(3 * f + i), static_cast<Index>(3 * f + j));
-  std::vector<std::uint32_t> list;  // the group's sides on faces without a repeated vertex
+  std::vector<std::uint32_t> list;       // the group's sides on faces without a repeated vertex
   std::vector<std::uint32_t> edge_side;  // per surface edge: one of its sides
   std::vector<std::uint32_t> edge_count;
   for (size_t g = 0; g < groups.size(); ++g) {
@@ -123,8 +121,10 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
     for (size_t f = 0; f < F; ++f)
       for (Index v : T[f]) {
         Index& g = first_face[static_cast<size_t>(v)];
-        if (g == kNone) g = static_cast<Index>(f);
-        else comp.unite(g, static_cast<Index>(f));
+        if (g == kNone)
+          g = static_cast<Index>(f);
+        else
+          comp.unite(g, static_cast<Index>(f));
       }
   }
   std::vector<int> parity;
@@ -137,8 +137,10 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
       const Index v = T[c / 3][c % 3];
       const Index k = corner.find(static_cast<Index>(c));
       Index& first = fan[static_cast<size_t>(v)];
-      if (first == kNone) first = k;
-      else if (first != k) bad[static_cast<size_t>(v)] = 1;
+      if (first == kNone)
+        first = k;
+      else if (first != k)
+        bad[static_cast<size_t>(v)] = 1;
     }
     for (Index v = 0; v < V; ++v)
       if (bad[static_cast<size_t>(v)]) r.nonmanifold_vertices.push_back(v);

@@ -42,7 +42,9 @@ namespace systole::support {
 
 inline constexpr std::size_t kHugePage = std::size_t(1) << 21;
 
-inline std::size_t huge_rounded(std::size_t bytes) { return (bytes + kHugePage - 1) & ~(kHugePage - 1); }
+inline std::size_t huge_rounded(std::size_t bytes) {
+  return (bytes + kHugePage - 1) & ~(kHugePage - 1);
+}
 
 // At least `bytes` of zeroed memory, 2 MB-aligned, advised for huge pages.
 // Only for bytes >= kHugePage.
@@ -87,8 +89,10 @@ struct HugePageAllocator {
   }
   void deallocate(T* p, std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes >= kHugePage) huge_deallocate(p, bytes);
-    else ::operator delete(p);
+    if (bytes >= kHugePage)
+      huge_deallocate(p, bytes);
+    else
+      ::operator delete(p);
   }
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
 };

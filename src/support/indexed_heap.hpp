@@ -51,8 +51,10 @@ class IndexedHeap {
     }
     const Entry old = heap_[p];
     heap_[p].key = key;
-    if (before(heap_[p], old)) sift_up(p);
-    else sift_down(p);
+    if (before(heap_[p], old))
+      sift_up(p);
+    else
+      sift_down(p);
   }
   Entry pop() {
     const Entry e = heap_.front();
@@ -87,9 +89,7 @@ class IndexedHeap {
   static bool before(const Entry& a, const Entry& b) { return (a.key < b.key) | ((a.key == b.key) & (a.id < b.id)); }
   // a when !b_first, else b — by arithmetic, which the compiler cannot turn
   // back into a branch.
-  static std::uint32_t pick(std::uint32_t a, std::uint32_t b, bool b_first) {
-    return a + (b - a) * static_cast<std::uint32_t>(b_first);
-  }
+  static std::uint32_t pick(std::uint32_t a, std::uint32_t b, bool b_first) { return a + (b - a) * static_cast<std::uint32_t>(b_first); }
   // The least of the children of a node, from its first child (< n): a
   // tournament of pairs when it has all four, without branches.
   std::uint32_t least_child(std::uint32_t first, std::uint32_t n) const {

@@ -18,7 +18,9 @@ using systole::test::CliRun;
 using systole::test::run_cli;
 
 namespace {
-nlohmann::json json_of(const CliRun& r) { return nlohmann::json::parse(r.out.substr(0, r.out.rfind('}') + 1)); }
+nlohmann::json json_of(const CliRun& r) {
+  return nlohmann::json::parse(r.out.substr(0, r.out.rfind('}') + 1));
+}
 
 fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
   std::ofstream(dir / name, std::ios::binary) << text;
@@ -72,7 +74,8 @@ TEST(CliReliability, DelaunayMinimumAnglesAreCertifiedAtEveryMagnitude) {
     ASSERT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("minimum angle 45 -> 45 degrees"), std::string::npos) << scale << "\n" << r.out;
   }
-  r = run_cli("delaunay " + write(dir, "rect.off", "OFF\n4 2 0\n0 0 0\n1e100 0 0\n1e100 1e-100 0\n0 1e-100 0\n3 0 1 2\n3 0 2 3\n").string());
+  r = run_cli("delaunay " +
+              write(dir, "rect.off", "OFF\n4 2 0\n0 0 0\n1e100 0 0\n1e100 1e-100 0\n0 1e-100 0\n3 0 1 2\n3 0 2 3\n").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("minimum angle 5.72958e-199 -> 5.72958e-199 degrees"), std::string::npos) << r.out;
 }
@@ -234,13 +237,13 @@ TEST(CliReliability, MessagesAndExitCodes) {
   // ... as are a million-digit JSON integer and a 100 KB length expression.
   {
     const fs::path d = systole::test::temp_dir("long-inputs");
-    const fs::path big = write(d, "bigint.json", R"({"triangles":[[0,1,"~2"],[2,"~0","~1"]],"lengths":[)" + std::string(1000000, '7') +
-                                                  R"(,"1","1"]})");
+    const fs::path big =
+        write(d, "bigint.json", R"({"triangles":[[0,1,"~2"],[2,"~0","~1"]],"lengths":[)" + std::string(1000000, '7') + R"(,"1","1"]})");
     r = run_cli("info " + big.string());
     EXPECT_EQ(r.code, 3);
     EXPECT_LT(r.out.size(), 400u) << r.out.substr(0, 400);
-    const fs::path str = write(d, "bigstr.json", R"({"triangles":[[0,1,"~2"],[2,"~0","~1"]],"lengths":[")" + std::string(100000, '7') +
-                                                   R"(x","1","1"]})");
+    const fs::path str =
+        write(d, "bigstr.json", R"({"triangles":[[0,1,"~2"],[2,"~0","~1"]],"lengths":[")" + std::string(100000, '7') + R"(x","1","1"]})");
     r = run_cli("info " + str.string());
     EXPECT_EQ(r.code, 3);
     EXPECT_LT(r.out.size(), 400u) << r.out.substr(0, 400);

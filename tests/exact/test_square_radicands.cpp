@@ -12,7 +12,9 @@ using systole::exact::Expr;
 using systole::exact::Method;
 
 namespace {
-Expr root(long k) { return systole::exact::sqrt(Expr(k)); }
+Expr root(long k) {
+  return systole::exact::sqrt(Expr(k));
+}
 }  // namespace
 
 TEST(SquareRadicands, ManyRootsOfSquaresAreProvenZero) {
@@ -22,9 +24,12 @@ TEST(SquareRadicands, ManyRootsOfSquaresAreProvenZero) {
   for (long k = 1; k <= 6; ++k) {
     const Expr a = (k % 2 ? Expr(1) : Expr(-1)) * (root(k + 6) + Expr(k));
     const Expr magnitude = k % 2 ? a : -a;
-    if (k % 3 == 0) x = x + systole::exact::sqrt(a * a) - magnitude;
-    else if (k % 3 == 1) x = x + systole::exact::sqrt(a * a + b * b) - magnitude;
-    else x = x + systole::exact::sqrt((b * b + a * a) / Expr(5)) - magnitude / root(5);
+    if (k % 3 == 0)
+      x = x + systole::exact::sqrt(a * a) - magnitude;
+    else if (k % 3 == 1)
+      x = x + systole::exact::sqrt(a * a + b * b) - magnitude;
+    else
+      x = x + systole::exact::sqrt((b * b + a * a) / Expr(5)) - magnitude / root(5);
   }
   systole::exact::reset_decision_counters();
   const auto d = systole::exact::decide_sign(x);

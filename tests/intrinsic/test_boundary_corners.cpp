@@ -17,8 +17,8 @@ TEST(BoundaryCorners, TiltedGridDistancesOnTheIdtAreEuclidean) {
   // geodesic distance from the corner (0, 0, 0) is the straight distance.
   for (const auto& [nx, ny, slope] : {std::tuple{3, 3, 1.0}, std::tuple{5, 4, 0.5}}) {
     const std::string slope_text = slope == 1.0 ? "1" : "1/2";
-    const geometry::Surface s = io::to_surface(
-        builtin::make("grid", {{"nx", std::to_string(nx)}, {"ny", std::to_string(ny)}, {"slope", slope_text}}).input);
+    const geometry::Surface s =
+        io::to_surface(builtin::make("grid", {{"nx", std::to_string(nx)}, {"ny", std::to_string(ny)}, {"slope", slope_text}}).input);
     geodesic::DelaunayGeodesics idt(s);
     EXPECT_GT(idt.delaunay_stats().flips, 0u);
     geodesic::Options o;

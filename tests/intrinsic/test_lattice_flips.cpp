@@ -26,8 +26,7 @@ TEST(LatticeFlips, ScrambledHexagonalTorusFlipsInRationals) {
   // The hexagonal torus scrambled by the Fibonacci matrix of F(19), F(18),
   // F(17): a needle of aspect ratio ~1e7 whose Delaunay triangulation is the
   // equilateral one (60 degrees).
-  const geometry::Surface s =
-      io::to_surface(builtin::make("flat-torus", {{"basis", "5473,1292*sqrt(3);6765/2,1597*sqrt(3)/2"}}).input);
+  const geometry::Surface s = io::to_surface(builtin::make("flat-torus", {{"basis", "5473,1292*sqrt(3);6765/2,1597*sqrt(3)/2"}}).input);
   for (Index e = 0; e < s.mesh().num_edges(); ++e) EXPECT_TRUE(s.squared_length(e).is_rational()) << e;
   intrinsic::IntrinsicTriangulation t(s);
   const intrinsic::DelaunayStats st = intrinsic::flip_to_delaunay(t);

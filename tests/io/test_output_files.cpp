@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/files.hpp"
 #include "systole/errors.hpp"
 #include "systole/io/output_files.hpp"
-#include "support/files.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

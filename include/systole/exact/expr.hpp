@@ -27,10 +27,10 @@ struct Node;
 
 class Expr {
  public:
-  Expr();  // zero
-  Expr(long v);               // NOLINT: integers convert implicitly
+  Expr();                                      // zero
+  Expr(long v);                                // NOLINT: integers convert implicitly
   Expr(int v) : Expr(static_cast<long>(v)) {}  // NOLINT
-  Expr(const Rational& q);    // NOLINT
+  Expr(const Rational& q);                     // NOLINT
   Expr(const Expr& o);
   Expr(Expr&& o) noexcept;
   Expr& operator=(const Expr& o);

@@ -25,9 +25,9 @@ inline constexpr int kNumMethods = 8;
 const char* method_name(Method m);
 
 struct Decision {
-  int sign = 0;           // -1, 0, +1
+  int sign = 0;  // -1, 0, +1
   Method method = Method::kRational;
-  long bits = 0;          // Arb precision used (0 when not used)
+  long bits = 0;  // Arb precision used (0 when not used)
   bool probabilistic() const { return method == Method::kModular; }
 };
 
@@ -43,17 +43,18 @@ void reset_decision_counters();
 
 /// Tuning of the filter. Defaults follow DESIGN.md.
 struct FilterOptions {
-  long min_bits = 64;          // first Arb precision (plus the node depth)
-  long cap_bits = 4096;        // precision after which a tie is suspected
+  long min_bits = 64;             // first Arb precision (plus the node depth)
+  long cap_bits = 4096;           // precision after which a tie is suspected
   long hard_cap_bits = 1L << 16;  // refining a (believed) non-zero stops here (NumericLimit)
   int field_max_base = 31;        // multiquadratic exact test: at most this many independent radicals (31: all a term's 32-bit mask holds)
   std::size_t field_max_terms = 1024;  // ... and elements of at most this many terms
-  std::size_t field_max_bits = 8192;   // ... and coefficients of at most this many bits (they grow by each unfolding's bits; beyond, the modular test is faster)
+  std::size_t field_max_bits =
+      8192;  // ... and coefficients of at most this many bits (they grow by each unfolding's bits; beyond, the modular test is faster)
   std::size_t field_max_terms_last_resort = 16384;  // ... once more, for a value still undecided at the cap with no exact verdict
-  int nested_max_eliminations = 3;     // at most this many nested square roots are removed by squaring (then the field test)
-  std::size_t nested_max_nodes = 20000;  // ... in graphs of at most this many nodes
-  int calcium_max_radicals = 8;   // "small rank" for Calcium (square roots of rationals)
-  int calcium_max_nested = 16;    // the same when some radicand is itself irrational
+  int nested_max_eliminations = 3;                  // at most this many nested square roots are removed by squaring (then the field test)
+  std::size_t nested_max_nodes = 20000;             // ... in graphs of at most this many nodes
+  int calcium_max_radicals = 8;                     // "small rank" for Calcium (square roots of rationals)
+  int calcium_max_nested = 16;                      // the same when some radicand is itself irrational
   int modular_primes = 4;
   bool allow_probabilistic = true;  // if false, an undecided tie throws NumericLimit
 };
@@ -72,7 +73,9 @@ class CertifiedOnlyScope {
 
 /// Certified sign of x.
 Decision decide_sign(const Expr& x);
-inline int sign(const Expr& x) { return decide_sign(x).sign; }
+inline int sign(const Expr& x) {
+  return decide_sign(x).sign;
+}
 /// The same for a value its caller suspects to be zero (a certified double
 /// enclosure of it contains 0; on meshes these are nearly always true ties):
 /// the exact zero test runs before any refinement, which cannot settle a
@@ -84,7 +87,9 @@ Decision decide_sign_of_suspected_tie(const Expr& x);
 std::optional<Rational> as_rational(const Expr& x);
 /// Certified sign of a - b.
 Decision decide_compare(const Expr& a, const Expr& b);
-inline int compare(const Expr& a, const Expr& b) { return decide_compare(a, b).sign; }
+inline int compare(const Expr& a, const Expr& b) {
+  return decide_compare(a, b).sign;
+}
 
 }  // namespace systole::exact
 

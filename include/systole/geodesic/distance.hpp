@@ -125,9 +125,9 @@ std::size_t default_window_budget(const Surface& s);
 struct PathPoint {
   SurfacePoint::Kind kind = SurfacePoint::Kind::kVertex;
   Index element = 0;
-  Expr t;             // edge points: exact parameter (exact mode)
-  double t_value = 0; // edge points: the same as a double
-  SurfacePoint where; // vertices and face points: the point itself
+  Expr t;              // edge points: exact parameter (exact mode)
+  double t_value = 0;  // edge points: the same as a double
+  SurfacePoint where;  // vertices and face points: the point itself
 };
 
 /// The point at parameter t along halfedge h (0 at origin(h)), as an edge
@@ -151,12 +151,13 @@ struct Stats {
   std::size_t windows_created = 0, windows_processed = 0, windows_filtered = 0;
   std::size_t pseudo_source_spawns = 0;
   std::size_t spawn_faces_skipped = 0;  // faces a pseudo-source sent nothing into (Checks::pseudo_source_sectors)
-  std::size_t spawn_windows_narrowed = 0;  // windows a pseudo-source sent over only the part of their edge its sector reaches (the same option)
-  std::size_t undecided = 0;  // comparisons the exact filter could not settle (treated as ties)
-  std::size_t ball_decisions = 0;  // exact mode: decisions settled by 192-bit balls after the double intervals
-  std::size_t replays = 0;    // exact mode: decisions replayed as exact expressions (intervals and balls could not settle)
-  std::size_t direct_ties = 0;  // of those, ties proven zero directly (Checks::direct_ties)
-  std::size_t matched_ties = 0;  // of those, distance ties proven from their terms (Checks::matched_ties)
+  std::size_t spawn_windows_narrowed =
+      0;                            // windows a pseudo-source sent over only the part of their edge its sector reaches (the same option)
+  std::size_t undecided = 0;        // comparisons the exact filter could not settle (treated as ties)
+  std::size_t ball_decisions = 0;   // exact mode: decisions settled by 192-bit balls after the double intervals
+  std::size_t replays = 0;          // exact mode: decisions replayed as exact expressions (intervals and balls could not settle)
+  std::size_t direct_ties = 0;      // of those, ties proven zero directly (Checks::direct_ties)
+  std::size_t matched_ties = 0;     // of those, distance ties proven from their terms (Checks::matched_ties)
   std::size_t refreshes = 0;        // exact mode: windows whose loose intervals were re-tightened (balls replayed)
   std::size_t exact_refreshes = 0;  // of those, re-tightened from exact values (balls too loose)
   std::size_t saddle_vertices = 0, boundary_vertices = 0;  // the pseudo-sources: saddles, and reflex boundary vertices (angle > π)

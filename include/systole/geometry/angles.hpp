@@ -9,8 +9,8 @@
 #pragma once
 #include <array>
 #include <optional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "systole/geometry/surface.hpp"
 

@@ -163,9 +163,7 @@ class IntrinsicTriangulation {
 
  private:
   Integer side_n(Index h) const { return n_[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
-  std::int32_t input_degree(Index v) const {
-    return in_offset_[static_cast<size_t>(v) + 1] - in_offset_[static_cast<size_t>(v)];
-  }
+  std::int32_t input_degree(Index v) const { return in_offset_[static_cast<size_t>(v) + 1] - in_offset_[static_cast<size_t>(v)]; }
   /// The k-th input halfedge out of v (k taken cyclically).
   Index input_outgoing(Index v, std::int64_t k) const;
   /// Follows the input edge crossing side s (a halfedge, positions counted
@@ -187,9 +185,9 @@ class IntrinsicTriangulation {
   std::vector<std::int32_t> round_;
   std::vector<Bounds> len2_;
   mutable std::vector<std::optional<Expr>> exact_;  // a cache
-  std::vector<std::int32_t> in_offset_;  // CSR: input outgoing halfedges per vertex
+  std::vector<std::int32_t> in_offset_;             // CSR: input outgoing halfedges per vertex
   std::vector<Index> in_out_;
-  std::vector<std::int32_t> in_index_;   // position of each input halfedge in its vertex's list
+  std::vector<std::int32_t> in_index_;  // position of each input halfedge in its vertex's list
   std::uint64_t flips_ = 0;
   bool lattice_metric_ = false;  // rational lengths, areas in one √r·Q (constructor)
   std::unique_ptr<std::vector<PerInput>> per_input_;

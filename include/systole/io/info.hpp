@@ -11,13 +11,13 @@
 namespace systole::io {
 
 struct GeometryReport {
-  std::string area;                    // certified digits
-  double min_corner_deg[2] = {0, 0};   // certified enclosure, degrees
+  std::string area;                   // certified digits
+  double min_corner_deg[2] = {0, 0};  // certified enclosure, degrees
   double max_corner_deg[2] = {0, 0};
   std::string min_cone_over_pi, max_cone_over_pi;  // certified digits, units of π
   Index min_cone_vertex = mesh::kNone, max_cone_vertex = mesh::kNone;
   long flat_vertices = 0, convex_vertices = 0, saddle_vertices = 0;  // exact
-  std::vector<Index> degenerate_faces;  // zero area, exact
+  std::vector<Index> degenerate_faces;                               // zero area, exact
 };
 
 struct InfoReport {

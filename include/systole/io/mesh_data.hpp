@@ -28,8 +28,8 @@ struct IntrinsicData {
   std::string path;
   std::string name;
   Index num_edges = 0;
-  std::vector<std::array<Index, 3>> triangles;  // signed labels: e or ~e = -e-1
-  std::vector<exact::Expr> squared_lengths;     // one per edge label
+  std::vector<std::array<Index, 3>> triangles;           // signed labels: e or ~e = -e-1
+  std::vector<exact::Expr> squared_lengths;              // one per edge label
   std::vector<std::array<std::string, 3>> corner_names;  // optional, per triangle
 };
 

@@ -13,8 +13,8 @@ namespace systole::mesh {
 
 struct GluingReport {
   bool orientable = true;
-  std::vector<Index> reoriented_faces;   // flipped: (x,y,z) -> (~z,~y,~x)
-  std::vector<Index> same_sign_labels;   // labels used twice with one sign
+  std::vector<Index> reoriented_faces;  // flipped: (x,y,z) -> (~z,~y,~x)
+  std::vector<Index> same_sign_labels;  // labels used twice with one sign
 };
 
 /// Reverses a face given by signed labels: (x,y,z) -> (~z,~y,~x).

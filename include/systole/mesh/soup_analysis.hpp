@@ -32,15 +32,13 @@ struct ComponentTopology {
 struct SoupReport {
   std::vector<ComponentTopology> components;
   std::vector<Index> isolated_vertices;
-  std::vector<Index> repeated_vertex_faces;   // a triangle uses a vertex twice
+  std::vector<Index> repeated_vertex_faces;             // a triangle uses a vertex twice
   std::vector<std::array<Index, 2>> nonmanifold_edges;  // more than two faces
-  std::vector<Index> nonmanifold_vertices;    // faces around it form >1 fan
-  std::vector<Index> reoriented_faces;        // flipped to agree with neighbours
-  bool orientable = true;                     // every component
+  std::vector<Index> nonmanifold_vertices;              // faces around it form >1 fan
+  std::vector<Index> reoriented_faces;                  // flipped to agree with neighbours
+  bool orientable = true;                               // every component
   Index edges = 0, boundary_edges = 0;
-  bool manifold() const {
-    return repeated_vertex_faces.empty() && nonmanifold_edges.empty() && nonmanifold_vertices.empty();
-  }
+  bool manifold() const { return repeated_vertex_faces.empty() && nonmanifold_edges.empty() && nonmanifold_vertices.empty(); }
   /// One line per problem, naming element ids (at most `limit` ids each).
   std::vector<std::string> problems(size_t limit = 20) const;
 };
