@@ -31,9 +31,8 @@ void agree(const std::string& name, geodesic::Mode mode) {
   exact::reset_decision_counters();
   auto d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
   // Exact mode proves its ties, none left to the probabilistic test
-  // (cheese's co-circular ones: 183 decisions beyond doubles, 14 of them
-  // probabilistic before the field test took 24 radicals; cylinder.off's
-  // orientation ties, 22 of them before it took 31).
+  // (cheese's co-circular ones need the field test with 24 radicals,
+  // cylinder.off's orientation ties 31).
   if (mode != geodesic::Mode::kFast) {
     EXPECT_EQ(exact::decision_counters().probabilistic(), 0u) << name;
   }

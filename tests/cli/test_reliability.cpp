@@ -154,10 +154,10 @@ TEST(CliReliability, WorkIsBounded) {
   EXPECT_NE(r.out.find("2000 edges crossed"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--max-crossings"), std::string::npos) << r.out;
   EXPECT_EQ(run_cli("trace builtin:flat-torus --from f:0:1/3,1/3,1/3 --direction 1,0 --length 1 --max-crossings 0").code, 2);
-  // A needle cone (an icosahedron with a vertex moved to z = 5e7): fast mode
-  // made 249M windows winding round its apex; now both modes finish at once
-  // (tests/geodesic/test_winding_windows.cpp), and a window budget still
-  // stops a run with a message saying what to do.
+  // A needle cone (an icosahedron with a vertex moved to z = 5e7): no window
+  // turns round its apex, so every mode finishes at once
+  // (tests/geodesic/test_winding_windows.cpp), and a window budget stops a
+  // run with a message saying what to do.
   {
     const fs::path dir = systole::test::temp_dir("needle-cone");
     const fs::path ico = dir / "ico.off";

@@ -65,7 +65,7 @@ TEST(WindingWindows, ThinConesAreCheapAndCertified) {
 }
 
 TEST(WindingWindows, FastModeOnThinConesStaysSmall) {
-  // Fast mode made 249 million windows here before reaching the budget.
+  // Windows turning round the apex for ever would be 249 million here.
   const geometry::Surface s = io::to_surface(needle_cone(50000000L));
   geodesic::Options o;
   o.mode = geodesic::Mode::kFast;
