@@ -245,12 +245,22 @@ auto Engine<N>::forget_unless_final(const Options& opt, double L) -> void {
   [[maybe_unused]] RoundingFor<N> mode;
   auto keep = [&](const std::optional<T>& d) { return upper_of(*d) <= L && lower_of(*d) <= opt.radius; };
   // A distance whose carried interval straddles the radius (needles widen
-  // them) is decided on the tight bounds it is reported with.
+  // them) is decided on tight bounds, and where those straddle it too,
+  // exactly: so whatever enclosure it is reported with (a ball's, or the
+  // exact value's with Options::exact_values), a given distance is never
+  // surely beyond the radius.
   auto beyond = [&](size_t v) {
     if (!(upper_of(*dist_[v]) > opt.radius)) return false;
     double lo = 0, hi = 0;
     value(static_cast<Index>(v), lo, hi);
-    return lo > opt.radius;
+    if (lo > opt.radius) return true;
+    if (!(hi > opt.radius)) return false;  // (fast mode: lo = hi)
+    ToNearest n;
+    try {
+      return exact::sign(exact_vertex(static_cast<Index>(v)) - Expr(exact::rational_from_double(opt.radius))) > 0;
+    } catch (const NumericLimit&) {
+      return false;  // not provably beyond: a tie with the radius, within it
+    }
   };
   for (size_t v = 0; v < dist_.size(); ++v)
     if (dist_[v] && (!keep(dist_[v]) || beyond(v))) {
