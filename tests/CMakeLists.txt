@@ -9,7 +9,12 @@ add_executable(systole_tests
   test_io.cpp
   test_builtin.cpp
   test_cli.cpp
-  test_geodesic.cpp
+  geodesic/test_distances.cpp
+  geodesic/test_paths.cpp
+  geodesic/test_stops.cpp
+  geodesic/test_ties.cpp
+  geodesic/test_switches.cpp
+  geodesic/test_straightest.cpp
   test_intrinsic.cpp
   test_engine_interval.cpp
   test_window_comparison.cpp
