@@ -15,9 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace systole;
   return fuzz::run_intrinsic(data, size, 40, [](const geometry::Surface& s, size_t) {
     intrinsic::IntrinsicTriangulation t(s, true);
+    if (!t.check_invariants().empty()) std::abort();
     intrinsic::flip_to_delaunay(t);
     if (!intrinsic::is_delaunay(t)) std::abort();
-    if (!t.mesh().check_invariants().empty()) std::abort();
+    if (!t.check_invariants().empty()) std::abort();
     if (t.max_normal_coordinate() > exact::Integer(2000)) return;
     for (mesh::Index e = 0; e < t.mesh().num_edges(); ++e) {
       auto n = t.crossing_sequence(2 * e).crossed.size();

@@ -29,6 +29,7 @@ add_executable(systole_tests
   exact/test_square_radicands.cpp
   geodesic/test_digits.cpp
   intrinsic/test_lattice_flips.cpp
+  intrinsic/test_invariants.cpp
   intrinsic/test_boundary_corners.cpp
   geodesic/test_radius_needles.cpp
   geodesic/test_winding_windows.cpp

@@ -17,6 +17,7 @@
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -143,6 +144,55 @@ CornerCounts IntrinsicTriangulation::corner_counts(Index h) const {
   const Index s[3] = {h, mesh_.next(h), mesh_.prev(h)};
   const Integer n[3] = {side_n(s[0]), side_n(s[1]), side_n(s[2])};
   return corner_counts_of(n);
+}
+
+std::string IntrinsicTriangulation::check_invariants() const {
+  if (std::string bad = mesh_.check_invariants(); !bad.empty()) return "mesh: " + bad;
+  auto at = [](const char* what, Index id) { return std::string(what) + " " + std::to_string(id) + ": "; };
+  for (Index e = 0; e < mesh_.num_edges(); ++e) {
+    const Integer& n = n_[static_cast<size_t>(e)];
+    if (n.sign() < 0) return at("edge", e) + "normal coordinate " + n.to_string() + " < 0";
+    if (shared(e) && n.sign() != 0) return at("edge", e) + "an input edge with normal coordinate " + n.to_string();
+    const Bounds& b = len2_[static_cast<size_t>(e)];
+    if (!(b.lo <= b.hi) || !(b.hi > 0))
+      return at("edge", e) + "squared length enclosure [" + std::to_string(b.lo) + ", " + std::to_string(b.hi) + "]";
+    if (per_input_) {
+      Integer sum = 0;
+      for (const auto& [input_edge, count] : (*per_input_)[static_cast<size_t>(e)]) sum += count;
+      if (!(sum == n)) return at("edge", e) + "per-input-edge counts sum to " + sum.to_string() + ", not " + n.to_string();
+    }
+  }
+  const HalfedgeMesh& im = input_->mesh();
+  for (Index h = 0; h < mesh_.num_halfedges(); ++h) {
+    if (mesh_.is_boundary(h)) continue;
+    const std::int32_t r = roundabout(h);
+    const auto degree = static_cast<std::int32_t>(im.outgoing(mesh_.origin(h)).size());
+    if (r < 0 || r >= degree) return at("halfedge", h) + "roundabout " + std::to_string(r) + " outside 0.." + std::to_string(degree - 1);
+    if (h > mesh_.next(h) || h > mesh_.prev(h)) continue;  // each face once, from its least halfedge
+    const Index s[3] = {h, mesh_.next(h), mesh_.prev(h)};
+    const CornerCounts cc = corner_counts(h);
+    int from_corners = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (cc.corner[k].sign() < 0 || cc.emanating[k].sign() < 0) return at("face", mesh_.face(h)) + "a negative arc count";
+      if (cc.emanating[k].sign() > 0) ++from_corners;
+      const Integer along = cc.corner[k] + cc.emanating[(k + 2) % 3] + cc.corner[(k + 1) % 3];
+      if (!(along == side_n(s[k])))
+        return at("face", mesh_.face(h)) + "its arcs cross side " + std::to_string(k) + " " + along.to_string() +
+               " times, its normal coordinate says " + side_n(s[k]).to_string();
+    }
+    if (from_corners > 1) return at("face", mesh_.face(h)) + "arcs from two corners (input edges would cross)";
+    // lengths from the enclosures, rounded outward by a relative 2^-50
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) {
+      const Bounds& b = len2_[static_cast<size_t>(HalfedgeMesh::edge(s[k]))];
+      lo[k] = std::sqrt((std::max)(b.lo, 0.0)) * (1 - 0x1p-50);
+      hi[k] = std::sqrt(b.hi) * (1 + 0x1p-50);
+    }
+    for (int k = 0; k < 3; ++k)
+      if (lo[k] > (hi[(k + 1) % 3] + hi[(k + 2) % 3]) * (1 + 0x1p-50))
+        return at("face", mesh_.face(h)) + "side " + std::to_string(k) + " surely longer than the other two";
+  }
+  return "";
 }
 
 CornerCounts corner_counts_of(const Integer n[3]) {

@@ -158,6 +158,16 @@ class IntrinsicTriangulation {
   /// geodesic engine. Computes every exact length.
   Surface surface();
 
+  /// Checks the invariants a triangulation keeps through its flips; returns
+  /// "" or the first violation, naming the element: the mesh's connectivity;
+  /// normal coordinates >= 0, and 0 on input edges; in every triangle, arc
+  /// counts >= 0 that add up to its sides' coordinates, with arcs from one
+  /// corner at most (input edges do not cross); roundabouts within their
+  /// input vertex's degree; the squared-length enclosures ordered, positive,
+  /// and not surely against the triangle inequality; the per-input-edge
+  /// counts summing to the normal coordinates. For tests and fuzzing: O(n).
+  std::string check_invariants() const;
+
   /// Largest normal coordinate (bits and value).
   Integer max_normal_coordinate() const;
 
