@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 set(SYSTOLE_SHARED_MESHES "${PROJECT_SOURCE_DIR}/../shared/meshes" CACHE PATH "Folder with the shared test meshes")
 add_executable(systole_tests
+  test_errors.cpp
   test_integer.cpp
   test_rational.cpp
   test_expr.cpp

@@ -56,3 +56,28 @@ class UnsupportedSurface : public InvalidInput {
 };
 
 }  // namespace systole
+
+/// Checks of a caller's arguments: throws InvalidInput(message) when `cond`
+/// is false. The message names the element (an id, a value).
+#define SYSTOLE_CHECK_ARGUMENT(cond, message)            \
+  do {                                                   \
+    if (!(cond)) throw ::systole::InvalidInput(message); \
+  } while (false)
+
+/// Invariants of systole's own structures: throws std::logic_error (a bug,
+/// exit 1) naming the check, its file and line, and `message` (element ids).
+#define SYSTOLE_ASSERT(cond, message)                                                                                                 \
+  do {                                                                                                                                \
+    if (!(cond))                                                                                                                      \
+      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) + ": " #cond " failed: " + std::string(message)); \
+  } while (false)
+
+/// The same for checks too expensive for release builds (NDEBUG): those
+/// are compiled out there, and the condition is not evaluated.
+#ifdef NDEBUG
+#define SYSTOLE_DEBUG_ASSERT(cond, message) \
+  do {                                      \
+  } while (false)
+#else
+#define SYSTOLE_DEBUG_ASSERT(cond, message) SYSTOLE_ASSERT(cond, message)
+#endif

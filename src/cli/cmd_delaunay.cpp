@@ -59,7 +59,7 @@ Runner add_delaunay(CLI::App& app) {
     if (isatty(2)) std::cerr << "\n";
     Index offending = -1;
     bool ok = intrinsic::is_delaunay(t, &offending);
-    if (!ok) throw std::logic_error("flipping ended on a non-Delaunay edge " + std::to_string(offending));
+    SYSTOLE_ASSERT(!(!ok), "flipping ended on a non-Delaunay edge " + std::to_string(offending));
     std::size_t flipped = 0;
     for (Index e = 0; e < t.mesh().num_edges(); ++e) flipped += !t.shared(e);
     exact::Integer biggest = t.max_normal_coordinate();

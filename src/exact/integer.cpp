@@ -1,5 +1,7 @@
 #include "systole/exact/integer.hpp"
 
+#include "systole/errors.hpp"
+
 #include <limits>
 #include <stdexcept>
 
@@ -83,10 +85,10 @@ Integer Integer::operator-() const {
 
 Integer Integer::half() const {
   if (!big_) {
-    if (small_ % 2 != 0) throw std::logic_error("Integer::half of the odd value " + std::to_string(small_));
+    SYSTOLE_ASSERT(!(small_ % 2 != 0), "Integer::half of the odd value " + std::to_string(small_));
     return Integer(small_ / 2);
   }
-  if (mpz_odd_p(big_->get_mpz_t())) throw std::logic_error("Integer::half of an odd value");
+  SYSTOLE_ASSERT(!(mpz_odd_p(big_->get_mpz_t())), "Integer::half of an odd value");
   mpz_class r;
   mpz_divexact_ui(r.get_mpz_t(), big_->get_mpz_t(), 2);
   return Integer(r);

@@ -124,7 +124,7 @@ GeodesicSolver::GeodesicSolver(const Surface& s) : s_(s) {
 }
 
 DistanceField GeodesicSolver::solve(const std::vector<SurfacePoint>& sources, const Options& opt) const {
-  if (sources.empty()) throw InvalidInput("no source given");
+  SYSTOLE_CHECK_ARGUMENT(!sources.empty(), "no source given");
   auto t0 = std::chrono::steady_clock::now();
   DistanceField out;
   out.mode = opt.mode;

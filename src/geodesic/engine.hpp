@@ -771,12 +771,12 @@ class Engine {
     // not make an integer would be a wrong value, not a missed proof).
     mpz_class sq(Index g) const {  // D·|g|², an integer
       const Rational& x = e_.s_.squared_length(e_.m_.edge(g)).rational();
-      if (!mpz_divisible_p(D_.get_mpz_t(), x.get_den_mpz_t())) throw std::logic_error("FieldFrames: an edge of no given face");
+      SYSTOLE_ASSERT(!(!mpz_divisible_p(D_.get_mpz_t(), x.get_den_mpz_t())), "FieldFrames: an edge of no given face");
       return x.get_num() * (D_ / x.get_den());
     }
     const FieldElem& root(Index g) const {  // √(D²·h) of face(g)
       const auto at = std::lower_bound(faces_.begin(), faces_.end(), e_.m_.face(g));
-      if (at == faces_.end() || *at != e_.m_.face(g)) throw std::logic_error("FieldFrames: a face not given");
+      SYSTOLE_ASSERT(!(at == faces_.end() || *at != e_.m_.face(g)), "FieldFrames: a face not given");
       return field_->root(static_cast<size_t>(at - faces_.begin()));
     }
     FieldPoint apex(Index g) const {  // Geo::apex_of

@@ -146,7 +146,7 @@ Expr Surface::sqrt_heron16(Index f) const {
 }
 
 void Surface::set_sqrt_heron16(std::vector<Expr> roots) {
-  if (roots.size() != static_cast<size_t>(mesh_.num_faces())) throw std::logic_error("set_sqrt_heron16: one root per face");
+  SYSTOLE_ASSERT(!(roots.size() != static_cast<size_t>(mesh_.num_faces())), "set_sqrt_heron16: one root per face");
   for (Index f = 0; f < mesh_.num_faces(); ++f) {
     const Expr& r = roots[static_cast<size_t>(f)];
     Expr h = heron16(f);

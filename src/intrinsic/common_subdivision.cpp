@@ -145,7 +145,7 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
       for (size_t k = b0; k < b1; ++k) {
         int j = 0;
         while (j < 3 && cur[j] != slot[k].crossed) ++j;
-        if (j == 3) throw std::logic_error("common subdivision: strip out of step");
+        SYSTOLE_ASSERT(!(j == 3), "common subdivision: strip out of step");
         P2 pa = at[j], pb = at[(j + 1) % 3];
         ends.push_back({pa, pb});
         Index tw = HM::twin(slot[k].crossed);
@@ -257,7 +257,7 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
           // At v, the edge just before v→u in counterclockwise order.
           const auto& ov = outgoing[static_cast<size_t>(v)];
           size_t back = static_cast<size_t>(std::find(ov.begin(), ov.end(), u) - ov.begin());
-          if (back == ov.size()) throw std::logic_error("common subdivision: missing reverse edge");
+          SYSTOLE_ASSERT(!(back == ov.size()), "common subdivision: missing reverse edge");
           size_t nj = (back + ov.size() - 1) % ov.size();
           u = v;
           ju = nj;
@@ -281,13 +281,13 @@ CommonSubdivision common_subdivision(const IntrinsicTriangulation& t, bool exact
         while (ring.size() > 3) {
           size_t r = ring.size(), k = 0;
           while (k < r && collinear(ring[(k + r - 1) % r], ring[k], ring[(k + 1) % r])) ++k;
-          if (k == r) throw std::logic_error("common subdivision: polygon without a corner");
+          SYSTOLE_ASSERT(!(k == r), "common subdivision: polygon without a corner");
           out.triangles.push_back({slot_vertex(ring[(k + r - 1) % r]), slot_vertex(ring[k]), slot_vertex(ring[(k + 1) % r])});
           out.triangle_polygon.push_back(pid);
           ring.erase(ring.begin() + static_cast<long>(k));
         }
         if (ring.size() == 3) {
-          if (collinear(ring[0], ring[1], ring[2])) throw std::logic_error("common subdivision: degenerate polygon");
+          SYSTOLE_ASSERT(!(collinear(ring[0], ring[1], ring[2])), "common subdivision: degenerate polygon");
           out.triangles.push_back({slot_vertex(ring[0]), slot_vertex(ring[1]), slot_vertex(ring[2])});
           out.triangle_polygon.push_back(pid);
         }

@@ -222,7 +222,7 @@ Index IntrinsicTriangulation::walk_to_origin(Index s, std::int64_t p) const {
       p = small(side_n(g), "a normal coordinate") - q + 1;
       s = HalfedgeMesh::twin(g);
     }
-    if (mesh_.is_boundary(s)) throw std::logic_error("intrinsic tracing: an input edge crosses the boundary");
+    SYSTOLE_ASSERT(!(mesh_.is_boundary(s)), "intrinsic tracing: an input edge crosses the boundary");
   }
   throw std::logic_error("intrinsic tracing: walk did not end (inconsistent normal coordinates)");
 }
@@ -261,14 +261,14 @@ Index IntrinsicTriangulation::walk_input_edge(Index a, const std::function<void(
     }
     g = mesh_.rotate_ccw(g);
   } while (g != g0);
-  if (s == mesh::kNone) throw std::logic_error("walk_input_edge: input halfedge " + std::to_string(a) + " leaves no intrinsic corner");
+  SYSTOLE_ASSERT(!(s == mesh::kNone), "walk_input_edge: input halfedge " + std::to_string(a) + " leaves no intrinsic corner");
   const std::uint64_t guard = 4ull * static_cast<std::uint64_t>(mesh_.num_edges()) + 1000000ull;
   for (std::uint64_t step = 0; step < guard; ++step) {
     visit(s, p);
     // Enter the next face through twin(s).
     std::int64_t q = small(side_n(s), "a normal coordinate") - p + 1;
     s = HalfedgeMesh::twin(s);
-    if (mesh_.is_boundary(s)) throw std::logic_error("walk_input_edge: an input edge crosses the boundary");
+    SYSTOLE_ASSERT(!(mesh_.is_boundary(s)), "walk_input_edge: an input edge crosses the boundary");
     CornerCounts cc = corner_counts(s);
     std::int64_t c0 = small(cc.corner[0], "a corner count"), e2 = small(cc.emanating[2], "an emanating count");
     if (q <= c0) {  // cuts off origin(s): leave through prev(s), counted from its origin
@@ -276,7 +276,7 @@ Index IntrinsicTriangulation::walk_input_edge(Index a, const std::function<void(
       p = small(side_n(x), "a normal coordinate") - q + 1;
       s = x;
     } else if (q <= c0 + e2) {  // ends at the corner opposite s
-      if (mesh_.origin(mesh_.prev(s)) != m.tip(a)) throw std::logic_error("walk_input_edge: ended at the wrong vertex");
+      SYSTOLE_ASSERT(!(mesh_.origin(mesh_.prev(s)) != m.tip(a)), "walk_input_edge: ended at the wrong vertex");
       return mesh::kNone;
     } else {  // cuts off tip(s): leave through next(s), counted from its origin tip(s)
       p = small(side_n(s), "a normal coordinate") - q + 1;
@@ -329,7 +329,7 @@ IntrinsicTriangulation::CrossingSequence IntrinsicTriangulation::crossing_sequen
       });
     }
     for (Index g : cs.crossed)
-      if (g == mesh::kNone) throw std::logic_error("crossing_sequence: a crossing was not reached by any input edge");
+      SYSTOLE_ASSERT(!(g == mesh::kNone), "crossing_sequence: a crossing was not reached by any input edge");
     return cs;
   }
   for (std::int64_t p = 1; p <= *nn; ++p) cs.crossed.push_back(HalfedgeMesh::twin(walk_to_origin(h, p)));
@@ -412,7 +412,7 @@ void IntrinsicTriangulation::flip(Index e) {
   FlipCounts fc = flip_counts(A, B, shared(e));
   const Integer& n_new = fc.n;
   const bool new_shared = fc.shared;
-  if (new_shared && n_new.sign() != 0) throw std::logic_error("flip: a shared edge with crossings");
+  SYSTOLE_ASSERT(!(new_shared && n_new.sign() != 0), "flip: a shared edge with crossings");
   const Integer &before_k = fc.before_k, &before_l = fc.before_l;
   if (per_input_) update_per_input(e, n_new);
   std::int64_t r_kl = (roundabout(s2) + (shared(mesh_.edge(s2)) ? 1 : 0) + before_k.mod(input_degree(k))) % input_degree(k);
@@ -560,12 +560,12 @@ void IntrinsicTriangulation::update_per_input(Index e, const Integer& n_total) {
       out.push_back({a, k});
     }
   }
-  if (sum != n_total) throw std::logic_error("per-input-edge crossing counts do not add up to the normal coordinate");
+  SYSTOLE_ASSERT(!(sum != n_total), "per-input-edge crossing counts do not add up to the normal coordinate");
   P[static_cast<size_t>(e)] = std::move(out);
 }
 
 const IntrinsicTriangulation::PerInput& IntrinsicTriangulation::crossings_per_input_edge(Index e) const {
-  if (!per_input_) throw std::logic_error("per-input-edge crossing counts were not requested at construction");
+  SYSTOLE_ASSERT(!(!per_input_), "per-input-edge crossing counts were not requested at construction");
   return (*per_input_)[static_cast<size_t>(e)];
 }
 

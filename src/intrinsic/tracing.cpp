@@ -100,7 +100,7 @@ InputPoint walk(const Surface& s, StripBuilder& b, const Point2& X, const Point2
       if (orient(X, Y, b.corner(k)) < 0 && orient(X, Y, b.corner((k + 1) % 3)) > 0 && orient(b.corner(k), b.corner((k + 1) % 3), Y) < 0)
         exit = k;
     }
-    if (exit < 0) throw std::logic_error("intrinsic tracing: a segment inside an intrinsic face meets an input vertex");
+    SYSTOLE_ASSERT(!(exit < 0), "intrinsic tracing: a segment inside an intrinsic face meets an input vertex");
     bool at_start = orient(b.corner(exit), b.corner((exit + 1) % 3), X) == 0;
     if (!at_start) {
       InputPoint c = crossing_point(b, exit, X, Y);
@@ -151,10 +151,10 @@ CornerFrame corner_frame(const IntrinsicTriangulation& t, Index a) {
   if (b_on_boundary) --turns;
   for (std::int64_t k = 0; k < turns; ++k) fan.cross(fan.cur(2));
   if (b_on_boundary) {
-    if (HM::twin(fan.cur(2)) != cf.csb.start) throw std::logic_error("intrinsic tracing: fan at a boundary corner is inconsistent");
+    SYSTOLE_ASSERT(!(HM::twin(fan.cur(2)) != cf.csb.start), "intrinsic tracing: fan at a boundary corner is inconsistent");
     cf.Qb = fan.corner(2);
   } else {
-    if (fan.cur(0) != cf.csb.start) throw std::logic_error("intrinsic tracing: fan at a corner is inconsistent");
+    SYSTOLE_ASSERT(!(fan.cur(0) != cf.csb.start), "intrinsic tracing: fan at a corner is inconsistent");
     cf.Qb = run_strip(fan, cf.csb);
   }
   StripBuilder probe(s, cf.csa.start);
@@ -173,7 +173,7 @@ InputCurve corner_segment(const IntrinsicTriangulation& t, Index a, const Expr& 
   StripBuilder sa(s, cf.csa.start);
   size_t next = 0;
   while (!in_closed_face(sa, X)) {
-    if (next >= cf.csa.crossed.size()) throw std::logic_error("intrinsic tracing: point not found on its edge's strip");
+    SYSTOLE_ASSERT(!(next >= cf.csa.crossed.size()), "intrinsic tracing: point not found on its edge's strip");
     sa.cross(cf.csa.crossed[next++]);
   }
   InputCurve out;

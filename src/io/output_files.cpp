@@ -191,7 +191,7 @@ bool OutputFiles::declared(const std::string& path) const {
 
 void OutputFiles::stage(const std::string& path, const std::string& content) {
   auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.path == path; });
-  if (it == entries_.end()) throw std::logic_error("output " + path + " was staged without being declared");
+  SYSTOLE_ASSERT(!(it == entries_.end()), "output " + path + " was staged without being declared");
   if (!it->temporary.empty()) {
     ::unlink(it->temporary.c_str());
     forget_temporary(it->slot);
