@@ -183,22 +183,8 @@ class Engine {
   // Vertices in the components of the sources (over faces glued along edges).
   std::size_t reachable_vertices() const;
   // Certified ends of a value (fast mode: the double itself).
-  static double lower_of(const T& x) {
-    if constexpr (std::is_same_v<T, Interval>)
-      return x.inf();
-    else if constexpr (std::is_same_v<T, double>)
-      return x;
-    else
-      return x.lo();
-  }
-  static double upper_of(const T& x) {
-    if constexpr (std::is_same_v<T, Interval>)
-      return x.sup();
-    else if constexpr (std::is_same_v<T, double>)
-      return x;
-    else
-      return x.hi();
-  }
+  static double lower_of(const T& x) { return N::lower(x); }
+  static double upper_of(const T& x) { return N::upper(x); }
   // A lower bound of every distance the work left can give: of each window
   // still in a list (its σ plus the distance from its image to its
   // interval; its descendants are no shorter), and of each vertex that is
@@ -491,12 +477,7 @@ class Engine {
   // End p0 (or p1) of window record r, whose interval in the engine is p:
   // an interval that is a single double encloses only that double, so the
   // end is known exactly without a replay.
-  static bool is_point(const T& p) {
-    if constexpr (std::is_same_v<T, Interval>)
-      return p.inf() == p.sup();
-    else
-      return false;
-  }
+  static bool is_point(const T& p) { return N::is_point(p); }
   Expr exact_end(std::int32_t r, bool first, const T& p);
   exact::Ball ball_end(std::int32_t r, bool first, const T& p);
 
@@ -571,12 +552,7 @@ class Engine {
   // exact mode; an end whose ray the intervals cannot place stays 0 or 1.
   void sector_ends(size_t k, Index g, const T& sx, const T& sy, double& p0, double& p1);
   static Interval to_interval(const T& x) { return Interval(lower_of(x), upper_of(x)); }
-  static T of_double(double x) {
-    if constexpr (std::is_same_v<T, Expr>)
-      return Expr(exact::rational_from_double(x));
-    else
-      return T(x);
-  }
+  static T of_double(double x) { return N::of_double(x); }
   struct Angle {
     double lo, hi;
   };

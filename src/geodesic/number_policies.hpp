@@ -58,6 +58,11 @@ struct ExactNum {
   // Signs for optional pruning: what the cached interval settles, else 2.
   static int sure(const T& x) { return x.lo() > 0 ? 1 : x.hi() < 0 ? -1 : 2; }
   // For queue keys and reports only: the interval's midpoint is plenty.
+  // Certified ends of a value; whether it is a single double; a double as a value.
+  static double lower(const T& x) { return x.lo(); }
+  static double upper(const T& x) { return x.hi(); }
+  static bool is_point(const T&) { return false; }
+  static T of_double(double x) { return Expr(exact::rational_from_double(x)); }
   static double approx(const T& x) {
     double lo = x.lo(), hi = x.hi();
     if (std::isfinite(lo) && std::isfinite(hi)) return 0.5 * (lo + hi);
@@ -113,6 +118,12 @@ struct FilteredNum {
   }
   // (inline, the unusual case apart: it runs for every window's key and its
   // list rules' approximations, 3.7% of fandisk's exact run out of line)
+  static double lower(const T& x) { return x.inf(); }
+  static double upper(const T& x) { return x.sup(); }
+  // An interval that is a single double encloses only that double: the
+  // value is known exactly without a replay.
+  static bool is_point(const T& x) { return x.inf() == x.sup(); }
+  static T of_double(double x) { return T(x); }
   [[gnu::always_inline]] static double approx(const T& x) {
     const double m = 0.5 * (x.inf() + x.sup());
     if (std::isfinite(m)) [[likely]]
@@ -151,6 +162,10 @@ struct FastNum {
   static int decide(T x, F&&, Stats&) {
     return (x > 0) - (x < 0);
   }
+  static double lower(T x) { return x; }
+  static double upper(T x) { return x; }
+  static bool is_point(T) { return false; }
+  static T of_double(double x) { return x; }
   static double approx(T x) { return x; }
   static int sure(T x) { return (x > 0) - (x < 0); }
   // Fast mode only: a vertex within rounding of a window's boundary ray is
