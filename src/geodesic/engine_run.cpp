@@ -1,5 +1,6 @@
 // The engine: set-up, the event loop, and the certified stops (engine.hpp).
 #include "engine.hpp"
+#include "systole/errors.hpp"
 
 namespace systole::geodesic::engine {
 
@@ -153,11 +154,11 @@ auto Engine<N>::add_query(const SurfacePoint& given) -> void {
 
 template <class N>
 auto Engine<N>::run(const Options& opt) -> void {
-  if (!(opt.radius >= 0)) throw InvalidInput("radius " + exact::double_text(opt.radius) + ": it must be a number >= 0");
+  SYSTOLE_CHECK_ARGUMENT(opt.radius >= 0, "radius " + exact::double_text(opt.radius) + ": it must be a number >= 0");
   std::size_t targets_left = opt.targets.size();
   std::vector<char> is_target(static_cast<size_t>(m_.num_vertices()), 0);
   for (Index v : opt.targets) {
-    if (v < 0 || v >= m_.num_vertices()) throw InvalidInput("target vertex " + std::to_string(v) + " out of range");
+    SYSTOLE_CHECK_ARGUMENT(!(v < 0 || v >= m_.num_vertices()), "target vertex " + std::to_string(v) + " out of range");
     if (!is_target[static_cast<size_t>(v)])
       is_target[static_cast<size_t>(v)] = 1;
     else

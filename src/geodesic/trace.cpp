@@ -19,9 +19,9 @@ Expr cross(const Expr& ax, const Expr& ay, const Expr& bx, const Expr& by) {
 TraceResult trace_straightest(const Surface& s, const SurfacePoint& start, const Expr& dx, const Expr& dy, const Expr& length,
                               std::size_t max_crossings) {
   geometry::validate(start, s);
-  if (start.kind != SurfacePoint::Kind::kFace) throw InvalidInput("trace: the start must be a face point f:ID:B0,B1,B2");
-  if (exact::sign(dx) == 0 && exact::sign(dy) == 0) throw InvalidInput("trace: the direction is the zero vector");
-  if (exact::sign(length) < 0) throw InvalidInput("trace: negative length");
+  SYSTOLE_CHECK_ARGUMENT(start.kind == SurfacePoint::Kind::kFace, "trace: the start must be a face point f:ID:B0,B1,B2");
+  SYSTOLE_CHECK_ARGUMENT(!(exact::sign(dx) == 0 && exact::sign(dy) == 0), "trace: the direction is the zero vector");
+  SYSTOLE_CHECK_ARGUMENT(exact::sign(length) >= 0, "trace: negative length");
   const auto& m = s.mesh();
   Index h0 = m.face_halfedge(start.element);
   geometry::Unfolding u = geometry::layout_face(s, h0);

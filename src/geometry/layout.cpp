@@ -20,7 +20,7 @@ Expr Unfolding::squared_distance(size_t i, size_t j) const {
 
 Unfolding layout_face(const Surface& s, Index h) {
   const auto& m = s.mesh();
-  if (m.is_boundary(h)) throw InvalidInput("cannot lay out a boundary halfedge");
+  SYSTOLE_CHECK_ARGUMENT(!m.is_boundary(h), "cannot lay out a boundary halfedge");
   Unfolding u;
   u.scale2 = s.squared_length(m.edge(h));
   Point2 p0{Expr(0), Expr(0)}, p1{u.scale2, Expr(0)};
@@ -47,9 +47,9 @@ int StripBuilder::side(Index g) const {
 void StripBuilder::cross(Index g) {
   const auto& m = s_->mesh();
   int k = side(g);
-  if (k < 0) throw InvalidInput("unfold_strip: halfedge " + std::to_string(g) + " is not on the current face");
+  SYSTOLE_CHECK_ARGUMENT(k >= 0, "unfold_strip: halfedge " + std::to_string(g) + " is not on the current face");
   Index t = mesh::HalfedgeMesh::twin(g);
-  if (m.is_boundary(t)) throw InvalidInput("unfold_strip: cannot cross boundary edge " + std::to_string(m.edge(g)));
+  SYSTOLE_CHECK_ARGUMENT(!m.is_boundary(t), "unfold_strip: cannot cross boundary edge " + std::to_string(m.edge(g)));
   size_t pa = idx_[k], pb = idx_[(k + 1) % 3];  // g runs pa→pb; t runs pb→pa
   Point2 r = apex(u_.points[pb], u_.points[pa], s_->squared_length(m.edge(t)), s_->squared_length(m.edge(m.prev(t))),
                   s_->squared_length(m.edge(m.next(t))), s_->sqrt_heron16(m.face(t)));

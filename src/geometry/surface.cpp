@@ -68,7 +68,7 @@ Surface::Surface(mesh::HalfedgeMesh m, std::vector<Expr> squared_lengths) : mesh
   if (static_cast<Index>(sq_len_.size()) != mesh_.num_edges())
     throw InvalidInput("expected " + std::to_string(mesh_.num_edges()) + " edge lengths, got " + std::to_string(sq_len_.size()));
   for (Index e = 0; e < mesh_.num_edges(); ++e)
-    if (exact::sign(sq_len_[static_cast<size_t>(e)]) <= 0) throw InvalidInput("edge " + std::to_string(e) + " has a non-positive length");
+    SYSTOLE_CHECK_ARGUMENT(exact::sign(sq_len_[static_cast<size_t>(e)]) > 0, "edge " + std::to_string(e) + " has a non-positive length");
   keep_bounds();
   check_triangles();
 }

@@ -39,13 +39,13 @@ Index parse_id(const std::string& s, const std::string& spec) {
   if (s.empty() || s.size() > 10 || s.find_first_not_of("0123456789") != std::string::npos)
     throw InvalidInput("surface point " + quote_input(spec) + ": " + quote_input(s) + " is not an element id");
   long v = std::stol(s);
-  if (v > 2147483647L) throw InvalidInput("surface point " + quote_input(spec) + ": id too large");
+  SYSTOLE_CHECK_ARGUMENT(v <= 2147483647L, "surface point " + quote_input(spec) + ": id too large");
   return static_cast<Index>(v);
 }
 Rational parse_q(const std::string& s, const std::string& spec) {
   std::string why;
   auto q = exact::parse_rational(s, &why);
-  if (!q) throw InvalidInput("surface point " + quote_input(spec) + ": " + quote_input(s) + ": " + why);
+  SYSTOLE_CHECK_ARGUMENT(q, "surface point " + quote_input(spec) + ": " + quote_input(s) + ": " + why);
   return *q;
 }
 }  // namespace
@@ -59,11 +59,11 @@ SurfacePoint parse_surface_point(const std::string& spec) {
   std::string id = spec.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1);
   std::string rest = c2 == std::string::npos ? "" : spec.substr(c2 + 1);
   if (kind == "v") {
-    if (c2 != std::string::npos) throw InvalidInput("surface point " + quote_input(spec) + ": a vertex takes no parameter");
+    SYSTOLE_CHECK_ARGUMENT(c2 == std::string::npos, "surface point " + quote_input(spec) + ": a vertex takes no parameter");
     return SurfacePoint::vertex(parse_id(id, spec));
   }
   if (kind == "e") {
-    if (rest.empty()) throw InvalidInput("surface point " + quote_input(spec) + ": an edge point needs e:ID:T");
+    SYSTOLE_CHECK_ARGUMENT(!rest.empty(), "surface point " + quote_input(spec) + ": an edge point needs e:ID:T");
     return SurfacePoint::on_edge(parse_id(id, spec), parse_q(rest, spec));
   }
   if (kind == "f") {
@@ -92,14 +92,13 @@ void validate(const SurfacePoint& p, const Surface& s) {
     case SurfacePoint::Kind::kEdge:
       if (p.element < 0 || p.element >= m.num_edges())
         throw InvalidInput(what + "edge id out of range (the surface has " + std::to_string(m.num_edges()) + " edges)");
-      if (p.t < 0 || p.t > 1) throw InvalidInput(what + "t must lie in [0, 1]");
+      SYSTOLE_CHECK_ARGUMENT(!(p.t < 0 || p.t > 1), what + "t must lie in [0, 1]");
       break;
     case SurfacePoint::Kind::kFace:
       if (p.element < 0 || p.element >= m.num_faces())
         throw InvalidInput(what + "face id out of range (the surface has " + std::to_string(m.num_faces()) + " faces)");
-      for (const auto& b : p.bary)
-        if (b < 0) throw InvalidInput(what + "barycentric coordinates must be non-negative");
-      if (p.bary[0] + p.bary[1] + p.bary[2] != 1) throw InvalidInput(what + "barycentric coordinates must sum to 1");
+      for (const auto& b : p.bary) SYSTOLE_CHECK_ARGUMENT(b >= 0, what + "barycentric coordinates must be non-negative");
+      SYSTOLE_CHECK_ARGUMENT(p.bary[0] + p.bary[1] + p.bary[2] == 1, what + "barycentric coordinates must sum to 1");
       break;
   }
 }
@@ -131,7 +130,7 @@ SurfacePoint canonical(const SurfacePoint& p, const Surface& s) {
 }
 
 Point3 position(const SurfacePoint& p, const Surface& s) {
-  if (!s.embedded()) throw InvalidInput("an intrinsic surface has no 3D positions");
+  SYSTOLE_CHECK_ARGUMENT(s.embedded(), "an intrinsic surface has no 3D positions");
   validate(p, s);
   const auto& m = s.mesh();
   const auto& X = s.positions();

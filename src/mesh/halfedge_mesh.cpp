@@ -59,7 +59,7 @@ void HalfedgeMesh::finish_boundary_and_vertices(Index num_vertices_hint, bool fr
   for (Index b = 0; b < H; ++b) {
     if (!is_boundary(b)) continue;
     Index g = twin(b);
-    if (is_boundary(g)) throw InvalidInput("edge " + std::to_string(edge(b)) + " belongs to no face");
+    SYSTOLE_CHECK_ARGUMENT(!is_boundary(g), "edge " + std::to_string(edge(b)) + " belongs to no face");
     for (Index guard = 0;; ++guard) {
       if (guard > H) throw UnsupportedSurface("boundary around vertex is not a simple fan");
       Index t = twin(prev(g));
@@ -176,7 +176,7 @@ HalfedgeMesh HalfedgeMesh::from_gluing(Index num_edges, const std::vector<std::a
     for (int i = 0; i < 3; ++i) {
       Index l = faces[f][static_cast<size_t>(i)];
       Index e = l >= 0 ? l : -l - 1;
-      if (e >= num_edges) throw InvalidInput("face " + std::to_string(f) + " uses unknown edge label " + std::to_string(e));
+      SYSTOLE_CHECK_ARGUMENT(e < num_edges, "face " + std::to_string(f) + " uses unknown edge label " + std::to_string(e));
       Index h = l >= 0 ? 2 * e : 2 * e + 1;
       if (used[static_cast<size_t>(h)])
         throw UnsupportedSurface("edge label " + std::string(l >= 0 ? "" : "~") + std::to_string(e) +

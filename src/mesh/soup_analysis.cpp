@@ -53,7 +53,8 @@ SoupReport analyze_soup(const TriangleSoup& soup, std::vector<std::array<Index, 
   for (size_t f = 0; f < F; ++f) {
     const auto& t = T[f];
     for (Index v : t) {
-      if (v < 0 || v >= V) throw InvalidInput("face " + std::to_string(f) + " has a vertex index out of range (" + std::to_string(v) + ")");
+      SYSTOLE_CHECK_ARGUMENT(!(v < 0 || v >= V),
+                             "face " + std::to_string(f) + " has a vertex index out of range (" + std::to_string(v) + ")");
       used[static_cast<size_t>(v)] = 1;
     }
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
