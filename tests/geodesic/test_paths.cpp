@@ -10,11 +10,10 @@ TEST(Geodesic, PathsBendAroundAReflexBoundaryVertex) {
   // L-shaped planar region [0,2]² minus (1,2]×(1,2], three unit squares.
   // From (0,2) the straight segments to (2,1) and (2,0) would cross the
   // missing square, so the shortest paths bend at the reflex corner (1,1).
-  auto m = io::read_off(
+  geometry::Surface s = surface_from_off(
       "OFF\n8 3 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n1 1 0\n2 1 0\n0 2 0\n1 2 0\n"
       "4 0 1 4 3\n4 1 2 5 4\n4 3 4 7 6\n",
       "l.off");
-  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
   // vertex 6 = (0,2), vertex 5 = (2,1); around (1,1): √2 + 1
   auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(6)});
   EXPECT_EQ(exact::compare(*d.exact[5], exact::sqrt(Expr(2)) + Expr(1)), 0);
@@ -68,11 +67,10 @@ TEST(Geodesic, PathsAreTracedExactly) {
 }
 
 TEST(Geodesic, PathBendsAtTheReflexVertex) {
-  auto m = io::read_off(
+  geometry::Surface s = surface_from_off(
       "OFF\n8 3 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n1 1 0\n2 1 0\n0 2 0\n1 2 0\n"
       "4 0 1 4 3\n4 1 2 5 4\n4 3 4 7 6\n",
       "l.off");
-  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
   geodesic::Options o;
   o.targets = {2};
   auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(6)}, o);

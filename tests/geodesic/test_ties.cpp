@@ -11,11 +11,10 @@ TEST(Geodesic, NearTieThatDoublesGetWrong) {
   // differ by less than double precision can see; exact mode orders them.
   // Grid 3 x 1 with the middle top vertex raised by 1e-20: the flat route and
   // the route over the bump differ in the 41st digit.
-  auto m = io::read_off(
+  geometry::Surface s = surface_from_off(
       "OFF\n8 6 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n0 1 0\n1 1 1e-20\n2 1 0\n3 1 0\n"
       "3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n",
       "bump.off");
-  geometry::Surface s = io::to_surface(io::input_from_mesh(m));
   auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(4)});
   // d(4, 7): the straight line y = 1 runs over the bump vertex 5 and vertex 6.
   // Exactly: 1 + √(1 + 1e-40) + 1 > 3.

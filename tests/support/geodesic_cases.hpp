@@ -23,6 +23,11 @@ using geodesic::Mode;
 using geometry::SurfacePoint;
 using mesh::Index;
 
+// A mesh surface from OFF text (named `name` in messages).
+inline geometry::Surface surface_from_off(const std::string& off, const std::string& name) {
+  return io::to_surface(io::input_from_mesh(io::read_off(off, name)));
+}
+
 inline geometry::Surface surf(const std::string& kind, builtin::Params p = {}) {
   return io::to_surface(builtin::make(kind, p).input);
 }
