@@ -2,27 +2,29 @@
 // can reach is certified final, not when the front dies out.
 #include <gtest/gtest.h>
 
+#include "../support/geodesic_cases.hpp"
 #include "systole/builtin/surfaces.hpp"
 #include "systole/geodesic/distance.hpp"
 #include "systole/io/input.hpp"
 
 using namespace systole;
+using namespace systole::test::geodesic_cases;
 
-TEST(AllVerticesStop, OneVertexTorusEndsAtOnce) {
+class OneVertexTorus : public ::testing::TestWithParam<EngineMode> {};
+
+TEST_P(OneVertexTorus, EndsAtOnce) {
   // T(40): aspect ratio ~1e16; its only vertex is the source, final at once.
   // Without the stop, a run goes on for minutes (a shortest path crosses an
   // edge about as often as the aspect ratio).
   const geometry::Surface s = io::to_surface(builtin::make("fibonacci-torus", {{"n", "40"}}).input);
-  for (geodesic::Mode mode : {geodesic::Mode::kExact, geodesic::Mode::kFast}) {
-    geodesic::Options o;
-    o.mode = mode;
-    o.max_windows = 1000;  // would throw NumericLimit if the stop were missed
-    const geodesic::DistanceField d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
-    ASSERT_EQ(d.value.size(), 1u);
-    EXPECT_EQ(d.value[0], 0.0);
-    EXPECT_EQ(d.nearest_source[0], 0);
-  }
+  geodesic::Options o = options_for(GetParam());
+  o.max_windows = 1000;  // would throw NumericLimit if the stop were missed
+  const geodesic::DistanceField d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
+  ASSERT_EQ(d.value.size(), 1u);
+  EXPECT_EQ(d.value[0], 0.0);
+  EXPECT_EQ(d.nearest_source[0], 0);
 }
+INSTANTIATE_TEST_SUITE_P(EveryMode, OneVertexTorus, ::testing::ValuesIn(kEngineModes), engine_mode_name);
 
 TEST(AllVerticesStop, DistancesAreThoseOfTheWholeFront) {
   // A query point needs the whole front; the vertex distances of that run

@@ -89,26 +89,23 @@ TEST(Geodesic, RadiusAndTargetsStopWithFinalDistances) {
   }
 }
 
-TEST(Geodesic, RadiusStopInEveryMode) {
+class RadiusStop : public ::testing::TestWithParam<EngineMode> {};
+
+TEST_P(RadiusStop, GivesExactlyTheVerticesWithin) {
   // The planar 6×6 grid from a corner, radius 2: exactly the six vertices
-  // (0,0), (1,0), (2,0), (0,1), (1,1), (0,2) in all three modes (the
-  // unfiltered exact mode bounds the work left from its expressions'
-  // enclosures).
+  // (0,0), (1,0), (2,0), (0,1), (1,1), (0,2) (the unfiltered exact mode
+  // bounds the work left from its expressions' enclosures).
   geometry::Surface s = surf("grid", {{"nx", "6"}, {"ny", "6"}});
-  for (int variant = 0; variant < 3; ++variant) {
-    const Mode mode = variant == 1 ? Mode::kFast : Mode::kExact;
-    geodesic::Options o;
-    o.mode = mode;
-    o.checks.filter = variant != 2;
-    o.radius = 2;
-    auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
-    std::vector<Index> given;
-    for (Index v = 0; v < s.mesh().num_vertices(); ++v)
-      if (std::isfinite(d.value[static_cast<size_t>(v)])) given.push_back(v);
-    EXPECT_EQ(given, (std::vector<Index>{0, 1, 2, 7, 8, 14})) << variant;
-    EXPECT_DOUBLE_EQ(d.value[8], std::sqrt(2.0));
-  }
+  geodesic::Options o = options_for(GetParam());
+  o.radius = 2;
+  auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
+  std::vector<Index> given;
+  for (Index v = 0; v < s.mesh().num_vertices(); ++v)
+    if (std::isfinite(d.value[static_cast<size_t>(v)])) given.push_back(v);
+  EXPECT_EQ(given, (std::vector<Index>{0, 1, 2, 7, 8, 14}));
+  EXPECT_DOUBLE_EQ(d.value[8], std::sqrt(2.0));
 }
+INSTANTIATE_TEST_SUITE_P(EveryMode, RadiusStop, ::testing::ValuesIn(kEngineModes), engine_mode_name);
 
 TEST(Geodesic, ProgressIsReportedOnLongRuns) {
   // Options::progress: called every 65536 windows with the windows processed

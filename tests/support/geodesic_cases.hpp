@@ -23,6 +23,25 @@ using geodesic::Mode;
 using geometry::SurfacePoint;
 using mesh::Index;
 
+// The engine's three number policies, for tests parameterized over them
+// (TEST_P with INSTANTIATE_TEST_SUITE_P(..., ::testing::ValuesIn(kEngineModes), engine_mode_name)).
+struct EngineMode {
+  const char* name;
+  Mode mode;
+  bool filter;  // Checks::filter: off builds every value as an expression
+};
+inline const EngineMode kEngineModes[] = {
+    {"Exact", Mode::kExact, true}, {"Fast", Mode::kFast, true}, {"ExactUnfiltered", Mode::kExact, false}};
+inline geodesic::Options options_for(const EngineMode& m) {
+  geodesic::Options o;
+  o.mode = m.mode;
+  o.checks.filter = m.filter;
+  return o;
+}
+inline std::string engine_mode_name(const ::testing::TestParamInfo<EngineMode>& info) {
+  return info.param.name;
+}
+
 // A mesh surface from OFF text (named `name` in messages).
 inline geometry::Surface surface_from_off(const std::string& off, const std::string& name) {
   return io::to_surface(io::input_from_mesh(io::read_off(off, name)));
