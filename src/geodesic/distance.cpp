@@ -22,7 +22,6 @@ void solve_with(const Surface& s, const std::vector<char>& pseudo, const std::ve
   exact::HashConsingScope no_table(false);  // many short-lived nodes: skip the table
   Engine<N> e(s, pseudo, out.stats, !opt.query_points.empty() || !opt.targets.empty(), opt.checks.prune);
   e.max_windows_ = opt.max_windows;
-  if (s.embedded()) e.max_crossed_ = static_cast<std::uint32_t>((std::min<std::size_t>)(s.mesh().num_edges(), UINT32_MAX));
   e.direct_ties_ = opt.checks.direct_ties;
   e.matched_ties_ = opt.checks.matched_ties;
   e.sectors_ = opt.checks.pseudo_source_sectors;

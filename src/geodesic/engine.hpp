@@ -96,9 +96,8 @@ class Engine {
     W v;  // image (y < 0), interval, σ
     int src;
     std::int32_t hist;
-    std::int32_t next;      // next window of the same list (-1: last)
-    std::int32_t root;      // which spawn (or point source) it descends from: same root, same σ
-    std::uint32_t crossed;  // edges its geodesics cross from the root to its edge (1 on a root's)
+    std::int32_t next;  // next window of the same list (-1: last)
+    std::int32_t root;  // which spawn (or point source) it descends from: same root, same σ
     // Its last steps turning round one vertex: +k after k left children in a
     // row (round the origin of its halfedge), -k after k right ones (round
     // the tip); 0 on a root's.
@@ -600,7 +599,7 @@ class Engine {
   [[gnu::always_inline]] bool dominated(Index g, const W& v,
                                         std::int32_t hist);  // (inlined into add_window, as it always was: 2% of a solve)
 
-  void add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn);
+  void add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::int32_t turn);
 
   // The windows of one list, propagated across the face of h together (the
   // window-list propagation of Qin et al. 2016, "Fast and exact discrete
@@ -882,10 +881,9 @@ class Engine {
  public:
   bool sectors_ = true;  // Checks::pseudo_source_sectors
   std::size_t max_windows_ = 0;
-  std::uint32_t max_crossed_ = UINT32_MAX;  // embedded surfaces: the number of edges (emit_children)
-  std::vector<std::uint32_t> turn_limit_;   // by vertex: its corners if interior, else no limit (emit_children)
-  bool direct_ties_ = true;                 // Checks::direct_ties
-  bool matched_ties_ = true;                // Checks::matched_ties
+  std::vector<std::uint32_t> turn_limit_;  // by vertex: its corners if interior, else no limit (emit_children)
+  bool direct_ties_ = true;                // Checks::direct_ties
+  bool matched_ties_ = true;               // Checks::matched_ties
 
  private:
   const Surface& s_;

@@ -38,7 +38,7 @@ auto Engine<N>::spawn(Index v) -> void {
     if (sector) sector_ends(k, g, sx, sy, p0, p1);
     if (p0 != 0 || p1 != 1) ++st_.spawn_windows_narrowed;
     std::int32_t hr = new_root({-1, g, -1, kRoot, p0 == 0 ? kZero : kRayP0, p1 == 1 ? kOne : kRayP1}, v, vdr, mesh::kNone, p0, p1);
-    add_window(g, {sx, sy, of_double(p0), of_double(p1), sigma}, src, hr, root, 1, 0);
+    add_window(g, {sx, sy, of_double(p0), of_double(p1), sigma}, src, hr, root, 0);
   }
 }
 

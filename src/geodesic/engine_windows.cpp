@@ -74,7 +74,7 @@ inline auto Engine<N>::face_source(Index h0, const Weights& w, int src) -> void 
     if (!m_.is_boundary(g)) {
       std::int32_t hr =
           new_root({-1, g, static_cast<std::int8_t>(k), kRoot, kZero, kOne}, -1 - src, new_dr({DistanceRecord::kAtSource}), h0);
-      add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0, 1, 0);  // root 0: σ = 0
+      add_window(g, {sx, sy, N::zero(), N::one(), N::zero()}, src, hr, 0, 0);  // root 0: σ = 0
     }
   }
 }
@@ -141,8 +141,7 @@ inline auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool
 }
 
 template <class N>
-inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, std::int32_t turn)
-    -> void {
+inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::int32_t turn) -> void {
   if (!N::usable(v.p0) || !N::usable(v.p1)) return;
   if constexpr (std::is_same_v<T, Interval>) {
     // Intervals widen along long chains of windows; re-tighten them from
@@ -188,10 +187,10 @@ inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std:
   if (!free_.empty()) {
     id = free_.back();
     free_.pop_back();
-    pool_[static_cast<size_t>(id)] = Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root, crossed, turn};
+    pool_[static_cast<size_t>(id)] = Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root, turn};
   } else {
     id = static_cast<std::int32_t>(pool_.size());
-    pool_.push_back(Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root, crossed, turn});
+    pool_.push_back(Window{std::move(v), src, hist, head_[static_cast<size_t>(g)], root, turn});
   }
   head_[static_cast<size_t>(g)] = id;
   if (max_windows_ && st_.windows_created >= max_windows_)
@@ -440,15 +439,6 @@ inline auto Engine<N>::offer_queries(Index h, const Window& w) -> void {
 
 template <class N>
 inline auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Window& w, bool split, bool left, bool right) -> void {
-  // On a mesh in space a shortest path crosses each edge at most once: the
-  // stretch between two crossings of one edge is no shorter than the chord
-  // between them, which runs along the edge (Mitchell, Mount and
-  // Papadimitriou 1987). So a window whose geodesics would cross more
-  // edges than the mesh has holds no shortest path, and has no children.
-  // (On a needle cone windows otherwise wind round the apex hundreds of
-  // times, and exact ties between them grow with every turn. Intrinsic
-  // surfaces have no chord: there the bound does not hold.)
-  if (w.crossed >= max_crossed_) return;
   // On any surface a shortest path does not turn once round a vertex v
   // (crossing its edges one after another until it meets the first again):
   // between the two crossings x, y of that edge it would sweep v's whole
@@ -468,7 +458,7 @@ inline auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Wi
       End e0 = N::is_exact_zero(v.p0) ? kZero : kRayP0;  // ray through A
       End e1 = split ? kOne : kRayP1;                    // ray through C
       std::int32_t hr = new_hist({w.hist, g, -1, kLeft, e0, e1});
-      add_window(g, child_values<T>(geo_, v, h, cx, cy, kLeft, e0, e1, zero, one), w.src, hr, w.root, w.crossed + 1, left_turn);
+      add_window(g, child_values<T>(geo_, v, h, cx, cy, kLeft, e0, e1, zero, one), w.src, hr, w.root, left_turn);
     }
   }
   if (right) {
@@ -477,25 +467,23 @@ inline auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Wi
       End e0 = split ? kZero : kRayP0;                 // ray through C
       End e1 = N::is_exact_one(v.p1) ? kOne : kRayP1;  // ray through B
       std::int32_t hr = new_hist({w.hist, g, -1, kRight, e0, e1});
-      add_window(g, child_values<T>(geo_, v, h, cx, cy, kRight, e0, e1, zero, one), w.src, hr, w.root, w.crossed + 1, right_turn);
+      add_window(g, child_values<T>(geo_, v, h, cx, cy, kRight, e0, e1, zero, one), w.src, hr, w.root, right_turn);
     }
   }
 }
 
-#define SYSTOLE_ENGINE_INSTANTIATE(N)                                                                                     \
-  template auto Engine<N>::offer_vertex(Index v, const T& d, int src, Provenance how, std::int32_t dr)->bool;             \
-  template auto Engine<N>::offer_query(size_t i, const T& d, int src, Provenance how, std::int32_t dr)->void;             \
-  template auto Engine<N>::face_source(Index h0, const Weights& w, int src)->void;                                        \
-  template auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist)->bool;                                       \
-  template auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::uint32_t crossed, \
-                                      std::int32_t turn)                                                                  \
-      ->void;                                                                                                             \
-  template auto Engine<N>::propagate_list(Index h)->void;                                                                 \
-  template auto Engine<N>::prune_dominated(Index h)->void;                                                                \
-  template auto Engine<N>::bent_to_apex(Index h, const Item& it, const T& cx, const T& cy)->T;                            \
-  template auto Engine<N>::bent_to_apex_approx(Index h, const Item& it, const T& cx, const T& cy) const->double;          \
-  template auto Engine<N>::no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& cx, const T& cy)->bool;         \
-  template auto Engine<N>::offer_queries(Index h, const Window& w)->void;                                                 \
+#define SYSTOLE_ENGINE_INSTANTIATE(N)                                                                                        \
+  template auto Engine<N>::offer_vertex(Index v, const T& d, int src, Provenance how, std::int32_t dr)->bool;                \
+  template auto Engine<N>::offer_query(size_t i, const T& d, int src, Provenance how, std::int32_t dr)->void;                \
+  template auto Engine<N>::face_source(Index h0, const Weights& w, int src)->void;                                           \
+  template auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist)->bool;                                          \
+  template auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::int32_t turn)->void; \
+  template auto Engine<N>::propagate_list(Index h)->void;                                                                    \
+  template auto Engine<N>::prune_dominated(Index h)->void;                                                                   \
+  template auto Engine<N>::bent_to_apex(Index h, const Item& it, const T& cx, const T& cy)->T;                               \
+  template auto Engine<N>::bent_to_apex_approx(Index h, const Item& it, const T& cx, const T& cy) const->double;             \
+  template auto Engine<N>::no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& cx, const T& cy)->bool;            \
+  template auto Engine<N>::offer_queries(Index h, const Window& w)->void;                                                    \
   template auto Engine<N>::emit_children(Index h, const T& cx, const T& cy, const Window& w, bool split, bool left, bool right)->void;
 SYSTOLE_ENGINE_INSTANTIATE(detail::FilteredNum)
 SYSTOLE_ENGINE_INSTANTIATE(detail::ExactNum)

@@ -1,6 +1,5 @@
 // Windows that cannot hold a shortest path are not propagated: none winds
-// once round a vertex (any surface), none crosses more edges than a mesh in
-// space has. Round the apex of a thin cone such windows would otherwise turn
+// once round a vertex. Round the apex of a thin cone such windows would otherwise turn
 // hundreds of times, and the exact ties between them grow with every turn.
 #include <gtest/gtest.h>
 
@@ -55,8 +54,8 @@ TEST(WindingWindows, ThinConesAreCheapAndCertified) {
       EXPECT_LE(runs.back().lower[0], chord.hi) << z;
       EXPECT_GE(runs.back().upper[0], chord.lo) << z;
     }
-    // Both runs (the crossing bound applies to the embedded one only) give
-    // the same certified distances.
+    // Both runs (positions, or squared lengths only) give the same certified
+    // distances.
     for (size_t v = 0; v < runs[0].value.size(); ++v) {
       EXPECT_LE(runs[0].lower[v], runs[1].upper[v]) << "z = " << z << ", v" << v;
       EXPECT_LE(runs[1].lower[v], runs[0].upper[v]) << "z = " << z << ", v" << v;
@@ -77,7 +76,7 @@ TEST(WindingWindows, FastModeOnThinConesStaysSmall) {
 TEST(WindingWindows, OrdinaryMeshesKeepTheirDistances) {
   // On an icosphere (angles near 2π) and on a genus-2 surface of unit cubes
   // (corners of 3π/2, saddles of 5π/2 and 3π) no window winds round a vertex
-  // and none comes near the crossing bound: the pruning must not change a
+  // (a full turn needs an angle below π): the pruning must not change a
   // single certified distance. d(u, v) from one run and d(v, u) from
   // another, which reach the pair through different windows, agree.
   for (const char* name : {"icosphere", "multi-torus"}) {
