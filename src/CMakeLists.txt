@@ -33,6 +33,7 @@ add_library(systole
   geodesic/engine_ties.cpp
   geodesic/engine_paths.cpp
   geodesic/distance.cpp
+  geodesic/windowed_solve.cpp
   geodesic/trace.cpp
   geodesic/delaunay_geodesics.cpp
   io/read_off.cpp

@@ -36,6 +36,7 @@ add_executable(systole_tests
   geodesic/test_winding_windows.cpp
   cli/test_docs_agree.cpp
   geodesic/test_delaunay_geodesics.cpp
+  geodesic/test_windowed_solve.cpp
 )
 target_include_directories(systole_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The engine's intervals rely on the FPU rounding mode (as in src/).

@@ -50,6 +50,7 @@
 #include "window_comparison.hpp"
 #include "window_records.hpp"
 #include "window_step.hpp"
+#include "windowed_solve.hpp"
 
 namespace systole::geodesic::engine {
 
@@ -210,7 +211,7 @@ class Engine {
   bool reached(Index v) const { return dist_[static_cast<size_t>(v)].has_value(); }
   /// Exact distance of vertex v (replayed from its record when filtered).
   Expr exact_vertex(Index v) {
-    if constexpr (std::is_same_v<T, Expr>)
+    if constexpr (N::kSymbolic)
       return *dist_[static_cast<size_t>(v)];
     else
       return exact_dr(dr_[static_cast<size_t>(v)]);
@@ -228,6 +229,32 @@ class Engine {
 
   Path vertex_path(Index v);
   Path query_path(size_t i);
+
+  // ---- the windows of a solve (windowed_solve.hpp) ---------------------------
+  // With a log set (and history kept), every window is logged as it is
+  // propagated into the face of its halfedge, after the list rules: the
+  // windows that can carry a shortest path into that face.
+  std::vector<FaceWindow>* window_log_ = nullptr;
+  // Propagate the whole front (up to the radius), not only until every
+  // vertex is final: what the windows' searches need.
+  bool whole_front_ = false;
+  // Window record r exactly: its image and interval in the frame of its
+  // halfedge (window_step.hpp), σ, and where its straight part starts: a
+  // pseudo-source vertex (>= 0) or source -1 - i.
+  const WE& exact_window_values(std::int32_t r) { return exact_window(r); }
+  Expr exact_window_sigma(std::int32_t r) {
+    ToNearest n;
+    return exact_sigma(r);
+  }
+  std::int32_t window_origin(std::int32_t r) const {
+    while (hist_[static_cast<size_t>(r)].parent >= 0) r = hist_[static_cast<size_t>(r)].parent;
+    return root_rec(r).origin;
+  }
+  // The path through window record r to the point Q = (qx, qy) of its
+  // halfedge's frame (Q in the face of the halfedge, in the window's cone):
+  // the origin's own shortest path, then the straight segment. Its length is
+  // σ + |Q − image| / |h| (the frame is scaled by |h|).
+  Path window_path(std::int32_t r, const Expr& qx, const Expr& qy);
 
  private:
   // ---- data access -----------------------------------------------------------
@@ -275,9 +302,9 @@ class Engine {
     return len_[static_cast<size_t>(e)];
   }
   Expr exact_or_value(const T& d, std::int32_t dr) {
-    if constexpr (std::is_same_v<T, Expr>)
+    if constexpr (N::kSymbolic)
       return d;
-    else if constexpr (std::is_same_v<T, Interval>)
+    else if constexpr (N::kReplays)
       return exact_dr(dr);
     else
       return Expr(exact::rational_from_double(d));
@@ -581,7 +608,7 @@ class Engine {
   // exact replay. Other modes: N::decide.
   template <class B, class F>
   int decide(const T& x, B&& ball, F&& exact) {
-    if constexpr (std::is_same_v<T, Interval>) {
+    if constexpr (N::kReplays) {
       int s = N::sure(x);
       if (s != 2) return s;
       ToNearest n;
@@ -675,7 +702,7 @@ class Engine {
   // the option that enables the proof.
   template <class Proof>
   bool proven_tie(const T& x, bool on, std::size_t& proven, Proof&& proof) {
-    if constexpr (std::is_same_v<T, Interval>) {
+    if constexpr (N::kReplays) {
       if (on && N::sure(x) == 2 && proof()) {
         ++st_.replays;
         ++proven;
@@ -860,6 +887,7 @@ class Engine {
   // ---- back-tracing (exact) -----------------------------------------------------
   PathPoint vertex_point(Index v);
   PathPoint source_point(std::int32_t si);
+  PathPoint end_point(const SurfacePoint& sp);  // a path's source or target
 
   // The straight segment of window record r from its root's image to the
   // point Q (given in frame(h_r)): the edges it crosses, root→leaf, as edge

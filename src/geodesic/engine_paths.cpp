@@ -23,6 +23,31 @@ auto Engine<N>::query_path(size_t i) -> Path {
 }
 
 template <class N>
+auto Engine<N>::window_path(std::int32_t r, const Expr& qx, const Expr& qy) -> Path {
+  ToNearest n;
+  std::vector<PathPoint> seg;
+  std::vector<Index> seg_edges;
+  const std::int32_t origin = segment(r, qx, qy, seg, seg_edges);
+  Path path;
+  if (origin >= 0) {
+    path = vertex_path(origin);
+    if (prov_[static_cast<size_t>(origin)].kind != Provenance::kSource) path.vertices_passed.push_back(origin);
+  } else {
+    path.source = -1 - origin;
+    path.points.push_back(source_point(-1 - origin));
+  }
+  path.points.insert(path.points.end(), seg.begin(), seg.end());
+  path.edges_crossed.insert(path.edges_crossed.end(), seg_edges.begin(), seg_edges.end());
+  const Index h = hist_[static_cast<size_t>(r)].h;
+  const Image<Expr>& S = exact_image(r);
+  const Expr dx = qx - S.x, dy = qy - S.y;
+  path.length = exact_window_sigma(r) + exact::sqrt((dx * dx + dy * dy) / exact_sq(h));  // (the frame is scaled by |h|)
+  path.length_value = path.length.to_double();
+  snap_crossings_at_vertices(path);
+  return path;
+}
+
+template <class N>
 auto Engine<N>::vertex_point(Index v) -> PathPoint {
   PathPoint p;
   p.kind = SurfacePoint::Kind::kVertex;
@@ -34,11 +59,17 @@ auto Engine<N>::vertex_point(Index v) -> PathPoint {
 template <class N>
 auto Engine<N>::source_point(std::int32_t si) -> PathPoint {
   const SurfacePoint& sp = sources_[static_cast<size_t>(si)];
-  PathPoint s;
-  s.kind = sp.kind;
-  s.element = sp.element;
-  s.where = sp;
-  return s;
+  return end_point(sp);
+}
+
+template <class N>
+auto Engine<N>::end_point(const SurfacePoint& sp) -> PathPoint {
+  PathPoint p;
+  p.kind = sp.kind;
+  p.element = sp.element;
+  p.where = sp;
+  if (sp.kind == SurfacePoint::Kind::kEdge) p.t = Expr(sp.t), p.t_value = exact::to_double(sp.t);
+  return p;
 }
 
 template <class N>
@@ -86,11 +117,7 @@ auto Engine<N>::trace(Provenance how, const SurfacePoint& target, const std::opt
   path.length_value = d->to_double();
   std::vector<PathPoint> rev;
   std::vector<Index> rev_edges;
-  PathPoint end;
-  end.kind = target.kind;
-  end.element = target.element;
-  end.where = target;
-  rev.push_back(end);
+  rev.push_back(end_point(target));
   Index at_vertex = target.kind == SurfacePoint::Kind::kVertex ? target.element : mesh::kNone;
   for (int guard = 0; guard < 10 * (m_.num_vertices() + 2); ++guard) {
     if (how.kind == Provenance::kSource || how.kind == Provenance::kNone) break;
@@ -152,8 +179,10 @@ auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void {
   std::vector<Index> edges;
   size_t next_edge = 0;
   bool changed = false;
-  for (const PathPoint& p : path.points) {
-    if (p.kind == SurfacePoint::Kind::kEdge) {
+  for (size_t i = 0; i < path.points.size(); ++i) {
+    const PathPoint& p = path.points[i];
+    // (the ends are the source and the target, not crossings)
+    if (p.kind == SurfacePoint::Kind::kEdge && i > 0 && i + 1 < path.points.size()) {
       const Index e = edges_or_none(path, next_edge++);
       const Index h = HalfedgeMesh::halfedge(p.element);
       const Index v = is(p.t, 0) ? m_.origin(h) : is(p.t, 1) ? m_.tip(h) : mesh::kNone;
@@ -183,8 +212,10 @@ auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void {
 #define SYSTOLE_ENGINE_INSTANTIATE(N)                                                                                                      \
   template auto Engine<N>::vertex_path(Index v)->Path;                                                                                     \
   template auto Engine<N>::query_path(size_t i)->Path;                                                                                     \
+  template auto Engine<N>::window_path(std::int32_t r, const Expr& qx, const Expr& qy)->Path;                                              \
   template auto Engine<N>::vertex_point(Index v)->PathPoint;                                                                               \
   template auto Engine<N>::source_point(std::int32_t si)->PathPoint;                                                                       \
+  template auto Engine<N>::end_point(const SurfacePoint& sp)->PathPoint;                                                                   \
   template auto Engine<N>::segment(std::int32_t r, const Expr& qx, const Expr& qy, std::vector<PathPoint>& out, std::vector<Index>& edges) \
       ->std::int32_t;                                                                                                                      \
   template auto Engine<N>::trace(Provenance how, const SurfacePoint& target, const std::optional<Expr>& d, int src)->Path;                 \

@@ -6,7 +6,7 @@ namespace systole::geodesic::engine {
 
 template <class N>
 Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, bool keep_history, bool prune)
-    : keep_history_(keep_history || std::is_same_v<T, Interval>),
+    : keep_history_(keep_history || N::kReplays),
       prune_(prune),
       s_(s),
       m_(s.mesh()),
@@ -25,7 +25,7 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   Table<T> sq(in_arena()), roots(in_arena());
   sq.reserve(E);
   for (Index e = 0; e < m_.num_edges(); ++e) {
-    if constexpr (std::is_same_v<T, Expr>)
+    if constexpr (N::kSymbolic)
       sq.push_back(s.squared_length(e));
     else
       sq.push_back(N::from(s.squared_length_bounds(e)));  // (one array, not the expressions' nodes)
@@ -52,9 +52,9 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   inv_sq_.reserve(E);
   for (size_t e = 0; e < E; ++e) inv_sq_.push_back(detail::reciprocal(sq_[e]));
   for (Index f = 0; f < m_.num_faces(); ++f) {
-    if constexpr (std::is_same_v<T, double>)
+    if constexpr (N::kUncertified)
       roots.push_back(fast_root(f));  // no expression needed
-    else if constexpr (std::is_same_v<T, Expr>)
+    else if constexpr (N::kSymbolic)
       roots.push_back(root_exact_[static_cast<size_t>(f)]);
     else
       roots.push_back(interval_root(f));
@@ -171,7 +171,7 @@ auto Engine<N>::run(const Options& opt) -> void {
   // target: the run stops once all are certified final, which on needle
   // triangulations comes long before the front dies out (a one-vertex
   // torus: at once).
-  const bool stop_at_all = opt.targets.empty() && opt.query_points.empty();
+  const bool stop_at_all = opt.targets.empty() && opt.query_points.empty() && !whole_front_;
   const std::size_t reachable = stop_at_all ? reachable_vertices() : 0;
   bool all_settled = false;
   // Events are taken in the order of their approximate keys up to
@@ -322,9 +322,9 @@ auto Engine<N>::remaining_lower_bound() -> double {
 
 template <class N>
 auto Engine<N>::window_lower_bound(Index h, const W& w) -> double {
-  if constexpr (std::is_same_v<T, Interval>) {
+  if constexpr (N::kReplays) {
     return interval_window_lower_bound(geo_.sq(h), w.sx, w.sy, w.p0, w.p1, w.sigma);
-  } else if constexpr (std::is_same_v<T, double>) {
+  } else if constexpr (N::kUncertified) {
     const double L2 = geo_.sq(h), a = w.p0 * L2, b = w.p1 * L2;
     const double gx = w.sx < a ? a - w.sx : w.sx > b ? w.sx - b : 0;
     return w.sigma + frame_length(gx, w.sy, L2);
@@ -351,7 +351,7 @@ auto Engine<N>::interval_window_lower_bound(const Interval& L2, const Interval& 
 
 template <class N>
 auto Engine<N>::bound_replay_memos() -> void {
-  if constexpr (!std::is_same_v<T, Interval>) return;  // only the filtered engine replays
+  if constexpr (!N::kReplays) return;  // only the filtered engine replays
   if (exact_images_.size() + exact_windows_.size() + exact_drs_.size() + ball_images_.size() + ball_windows_.size() + ball_drs_.size() <=
       kMemoLimit)
     return;
@@ -365,7 +365,7 @@ auto Engine<N>::bound_replay_memos() -> void {
 
 template <class N>
 auto Engine<N>::vertex_digits(Index v, int n) -> std::string {
-  if constexpr (std::is_same_v<T, Interval>) {
+  if constexpr (N::kReplays) {
     ToNearest near;
     const std::string text = ball_dr(dr_[static_cast<size_t>(v)]).decimal(n);
     if (!text.empty()) return text;
@@ -375,7 +375,7 @@ auto Engine<N>::vertex_digits(Index v, int n) -> std::string {
 
 template <class N>
 auto Engine<N>::value(Index v, double& lo, double& hi) -> double {
-  if constexpr (std::is_same_v<T, Interval>) {
+  if constexpr (N::kReplays) {
     const T& d = *dist_[static_cast<size_t>(v)];
     if (d.sup() - d.inf() <= 0x1p-40 * d.inf()) {
       lo = d.inf(), hi = d.sup();

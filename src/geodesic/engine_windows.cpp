@@ -95,13 +95,13 @@ inline auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool
     const double r = D - sigma;
     return r < 0 || (dx * dx + dy * dy) * inv > r * r;
   };
-  if constexpr (std::is_same_v<T, double>) {  // fast mode: that test is the decision
+  if constexpr (N::kUncertified) {  // fast mode: that test is the decision
     const double l2 = L2, l = len(m_.edge(g)), inv = inv_sq(g);
     if (try_x && longer(v.sigma, v.sx - v.p1 * l2, v.sy, inv, *dist_[static_cast<size_t>(X)] + v.p1 * l)) return true;
     if (try_y && longer(v.sigma, v.sx - v.p0 * l2, v.sy, inv, *dist_[static_cast<size_t>(Y)] + (1 - v.p0) * l)) return true;
     return false;
   }
-  if constexpr (std::is_same_v<T, Interval>) {
+  if constexpr (N::kReplays) {
     const double l2 = N::approx(L2), sx = N::approx(v.sx), sy = N::approx(v.sy), s = N::approx(v.sigma);
     const double p0 = N::approx(v.p0), p1 = N::approx(v.p1), l = N::approx(len(m_.edge(g))), inv = N::approx(inv_sq(g));
     if (try_x) try_x = longer(s, sx - p1 * l2, sy, inv, N::approx(*dist_[static_cast<size_t>(X)]) + p1 * l);
@@ -143,7 +143,7 @@ inline auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool
 template <class N>
 inline auto Engine<N>::add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::int32_t turn) -> void {
   if (!N::usable(v.p0) || !N::usable(v.p1)) return;
-  if constexpr (std::is_same_v<T, Interval>) {
+  if constexpr (N::kReplays) {
     // Intervals widen along long chains of windows; re-tighten them from
     // the exact values (certified Arb enclosures) when they get loose.
     auto width = [](const Interval& x) { return x.sup() - x.inf(); };
@@ -222,6 +222,8 @@ inline auto Engine<N>::propagate_list(Index h) -> void {
   }
   if (prune_) prune_dominated(h);
   if (batch_.empty()) return;
+  if (window_log_)
+    for (const Item& it : batch_) window_log_->push_back({h, it.w.hist});
   const T& L2 = geo_.sq(h);
   const T cx = geo_.apex_x_of(h);
   const T cy = geo_.apex_y_of(h);
@@ -270,7 +272,7 @@ inline auto Engine<N>::propagate_list(Index h) -> void {
       double a;
       if (it.o0 <= 0 && it.o1 >= 0) {
         a = N::approx(it.to_apex);
-      } else if constexpr (std::is_same_v<T, Interval>) {
+      } else if constexpr (N::kReplays) {
         a = bent_to_apex_approx(h, it, cx, cy);  // (any real way to C makes a sound separator)
       } else {
         it.to_apex = bent_to_apex(h, it, cx, cy);
@@ -279,7 +281,7 @@ inline auto Engine<N>::propagate_list(Index h) -> void {
       if (a < best) best = a, sep.item = static_cast<std::ptrdiff_t>(i);
     }
     Item& b = batch_[static_cast<size_t>(sep.item)];
-    if constexpr (std::is_same_v<T, Interval>) {
+    if constexpr (N::kReplays) {
       if (!(b.o0 <= 0 && b.o1 >= 0)) b.to_apex = bent_to_apex(h, b, cx, cy), b.bent_made = true;
     }
     sep.value = b.to_apex;
@@ -394,7 +396,7 @@ inline auto Engine<N>::bent_to_apex_approx(Index h, const Item& it, const T& cx,
 template <class N>
 inline auto Engine<N>::no_shorter_to_apex(Index h, Item& it, const Sep& sep, const T& cx, const T& cy) -> bool {
   if (!(it.o0 <= 0 && it.o1 >= 0)) {
-    if constexpr (std::is_same_v<T, Interval>) {
+    if constexpr (N::kReplays) {
       if (!it.bent_made) {
         // Answering no never costs more than a pruning missed, so the
         // intervals are made only where the doubles do not find this way

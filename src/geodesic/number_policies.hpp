@@ -33,6 +33,12 @@ inline int exact_sign(const Expr& x, Stats& st, bool suspected = false) {
 // ---- number policies -------------------------------------------------------
 struct ExactNum {
   using T = Expr;
+  // What the engine's mode-specific phases ask of a policy:
+  //   kReplays: values are intervals and an undecided sign is replayed
+  //     exactly from the records (the filtered engine's memos, balls, refreshes);
+  //   kSymbolic: every value is its own exact expression;
+  //   kUncertified: plain doubles, decisions as rounded.
+  static constexpr bool kReplays = false, kSymbolic = true, kUncertified = false;
   static T from(const Expr& e) { return e; }
   static T sqrt(const T& x) { return exact::sqrt(x); }
   static const T& zero() {
@@ -72,6 +78,7 @@ struct ExactNum {
 
 struct FilteredNum {
   using T = Interval;
+  static constexpr bool kReplays = true, kSymbolic = false, kUncertified = false;
   static T from(const exact::Enclosure& b) { return T(b.lo, b.hi); }
   static T from(const Expr& e) {
     ToNearest n;
@@ -144,6 +151,7 @@ struct RoundingFor<FilteredNum> : detail::RoundUpward {};
 
 struct FastNum {
   using T = double;
+  static constexpr bool kReplays = false, kSymbolic = false, kUncertified = true;
   // Fast mode: the cached enclosure's midpoint (within an ulp; no rational
   // rounding, which cost ~1 µs per edge).
   // (a squared length's bounds are finite: the solver refuses any past 2^±500)

@@ -79,3 +79,32 @@ TEST(Geodesic, PathBendsAtTheReflexVertex) {
   EXPECT_EQ(p.vertices_passed[0], 4);  // the reflex corner (1,1)
   EXPECT_EQ(exact::compare(p.length, Expr(2) * exact::sqrt(Expr(2))), 0);
 }
+
+namespace systole::test {
+namespace {
+using namespace geodesic_cases;
+
+// A path to (or from) a point of an edge ends at that point: its ends are
+// never taken for crossings and snapped to a vertex.
+TEST(PathEnds, EdgeTargetsAndSourcesAreKeptAsGiven) {
+  const geometry::Surface s = surf("icosphere");
+  const geodesic::GeodesicSolver solver(s);
+  geodesic::Options opt;
+  for (Index e = 0; e < 6; ++e) opt.query_points.push_back(SurfacePoint::on_edge(e, Rational(1, 3)));
+  for (const SurfacePoint& from : {SurfacePoint::vertex(5), SurfacePoint::on_edge(40, Rational(2, 7))}) {
+    const geodesic::DistanceField f = solver.solve({from}, opt);
+    for (Index e = 0; e < 6; ++e) {
+      const geodesic::Path& p = f.query_paths[static_cast<size_t>(e)];
+      ASSERT_GE(p.points.size(), 2u);
+      EXPECT_EQ(p.points.back().kind, SurfacePoint::Kind::kEdge) << "query " << e;
+      EXPECT_EQ(p.points.back().element, e);
+      EXPECT_EQ(exact::sign(p.points.back().t - Expr(Rational(1, 3))), 0);
+      EXPECT_EQ(p.points.front().kind, from.kind);
+      EXPECT_EQ(p.points.front().element, from.element);
+      EXPECT_EQ(p.edges_crossed.size() + 2, p.points.size() - p.vertices_passed.size()) << "query " << e;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace systole::test
