@@ -50,8 +50,7 @@ struct Field {
     return s >= p ? s - p : s;
   }
   u64 sub(u64 x, u64 y) const { return x >= y ? x - y : x + p - y; }
-  // x·y mod p by folding at 2^61 (a 128-bit division is a library call,
-  // a tenth of a 208K-face exact run's tie tests)
+  // x·y mod p by folding at 2^61 (a 128-bit division is a library call)
   u64 mul(u64 x, u64 y) const {
     constexpr u64 kLow = (u64{1} << 61) - 1;
     u128 t = static_cast<u128>(x) * y;
@@ -240,8 +239,7 @@ RadicalForm factor_radical(const Rational& q, const std::vector<mpz_class>& base
 
 namespace {
 // Forms of many radicals over one coprime base, without the quadratic cost of
-// the general construction (a 208K-face exact run spent 53 ms per modular
-// test there): small prime factors by trial division; the cofactors join the
+// the general construction: small prime factors by trial division; the cofactors join the
 // base through their running product, so only a cofactor sharing a factor
 // with the base (tens per test, large primes shared by two faces' 16A²)
 // scans it and splits what it meets; and a radicand is factored over the

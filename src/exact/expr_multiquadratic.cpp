@@ -21,8 +21,8 @@ using Mask = std::uint32_t;
 // Sparse element: Σ_S (num_S / den)·√b_S, terms sorted by S, no zero
 // numerators, den > 0 and gcd(den, every num_S) = 1. One denominator for
 // all terms: a product of elements is integer products only (with a
-// rational per term, canonicalizing each product and sum was 3/4 of the
-// test's time, in GCDs).
+// rational per term, canonicalizing each product and sum would be most of
+// the test's time, in GCDs).
 struct Elem {
   mpz_class den = 1;
   std::vector<std::pair<Mask, mpz_class>> t;

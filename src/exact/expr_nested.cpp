@@ -14,8 +14,8 @@
 // test on square roots of rationals (expr_multiquadratic.cpp). Mesh ties
 // between geodesic distances are of this shape — √A − √B with A, B in the
 // field of a surface's face roots — and Calcium, which turns each root into
-// an algebraic number with its minimal polynomial, took up to 3 s on one of
-// them (an icosphere's, with 430-bit coordinates). Each squaring can double
+// an algebraic number with its minimal polynomial, can take seconds on one
+// of them (with coordinates of hundreds of bits). Each squaring can double
 // the expression, so the number of eliminations and the graph size are
 // bounded; past them the next stage takes over.
 #include <algorithm>

@@ -18,9 +18,9 @@
 // through a vertex meeting the next apex exactly; two windows reaching a
 // vertex equally far) are elements of Q(√h_f) for the few faces their
 // unfoldings cross: proving them here costs a few dozen integer operations
-// instead of an expression graph and the general field test (about 280K
-// instructions a tie on the 208K subdivided armadillo, where they were a
-// fifth of the exact mode's work).
+// instead of an expression graph and the general field test (hundreds of
+// thousands of instructions a tie, on meshes where such ties are a large
+// share of the exact mode's work).
 #pragma once
 #include <gmpxx.h>
 

@@ -108,9 +108,8 @@ GeodesicSolver::GeodesicSolver(const Surface& s) : s_(s) {
       // Only a reflex boundary vertex (angle > π, decided exactly) can be
       // bent around; where the boundary is straight or convex (angle ≤ π),
       // every point beyond it is seen past it, and a shortest path through
-      // it runs straight on. (All boundary vertices were pseudo-sources
-      // before: on cylinder.off, whose rim is exactly straight, their
-      // spawns made 2301 exact replays, 429 of them undecided.)
+      // it runs straight on. (Spawning at a straight rim makes exact ties
+      // between the spawn's windows and the straight ones, for nothing.)
       if (curvature[static_cast<size_t>(v)] == geometry::Curvature::kNegative) {
         pseudo_[static_cast<size_t>(v)] = 1;
         ++boundary_;

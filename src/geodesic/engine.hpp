@@ -107,8 +107,7 @@ class Engine {
   // The tree of windows, kept compactly: enough to replay any window exactly
   // and to trace paths back. One record per window made (exact mode keeps
   // them all), 8 bytes packed (window_records.hpp); what only roots need is
-  // in RootRec (at 28 bytes a record, the records alone were 0.6 KB per face
-  // at 832K faces).
+  // in RootRec (the records are the largest part of an exact solve's memory).
   using WindowRecord = detail::WindowRecord;
   struct RootRec {
     std::int32_t hist;    // the root's record
@@ -200,7 +199,7 @@ class Engine {
                                             const Interval& p1, const Interval& sigma);
 
   // The replays' memos (images, windows and distances by record) serve the
-  // replays of one neighbourhood; kept whole they held 48 MB at 832K faces.
+  // replays of one neighbourhood; kept whole they would grow with the solve.
   // Between events nothing refers into them, so past a bound they are
   // dropped and what a later replay needs is made again.
   static constexpr size_t kMemoLimit = 1 << 13;
@@ -272,8 +271,8 @@ class Engine {
     // Rational squared lengths (every embedded mesh): the enclosure
     // exact::sqrt(heron16) would get, from the rational h itself, without
     // making expression nodes: their inserts into the shared table of
-    // rationals cost a solve in a forked child ~350 copy-on-write faults on
-    // camel's 540 such faces (the table is the parent's).
+    // rationals cost a solve in a forked child copy-on-write faults (the
+    // table is the parent's).
     if (const std::optional<exact::Rational> h16 = s_.heron16_rational(f)) {
       double lo, hi;
       exact::sqrt_enclosure(*h16, lo, hi);
@@ -366,8 +365,7 @@ class Engine {
   // obtained apart: a σ is the whole geodesic back to the source — a sum
   // over every pseudo-source on the way, each a replayed window of its own —
   // which a test of the window's geometry (orientations, emptiness) never
-  // needs. Measured on the 208K subdivided armadillo: its 8257 orientation
-  // ties spent 22 s building σs they did not use.
+  // needs, and building it is most of a deep replay's cost.
   const WE& exact_window(std::int32_t r) {
     ToNearest n;
     return replay(r, exact_windows_, geo_exact_, [](const Expr& x) -> const Expr& { return x; });
@@ -398,8 +396,7 @@ class Engine {
   // history cancelled: two ways to one vertex usually share all but their
   // last few terms (the same pseudo-source, or a vertex reached from it),
   // and a tie between them is then a comparison of a few square roots over
-  // a few unfoldings instead of two sums over the whole geodesic (the 852
-  // vertex-offer ties of the 208K subdivided armadillo: 12 s before).
+  // a few unfoldings instead of two sums over the whole geodesic.
   template <class U, class Local>
   U difference(std::int32_t a, U x, std::int32_t b, U y, Local&& local) {
     // A record is made after the one it extends (parent id < id): stepping
@@ -624,7 +621,7 @@ class Engine {
   // its interval farthest from an endpoint X of the edge, going through X is
   // already strictly shorter (d(X) is a length of a real path to X).
   [[gnu::always_inline]] bool dominated(Index g, const W& v,
-                                        std::int32_t hist);  // (inlined into add_window, as it always was: 2% of a solve)
+                                        std::int32_t hist);  // (inlined into add_window: it runs for every window made)
 
   void add_window(Index g, W v, int src, std::int32_t hist, std::int32_t root, std::int32_t turn);
 
@@ -644,10 +641,9 @@ class Engine {
   // strictly on the whole interval (a window's distance function is the
   // length of real paths, so the beaten one carries no shortest path).
   // Trimming too — moving a window's end to where another that beats it up
-  // to there ends (Surazhsky et al. 2005) — cost more than it saved once
-  // pseudo-sources' windows were narrowed at birth (fandisk 293M → 245M
-  // instructions without it in fast mode, 576M → 508M exact; at 208K faces
-  // 3.32G → 3.16G and 6.63G → 6.50G, for 1–8% more windows), and went.
+  // to there ends (Surazhsky et al. 2005) — is not done: with pseudo-sources'
+  // windows narrowed at birth it costs more than the few windows it saves
+  // (docs/geodesics.md).
   void prune_dominated(Index h);
 
   // Whether window b is strictly shorter than window a on [ta, tb]
@@ -718,18 +714,18 @@ class Engine {
 
   // ---- ties proven directly (exact mode, Checks::direct_ties) ------------
   // On subdivided meshes window rays run exactly through vertices, so two
-  // kinds of tie come by the thousand (all 9114 of the 208K subdivided
-  // armadillo's replays): a window's boundary ray through a vertex meeting
-  // the next apex (8255 orientation ties), and two windows of one pseudo-
-  // source reaching a vertex equally far (859 offer ties). Both are values of
+  // kinds of tie come by the thousand (nearly all of their replays): a
+  // window's boundary ray through a vertex meeting the next apex
+  // (orientation ties), and two windows of one pseudo-source reaching a
+  // vertex equally far (offer ties). Both are values of
   // the field of the crossed faces' roots, a few unfoldings deep: they are
   // computed there directly (exact::detail::RadicalField, integers only) by
   // the steps of replay_image, exact_anchor, orient_exact and local_exact,
   // without building an expression. A formal zero is a proof; anything else
   // ("not shown") goes to the general test as before.
   static constexpr size_t kDirectTieFrames = 16;
-  // At 832K faces a fifth of the ties were 5 to 16 frames deep; the faces
-  // of a subdivided triangle share one generator, so the field stays small.
+  // Ties on large subdivided meshes run many frames deep; the faces of a
+  // subdivided triangle share one generator, so the field stays small.
   static constexpr size_t kMaxGenerators = 10;  // 2^10 terms at most
   using Field = exact::detail::RadicalField;
   using FieldElem = Field::Elem;
@@ -847,17 +843,15 @@ class Engine {
   // Two ways to a vertex that share little history — mirror images through a
   // plane of symmetry, or a straight way against a run of edges along the
   // same straight line — differ by a sum over both geodesics' last stretches,
-  // with more radicals than the general test takes (cylinder.off, a prism
-  // whose rim vertices have angle exactly π, when they were pseudo-sources:
-  // 429 of its 2301 replays were left undecided, 153 probabilistic). Their
+  // with more radicals than the general test takes (a prism whose rim
+  // vertices, of angle exactly π, are made pseudo-sources). Their
   // terms — edge lengths and
   // straight ways from a window's image to an apex, all ≥ 0 — are compared
   // by their squares, values of the few crossed faces' field: equal one by
   // one (a bijection between the sides), or one straight way as the sum of
   // a run of edges or of two terms. Certified decisions only (a probabilistic
-  // one proves nothing); anything else: not shown. cylinder.off then: 618
-  // proven so; cheese: 17 (3 term by term, 9 along edges, 5 through a
-  // vertex), without which one of its ties goes to the probabilistic test.
+  // one proves nothing); anything else: not shown. Without them some ties
+  // of real meshes go to the probabilistic test (docs/numbers.md).
   static constexpr size_t kMaxMatchedTerms = 64;
   bool terms_tie(std::int32_t a, std::int32_t b);
   // One side a straight way through a window, the other a run of edges from
@@ -867,9 +861,7 @@ class Engine {
   // the edges' roots, with no nested radical.
   bool collinear_tie(const std::vector<std::int32_t>& apex, const std::vector<std::int32_t>& edges);
   // A straight way through a window that passes exactly through a vertex on
-  // its line (a pseudo-source on a straight line: on cylinder.off, when its
-  // rim vertices were pseudo-sources, 584 ties had this shape, 476 were
-  // proven so): one term against two,
+  // its line (a pseudo-source on a straight line): one term against two,
   // √Q = √Q1 + √Q2. With D = Q − Q1 − Q2 that is D ≥ 0 and D² = 4·Q1·Q2,
   // values of the crossed faces' field, no nested radical.
   bool two_term_tie(const std::vector<std::int32_t>& one, const std::vector<std::int32_t>& two);

@@ -1,7 +1,7 @@
 // Exact mode's double intervals, as the geodesic engine uses them.
 //
-// The engine does not switch the rounding mode per operation (CGAL's
-// unprotected intervals: 1.9 s → 0.8 s on armadillo's run): it works with the
+// The engine does not switch the rounding mode per operation (as CGAL's
+// unprotected intervals do not; switching costs more than the arithmetic): it works with the
 // FPU rounding upward for a whole solve (RoundUpward), and every step that
 // leaves the intervals — balls, expressions, conversions from expressions,
 // user callbacks — goes back to rounding to nearest (ToNearest). Both are RAII

@@ -62,10 +62,9 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   root_h_.assign(std::move(roots));
   // The apex of a face in the frame of one of its halfedges is made where
   // it is wanted (Geo::apex_x_of, apex_y_of: two sums of squared lengths,
-  // half the face's root), not kept in tables by halfedge: those were 5 MB
-  // of fresh memory on armadillo in exact mode, 2.5 MB in fast mode, which
-  // a solve in a new process pays for in page faults and zeroing, and the
-  // solve measured no slower without them.
+  // half the face's root), not kept in tables by halfedge: fresh memory,
+  // which a solve in a new process pays for in page faults and zeroing,
+  // costs more than making them again.
   const size_t H = 2 * E;
   geo_.inv_sq_by_edge = &inv_sq_;
   // Replays cross the same faces again and again: their apexes are kept
@@ -102,7 +101,7 @@ Engine<N>::Engine(const Surface& s, const std::vector<char>& pseudo, Stats& st, 
   // (The arena is bump-allocated and only touched huge pages are backed:
   // the list whose reserve is least filled goes last, so its untouched
   // room ends the arena instead of sharing pages with a table after it —
-  // the window pool, 0.15 V of its 0.5 V on armadillo.)
+  // the window pool.)
   if (keep_history_) {  // (fast mode keeps no records unless asked for paths)
     reserve(drs_, 2 * V + 64);
     reserve(roots_rec_, 3 * V / 4 + 64);

@@ -87,7 +87,7 @@ inline auto Engine<N>::dominated(Index g, const W& v, std::int32_t hist) -> bool
   // any doubt, which costs no more than the window. So doubles first: a
   // way through X or Y that they do not find shorter is not tried in
   // intervals, nor replayed where the intervals cannot tell (a tie keeps
-  // the window too). Most windows are kept (94% on fandisk).
+  // the window too). Most windows are kept, so the cheap test goes first.
   bool try_x = dist_[static_cast<size_t>(X)].has_value(), try_y = dist_[static_cast<size_t>(Y)].has_value();
   // In doubles σ + |(dx, dy)| > D is tested without the root:
   // D − σ < 0, or (dx² + dy²)/L2 > (D − σ)².
@@ -347,9 +347,8 @@ inline auto Engine<N>::prune_dominated(Index h) -> void {
     Approx& ai = approx_[i];
     // A window containing i's interval starts no later (ties in the order
     // aside, which only cost a missed pruning) and reaches its end: the
-    // scan back stops where no earlier window does (the overlap scan went
-    // on to the windows that reach its start only: 60% more visits at 208K
-    // faces, all refused).
+    // scan back stops where no earlier window does (the windows that reach
+    // only its start cannot contain it).
     for (size_t r = rank_[i]; r-- > 0 && reach_[r] >= ai.p1 && reach_[r] > ai.p0;) {
       const size_t j = order_[r];
       const Approx& aj = approx_[j];

@@ -20,7 +20,7 @@ namespace systole::geodesic::detail {
 
 // Exact sign with undecidable ties counted (treated as ties). suspected:
 // the value's certified double enclosure contains 0 (the filtered engine's
-// replays: on the 208K subdivided armadillo all 9114 were true ties).
+// replays, which are nearly always true ties).
 inline int exact_sign(const Expr& x, Stats& st, bool suspected = false) {
   try {
     return (suspected ? exact::decide_sign_of_suspected_tie(x) : exact::decide_sign(x)).sign;
@@ -124,7 +124,7 @@ struct FilteredNum {
     return ws > kWide * s || wy > kWide * s || w0 > kWide || w1 > kWide || wg > kWide * magnitude(v.sigma);
   }
   // (inline, the unusual case apart: it runs for every window's key and its
-  // list rules' approximations, 3.7% of fandisk's exact run out of line)
+  // list rules' approximations)
   static double lower(const T& x) { return x.inf(); }
   static double upper(const T& x) { return x.sup(); }
   // An interval that is a single double encloses only that double: the
@@ -152,8 +152,8 @@ struct RoundingFor<FilteredNum> : detail::RoundUpward {};
 struct FastNum {
   using T = double;
   static constexpr bool kReplays = false, kSymbolic = false, kUncertified = true;
-  // Fast mode: the cached enclosure's midpoint (within an ulp; no rational
-  // rounding, which cost ~1 µs per edge).
+  // Fast mode: the cached enclosure's midpoint (within an ulp; rounding the
+  // rational itself costs far more).
   // (a squared length's bounds are finite: the solver refuses any past 2^±500)
   static T from(const exact::Enclosure& b) { return b.lo == b.hi ? b.lo : 0.5 * (b.lo + b.hi); }
   static T from(const Expr& e) {

@@ -16,13 +16,12 @@ using support::Table;
 
 // Values by edge or face, either all given or each made on first use: exact
 // and ball replays touch few faces, and making every face's exact root up
-// front cost 0.5 s on the 208K subdivided armadillo. Values made on use are
-// kept in a hash map: a table with a slot per element, allocated at the
-// first use, held 0.28 KB per face at 832K faces (a 192-bit ball is 48
-// bytes) for the few thousand elements the replays read. Once the map holds
-// an eighth of the elements (replays of every vertex's distance, for its
-// digits, read them all), a table takes over: lookups in the map were a
-// tenth of that phase.
+// front costs more than most solves. Values made on use are kept in a hash
+// map: a table with a slot per element would hold a 48-byte ball per face
+// for the few thousand elements the replays read. Once the map holds an
+// eighth of the elements (replays of every vertex's distance, for its
+// digits, read them all), a table takes over: it is then smaller, and its
+// lookups cheaper.
 template <class U>
 class PerElement {
  public:

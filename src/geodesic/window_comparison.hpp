@@ -170,8 +170,8 @@ bool beaten_on(const WindowValues<U>& a, const WindowValues<U>& b, bool same_roo
     // With f(ta), f(tb) > 0: f' ≥ 0 or f' ≤ 0 throughout gives f > 0; else f
     // lies above the lines of slopes m_lo < 0 from ta and m_hi > 0 from tb,
     // whose meeting point is above 0 when f(ta)·m_hi − f(tb)·m_lo > −D·m_hi·m_lo
-    // (D the segment's true length). Cheaper than the quadratic, which these
-    // settle nearly always first (97% of its cases on fandisk).
+    // (D the segment's true length). Cheaper than the quadratic, and it
+    // settles nearly every case first.
     auto slope = [&](const U& x, const WindowValues<U>& w, const U& d) { return (x - w.sx) / times_pos(d - w.sigma, len); };
     const U m_lo = slope(xa, w1, d1a) - slope(xb, w2, d2b), m_hi = slope(xb, w1, d1b) - slope(xa, w2, d2a);
     const int lo = sure(m_lo), hi = sure(m_hi);

@@ -2,12 +2,12 @@
 // (internal; engine.hpp).
 //
 // Exact mode keeps a record of every window, enough to replay it exactly
-// and to trace paths back: 640K records on armadillo, 19M at 832K faces.
+// and to trace paths back: tens of records per face.
 // Unpacked, a record is 12 bytes (two int32 and four one-byte fields);
 // packed, the halfedge takes 24 bits of a second word and the four small
 // fields, two bits each, the other 8. A solve fills these records in fresh
-// memory, which costs page faults and zeroing (2.6 MB less on armadillo,
-// 77 MB at 832K faces). Meshes of more than 2^24 halfedges (about 5.6M faces)
+// memory, which costs page faults and zeroing per byte. Meshes of more than
+// 2^24 halfedges (about 5.6M faces)
 // keep each record's top 8 bits of the halfedge in a byte array beside it.
 #pragma once
 

@@ -47,8 +47,8 @@ std::vector<std::pair<Expr, Expr>> corners_at(const Surface& s, Index v) {
 // positions within a star, so 128-bit integers are exact while those
 // differences are below 2^40; a star with a longer one (checked on every
 // difference) is tested again in GMP integers. Stars are small even where
-// the coordinates are not (a twice subdivided armadillo: coordinates up to
-// 2^39, edges under 2^33), so the bound is on differences, not coordinates.
+// the coordinates are not (subdivided meshes have large coordinates over
+// short edges), so the bound is on differences, not coordinates.
 using detail::Int128;
 
 template <class I>
@@ -64,8 +64,8 @@ struct StarGeometry {
 
   bool too_far = false;  // a difference reached 2^40 (128-bit only): the results are void
   // Every coordinate is below 2^39 in magnitude, so no difference reaches
-  // 2^40 and none needs the check (128-bit only; checking each difference
-  // was a tenth of the classification's instructions at 208K faces).
+  // 2^40 and none needs the check (128-bit only; the check per difference
+  // is a large share of the classification's work).
   bool near = false;
 
   const V3& at(Index v) const { return local.empty() ? z[static_cast<size_t>(v)] : local.at(v); }

@@ -23,8 +23,8 @@ Rational squared_distance(const Point3& a, const Point3& b) {
 
 Surface::Surface(mesh::HalfedgeMesh m, std::vector<Point3> positions) : mesh_(std::move(m)), positions_(std::move(positions)) {
   // Over one common denominator D, |p - q|² = S / D² with S an integer sum
-  // of squares and one gcd per edge; rational arithmetic paid a gcd per
-  // operation (3.4G instructions for the 312K edges of a 208K-face mesh).
+  // of squares and one gcd per edge, where rational arithmetic pays a gcd
+  // per operation.
   // Positions whose denominators share little (D past 256 bits) keep the
   // rational arithmetic, whose cost does not grow with their number.
   sq_len_.reserve(static_cast<size_t>(mesh_.num_edges()));

@@ -33,7 +33,7 @@ GeometryReport geometry_of(const geometry::Surface& s) {
   const auto& m = s.mesh();
   g.area = s.total_area().decimal(12);
   // Corner angles from double intervals (exact where those do not bound a
-  // corner): at 832K faces building two expressions per corner took 20 s.
+  // corner): two expressions per corner cost far more than the intervals.
   const std::vector<geometry::AngleEnclosure> corners = geometry::corner_angles(s);
   bool first = true;
   for (Index f = 0; f < m.num_faces(); ++f) {

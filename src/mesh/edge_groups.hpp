@@ -2,8 +2,8 @@
 //
 // Side 3f + i of triangle f runs from t[i] to t[(i + 1) % 3]. Grouping is by
 // buckets of the smaller endpoint (a counting sort) and a short sort within
-// each bucket: linear time and no allocation per edge, where a hash map of
-// per-edge lists cost 0.8 s on a 208K-face mesh.
+// each bucket: linear time and no allocation per edge (a hash map of
+// per-edge lists allocates for every edge).
 #pragma once
 #include <algorithm>
 #include <array>

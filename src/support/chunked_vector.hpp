@@ -1,9 +1,8 @@
 // An append-only array in fixed-size blocks, for the engine's window history.
 //
 // A std::vector that outgrows its capacity copies into one twice as large,
-// so for a moment it holds both (the history of a solve on 832K faces has
-// some 20M records; with this and smaller records, exact mode's peak went
-// from 2.18 to 1.78 KB per face). Blocks never move, and a block's untouched
+// so for a moment it holds both (a solve's history is the largest array of
+// exact mode, tens of records per face). Blocks never move, and a block's untouched
 // tail costs address space only (the records are trivially constructible:
 // the memory stays as the kernel gave it until written). Blocks of 2 MB and
 // more are in huge pages (huge_pages.hpp).

@@ -2,10 +2,9 @@
 // (internal; engine.hpp).
 //
 // A solve fills its memory once, as it grows, and then reads its window pool
-// and history at random. In 4 KB pages that costs a page fault per 4 KB: on
-// camel, exact mode's first solve in a process took 2498 faults and 80 ms,
-// against 63 ms for a second solve in the same process, whose memory malloc
-// hands back already mapped. Linux backs a 2 MB-aligned anonymous mapping
+// and history at random. In 4 KB pages that costs a page fault per 4 KB,
+// which makes the first solve in a process markedly slower than a second
+// one, whose memory malloc hands back already mapped. Linux backs a 2 MB-aligned anonymous mapping
 // with 2 MB pages when asked to (madvise MADV_HUGEPAGE; Debian's kernels are
 // in that "madvise" mode by default): 512 times fewer faults, and fewer TLB
 // misses too. glibc's malloc asks only when the user sets
@@ -126,7 +125,7 @@ class HugeArena {
   // Only the huge pages a table touches are backed, so a block costs its
   // touched pages, not its size: blocks large enough that a solve's tables
   // lie end to end in one or two of them leave one partly used page per
-  // block, not one per 4 MB (2 MB less on armadillo).
+  // block, not one per 4 MB.
   static constexpr std::size_t kBlock = std::size_t(64) << 20;
   struct Block {
     void* p;

@@ -5,9 +5,9 @@
 //
 // It replaces a binary heap of version-stamped events, where a list whose
 // nearest window got nearer, or a vertex whose distance improved, pushed a
-// new event and left the old one to be skipped when popped: at 208K faces
-// 58% of the pops were such stale events (1.04M pushed, 605K stale), and
-// every push and pop sifts through unpredictable comparisons. A 4-ary heap
+// new event and left the old one to be skipped when popped: more than half
+// the pops were such stale events, and every push and pop sifts through
+// unpredictable comparisons. A 4-ary heap
 // is half as deep as a binary one.
 #pragma once
 
@@ -28,8 +28,8 @@ class IndexedHeap {
 
   /// Ids in [0, ids), none queued; its arrays in the arena when given one
   /// (huge_pages.hpp). The heap is reserved for 4096 + ids/64 entries: the
-  /// engine's queue holds few at once (at most 846 on armadillo's 312K ids,
-  /// 1651 at 208K faces), and a reserve for every id had put 4.9 MB of
+  /// engine's queue holds few at once (a few thousand at most, on meshes of
+  /// hundreds of thousands of ids), and a reserve for every id would put
   /// mostly untouched room in the arena, whose touched ends each cost a
   /// whole huge page. Past it the heap grows, which leaves its old storage
   /// in the arena.

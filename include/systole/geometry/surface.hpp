@@ -37,8 +37,7 @@ class Surface {
   /// Certified double bounds of squared_length(e) (its expression's cached
   /// enclosure), kept in one array: the geodesic solver and the vertex
   /// classification read every edge's, and reading them through the
-  /// expressions' scattered nodes cost a solve on a cold 52K-face surface
-  /// about 20 ms of cache misses.
+  /// expressions' scattered nodes costs cache misses.
   const exact::Enclosure& squared_length_bounds(Index e) const { return sq_len_bounds_[static_cast<size_t>(e)]; }
   /// Length of edge e (sqrt of the squared length; rational when a square).
   Expr length(Index e) const { return exact::sqrt(squared_length(e)); }
