@@ -438,9 +438,9 @@ void IntrinsicTriangulation::flip(Index e) {
     }
     if (rational) {
       const exact::Rational &a = *x[0], &b = *x[1], &c = *x[2], &d = *x[3], &f = *x[4];
-      auto heron = [](const exact::Rational& p, const exact::Rational& q, const exact::Rational& r) {
-        const exact::Rational t = p + q - r;
-        return exact::Rational(4 * p * q - t * t);
+      auto heron = [](const exact::Rational& p, const exact::Rational& side, const exact::Rational& r) {
+        const exact::Rational u = p + side - r;
+        return exact::Rational(4 * p * side - u * u);
       };
       const exact::Rational hA = heron(a, b, c), hB = heron(a, d, f);
       exact::Rational root;

@@ -6,6 +6,10 @@
 using namespace systole;
 using namespace systole::test::geodesic_cases;
 
+// Tests run in every number mode (exact, fast, exact unfiltered).
+class GeodesicInEveryMode : public ::testing::TestWithParam<EngineMode> {};
+INSTANTIATE_TEST_SUITE_P(EveryMode, GeodesicInEveryMode, ::testing::ValuesIn(kEngineModes), engine_mode_name);
+
 TEST(Geodesic, FlatGridIsEuclideanExactly) {
   for (const char* slope : {"0", "1/2"}) {
     geometry::Surface s = surf("grid", {{"nx", "5"}, {"ny", "4"}, {"slope", slope}});
@@ -21,13 +25,16 @@ TEST(Geodesic, FlatGridIsEuclideanExactly) {
   }
 }
 
-TEST(Geodesic, FacePointSourceOnAGrid) {
+TEST_P(GeodesicInEveryMode, FacePointSourceOnAGrid) {
   geometry::Surface s = surf("grid", {{"nx", "4"}, {"ny", "4"}});
   SurfacePoint p = SurfacePoint::in_face(5, {Rational(1, 3), Rational(1, 3), Rational(1, 3)});
   geometry::Point3 q = geometry::position(p, s);
-  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+  const EngineMode& em = GetParam();
+  const Mode mode = em.mode;
+  {
     geodesic::Options o;
     o.mode = mode;
+    o.checks.filter = em.filter;
     auto d = geodesic::vertex_distances(s, {p}, o);
     for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
       double want = std::sqrt(exact::to_double(geometry::squared_distance(q, s.positions()[static_cast<size_t>(v)])));
@@ -47,7 +54,7 @@ TEST(Geodesic, UnitCubeCornerDistances) {
   EXPECT_EQ(d.stats.undecided, 0u);
 }
 
-TEST(Geodesic, UnitCubeFacePointDistances) {
+TEST_P(GeodesicInEveryMode, UnitCubeFacePointDistances) {
   // Face centres of the unit cube, as the midpoints of the diagonals its
   // squares were split along. Closed forms by unfolding: the bottom centre is
   // √2/2 from the bottom corners, √10/2 from the top ones (one side face
@@ -60,9 +67,12 @@ TEST(Geodesic, UnitCubeFacePointDistances) {
     return SurfacePoint::on_edge(e, Rational(1, 2));
   };
   const SurfacePoint bottom = centre({0, 3, 2, 1}), top = centre({4, 5, 6, 7}), front = centre({0, 1, 5, 4});
-  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+  const EngineMode& em = GetParam();
+  const Mode mode = em.mode;
+  {
     geodesic::Options o;
     o.mode = mode;
+    o.checks.filter = em.filter;
     o.query_points = {top, front};
     auto d = geodesic::vertex_distances(s, {bottom}, o);
     const Expr half_root2 = exact::sqrt(Expr(2)) / Expr(2), root10_2 = exact::sqrt(Expr(10)) / Expr(2);
@@ -81,7 +91,7 @@ TEST(Geodesic, UnitCubeFacePointDistances) {
   }
 }
 
-TEST(Geodesic, RegularTetrahedronDistances) {
+TEST_P(GeodesicInEveryMode, RegularTetrahedronDistances) {
   // Edge a = 2√2 (corners of a cube of side 2). Unfolding two faces into a
   // rhombus: a corner is a·2√3/3 = 4√6/3 from the opposite face's centroid,
   // two face centroids are a·√3/3 = 2√6/3 apart (as a centroid and the
@@ -90,9 +100,12 @@ TEST(Geodesic, RegularTetrahedronDistances) {
   geometry::Surface s = io::to_surface(io::input_from_mesh(m));
   const Expr r6 = exact::sqrt(Expr(6));
   const std::array<Rational, 3> third{Rational(1, 3), Rational(1, 3), Rational(1, 3)};
-  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+  const EngineMode& em = GetParam();
+  const Mode mode = em.mode;
+  {
     geodesic::Options o;
     o.mode = mode;
+    o.checks.filter = em.filter;
     // from corner 0 to the centroid of the opposite face (face 3 = 1 3 2)
     o.query_points = {SurfacePoint::in_face(3, third)};
     auto dv = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
@@ -124,7 +137,7 @@ TEST(Geodesic, RegularTetrahedronDistances) {
   }
 }
 
-TEST(Geodesic, GluedOctagonOneVertexOfAngle6Pi) {
+TEST_P(GeodesicInEveryMode, GluedOctagonOneVertexOfAngle6Pi) {
   // The regular octagon of circumradius 1 with opposite sides glued: a
   // genus-2 Δ-complex with one vertex, whose cone angle 6π makes it a saddle
   // (a pseudo-source); every edge is a loop at that vertex.
@@ -136,9 +149,12 @@ TEST(Geodesic, GluedOctagonOneVertexOfAngle6Pi) {
   const SurfacePoint centre = SurfacePoint::on_edge(6, Rational(1, 2));  // diagonal v0 → v4 (builtin::glued_polygon)
   ASSERT_EQ(exact::compare(s.squared_length(6), Expr(4)), 0);
   const Expr r2 = exact::sqrt(Expr(2));
-  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+  const EngineMode& em = GetParam();
+  const Mode mode = em.mode;
+  {
     geodesic::Options o;
     o.mode = mode;
+    o.checks.filter = em.filter;
     o.query_points = {SurfacePoint::on_edge(0, Rational(1, 2)), SurfacePoint::on_edge(3, Rational(1, 2))};
     auto dc = geodesic::vertex_distances(s, {centre}, o);
     o.query_points = {centre, SurfacePoint::on_edge(1, Rational(1, 2))};
@@ -180,12 +196,15 @@ TEST(Geodesic, FlatTorusGridNearestImage) {
   EXPECT_EQ(d.stats.undecided, 0u);
 }
 
-TEST(Geodesic, OtherComponentIsUnreachable) {
+TEST_P(GeodesicInEveryMode, OtherComponentIsUnreachable) {
   auto m = io::read_off("OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n", "two.off");
   geometry::Surface s = io::to_surface(io::input_from_mesh(m));
-  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+  const EngineMode& em = GetParam();
+  const Mode mode = em.mode;
+  {
     geodesic::Options o;
     o.mode = mode;
+    o.checks.filter = em.filter;
     auto d = geodesic::vertex_distances(s, {SurfacePoint::vertex(0)}, o);
     EXPECT_EQ(d.value[1], 1.0);
     for (Index v : {3, 4, 5}) {
@@ -196,7 +215,7 @@ TEST(Geodesic, OtherComponentIsUnreachable) {
   }
 }
 
-TEST(Geodesic, TwoMeshesSideBySide) {
+TEST_P(GeodesicInEveryMode, TwoMeshesSideBySide) {
   // A torus of revolution and, 10 units away, a genus-1 torus of cubes: one
   // surface with two components. From a source on the first, the second is
   // unreachable (+inf, no label, no path), and the first's distances are
@@ -215,13 +234,17 @@ TEST(Geodesic, TwoMeshesSideBySide) {
   }
   const geometry::Surface sa = io::to_surface(io::input_from_mesh(a)), s2 = io::to_surface(io::input_from_mesh(both));
   ASSERT_EQ(s2.mesh().num_vertices(), na + static_cast<Index>(b.positions.size()));
-  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+  const EngineMode& em = GetParam();
+  const Mode mode = em.mode;
+  {
     geodesic::Options o;
     o.mode = mode;
+    o.checks.filter = em.filter;
     o.query_points = {SurfacePoint::in_face(s2.mesh().num_faces() - 1, {Rational(1, 3), Rational(1, 3), Rational(1, 3)})};
     o.targets = {na + 1};
     geodesic::Options single;
     single.mode = mode;
+    single.checks.filter = em.filter;
     const auto alone = geodesic::vertex_distances(sa, {SurfacePoint::vertex(0)}, single);
     const auto d = geodesic::vertex_distances(s2, {SurfacePoint::vertex(0)}, o);
     for (Index v = 0; v < na; ++v) {
@@ -410,15 +433,18 @@ TEST(Geodesic, FibonacciTorusDistances) {
 // the vertices behind that corner unreached (+inf) in both modes. (Tested on
 // a torus of cubes: the icosphere's nested radicals make each exact solve
 // from a point source seconds long.)
-TEST(Geodesic, SourcesAtCornersAndSidesAreTheirVertexAndEdge) {
+TEST_P(GeodesicInEveryMode, SourcesAtCornersAndSidesAreTheirVertexAndEdge) {
   const geometry::Surface s = surf("multi-torus", {{"genus", "1"}});
   const auto& m = s.mesh();
   const Index f = 7;
   const Index h0 = m.face_halfedge(f);
   const Index hs[3] = {h0, m.next(h0), m.prev(h0)};
-  for (Mode mode : {Mode::kExact, Mode::kFast}) {
+  const EngineMode& em = GetParam();
+  const Mode mode = em.mode;
+  {
     geodesic::Options o;
     o.mode = mode;
+    o.checks.filter = em.filter;
     o.exact_values = false;  // certified bounds suffice here
     geodesic::GeodesicSolver solver(s);
     auto same = [&](const SurfacePoint& a, const SurfacePoint& b, const std::string& what) {

@@ -57,6 +57,8 @@ TEST(RadiusOnNeedles, ExactValuesNeverReportAGivenDistanceBeyondTheRadius) {
     o.radius = r;
     const geodesic::DistanceField d = geodesic::vertex_distances(s, {geometry::SurfacePoint::vertex(0)}, o);
     for (size_t v = 0; v < d.value.size(); ++v)
-      if (std::isfinite(d.value[v])) EXPECT_LE(d.lower[v], r) << "v" << v << " given beyond the radius " << r;
+      if (std::isfinite(d.value[v])) {
+        EXPECT_LE(d.lower[v], r) << "v" << v << " given beyond the radius " << r;
+      }
   }
 }

@@ -6,39 +6,6 @@
 using namespace systole;
 using namespace systole::test::geodesic_cases;
 
-TEST(Geodesic, FilteredExactAgreesWithUnfilteredExactly) {
-  // The default exact mode decides on double intervals and replays exactly
-  // only when they cannot decide; it must give the same exact distances as
-  // the mode that builds every value as an expression.
-  std::vector<geometry::Surface> surfaces;
-  surfaces.push_back(surf("grid", {{"nx", "4"}, {"ny", "3"}, {"slope", "1/2"}}));
-  surfaces.push_back(surf("multi-torus", {{"genus", "2"}}));
-  surfaces.push_back(surf("icosphere", {{"subdivisions", "1"}}));
-  for (const auto& s : surfaces) {
-    geodesic::GeodesicSolver solver(s);
-    geodesic::Options f, u;
-    u.checks.filter = false;
-    auto df = solver.solve({SurfacePoint::vertex(0)}, f);
-    auto du = solver.solve({SurfacePoint::vertex(0)}, u);
-    for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
-      ASSERT_TRUE(df.exact[static_cast<size_t>(v)] && du.exact[static_cast<size_t>(v)]);
-      // Equal values built by different graphs: a tie. Decide it exactly when
-      // the tie procedure can (Calcium, modular test); otherwise require a
-      // certified |difference| below 1e-300 (Arb at more than 1000 bits).
-      Expr diff = *df.exact[static_cast<size_t>(v)] - *du.exact[static_cast<size_t>(v)];
-      try {
-        EXPECT_EQ(exact::sign(diff), 0) << v;
-      } catch (const NumericLimit&) {
-        exact::Enclosure e = exact::enclose(diff, 80);
-        EXPECT_LE(e.hi - e.lo, 1e-300) << v;
-        EXPECT_LE(e.lo, 0.0);
-        EXPECT_GE(e.hi, 0.0);
-      }
-    }
-    EXPECT_EQ(df.stats.undecided, 0u);
-  }
-}
-
 // The list rules (pairwise domination, trimming at another window's end, one
 // angle one split) only drop what cannot carry a shortest path: with them
 // off the engine must find the same distances. Fast mode on real meshes
@@ -186,5 +153,55 @@ TEST(Geodesic, PseudoSourceSectorsChangeNoDistance) {
     const geometry::Surface big = io::to_surface(io::input_from_mesh(io::read_off(off, "big-l.off")));
     ASSERT_EQ(big.mesh().face_vertices(6), (std::array<Index, 3>{id[{0, 2}], id[{0, 1}], id[{1, 1}]}));
     compare(big, Mode::kExact, {SurfacePoint::in_face(6, {Rational(3, 5), Rational(1, 5), Rational(1, 5)})}, "larger L-shape", spread(big));
+  }
+}
+
+// Each cross-check switch, turned off alone, changes no exact distance on
+// built-in surfaces with saddles, one vertex of angle 6π, boundary and ties
+// by symmetry (the tests above check what each switch does besides).
+struct CheckSwitch {
+  const char* name;
+  bool geodesic::Checks::*flag;
+};
+const CheckSwitch kCheckSwitches[] = {{"Prune", &geodesic::Checks::prune},
+                                      {"DirectTies", &geodesic::Checks::direct_ties},
+                                      {"MatchedTies", &geodesic::Checks::matched_ties},
+                                      {"PseudoSourceSectors", &geodesic::Checks::pseudo_source_sectors},
+                                      {"Filter", &geodesic::Checks::filter}};
+class EveryCheckOff : public ::testing::TestWithParam<CheckSwitch> {};
+INSTANTIATE_TEST_SUITE_P(EverySwitch, EveryCheckOff, ::testing::ValuesIn(kCheckSwitches),
+                         [](const ::testing::TestParamInfo<CheckSwitch>& i) { return std::string(i.param.name); });
+
+TEST_P(EveryCheckOff, ChangesNoExactDistance) {
+  struct Case {
+    const char* what;
+    geometry::Surface s;
+    SurfacePoint source;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"sloped grid", surf("grid", {{"nx", "4"}, {"ny", "3"}, {"slope", "1/2"}}), SurfacePoint::vertex(0)});
+  cases.push_back({"genus-2 cube surface", surf("multi-torus", {{"genus", "2"}}), SurfacePoint::vertex(0)});
+  cases.push_back({"icosphere", surf("icosphere"), SurfacePoint::vertex(3)});
+  cases.push_back({"glued octagon", surf("polygon"), SurfacePoint::on_edge(6, Rational(1, 2))});
+  cases.push_back({"torus of revolution", surf("torus", {{"around", "12"}, {"tube", "6"}}), SurfacePoint::vertex(0)});
+  for (const Case& c : cases) {
+    const geodesic::GeodesicSolver solver(c.s);
+    geodesic::Options on, off;
+    on.exact_values = off.exact_values = true;
+    off.checks.*(GetParam().flag) = false;
+    const geodesic::DistanceField a = solver.solve({c.source}, on), b = solver.solve({c.source}, off);
+    EXPECT_EQ(a.stats.undecided, 0u) << c.what;
+    for (Index v = 0; v < c.s.mesh().num_vertices(); ++v) {
+      ASSERT_TRUE(a.exact[static_cast<size_t>(v)] && b.exact[static_cast<size_t>(v)]) << c.what << " vertex " << v;
+      const Expr diff = *a.exact[static_cast<size_t>(v)] - *b.exact[static_cast<size_t>(v)];
+      try {
+        EXPECT_EQ(exact::sign(diff), 0) << c.what << " vertex " << v;
+      } catch (const NumericLimit&) {  // a tie no test settles: a certified |difference| below 1e-300
+        const exact::Enclosure e = exact::enclose(diff, 80);
+        EXPECT_LE(e.hi - e.lo, 1e-300) << c.what << " vertex " << v;
+        EXPECT_LE(e.lo, 0.0);
+        EXPECT_GE(e.hi, 0.0);
+      }
+    }
   }
 }
