@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // CLI says so): doubles were measured off by 1.5e-8 relative on a cone of
     // height 5e7, enough to break the oracles' 1e-9. There exact mode is
     // checked instead, on surfaces of up to 24 faces.
-    const std::vector<geometry::AngleEnclosure> corners = geometry::corner_angles(s);
+    const std::vector<exact::Enclosure> corners = geometry::corner_angles(s);
     bool needle = false;
     for (Index h = 0; h < m.num_halfedges(); ++h)
       needle = needle || (!m.is_boundary(h) && corners[static_cast<size_t>(h)].hi < 0.01 * M_PI / 180);

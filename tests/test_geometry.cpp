@@ -335,7 +335,7 @@ TEST(Geometry, SubdividedCreaseVerticesAreFlat) {
     for (Index v = 0; v < s.mesh().num_vertices(); ++v) {
       auto want = v < 6 ? geometry::Curvature::kPositive : geometry::Curvature::kFlat;
       EXPECT_EQ(geometry::classify_vertex(s, v), want) << v;
-      geometry::AngleEnclosure e = geometry::cone_angle(s, v);
+      exact::Enclosure e = geometry::cone_angle(s, v);
       if (v >= 6) {
         EXPECT_TRUE(e.lo <= 2 * M_PI + 1e-12 && e.hi >= 2 * M_PI - 1e-12) << v;
       }
@@ -362,7 +362,7 @@ TEST(Geometry, PlanarStarsWindingTwiceAreSaddles) {
       std::vector<std::array<Index, 3>> F;
       for (Index i = 1; i <= n; ++i) F.push_back({0, i, i % n + 1});
       Surface s(mesh::HalfedgeMesh::from_triangles(n + 1, F), X);
-      geometry::AngleEnclosure e = geometry::cone_angle(s, 0);
+      exact::Enclosure e = geometry::cone_angle(s, 0);
       EXPECT_TRUE(e.lo <= 4 * M_PI + 1e-12 && e.hi >= 4 * M_PI - 1e-12) << what << ": " << e.lo;
       EXPECT_EQ(geometry::classify_vertex(s, 0), geometry::Curvature::kNegative) << what;
       EXPECT_EQ(geometry::classify_vertices(s)[0], geometry::Curvature::kNegative) << what;
@@ -395,7 +395,7 @@ TEST(Geometry, NearlyFlatStarsWithLongEdgesAreNotFlat) {
     for (bool saddle : {false, true}) {
       const Surface s = star(saddle);
       const auto want = saddle ? geometry::Curvature::kNegative : geometry::Curvature::kPositive;
-      geometry::AngleEnclosure e = geometry::cone_angle(s, 0);
+      exact::Enclosure e = geometry::cone_angle(s, 0);
       EXPECT_TRUE(e.lo <= 2 * M_PI + 1e-12 && e.hi >= 2 * M_PI - 1e-12) << bits << " " << saddle;
       EXPECT_EQ(geometry::classify_vertex(s, 0), want) << bits << " " << saddle;
       EXPECT_EQ(geometry::classify_vertices(s)[0], want) << bits << " " << saddle;
@@ -470,7 +470,7 @@ TEST(Geometry, RandomFansClassifiedAsTheirCertifiedAngleSums) {
     for (Index i = 1; i <= n; ++i) F.push_back({0, i, i % n + 1});
     Surface s(mesh::HalfedgeMesh::from_triangles(n + 1, F), X);
     if (s.first_zero_area_face() != mesh::kNone) continue;
-    const geometry::AngleEnclosure e = geometry::cone_angle(s, 0);
+    const exact::Enclosure e = geometry::cone_angle(s, 0);
     const geometry::Curvature c = geometry::classify_vertex(s, 0);
     EXPECT_EQ(geometry::classify_vertices(s)[0], c) << trial;
     if (planar && laps == 1) {
@@ -565,7 +565,7 @@ TEST(Geometry, FandiskFlatVerticesAreFlatNotSaddles) {
   for (Index v = 0; v < m.num_vertices(); ++v) {
     if (m.is_boundary_vertex(v)) continue;
     ++interior;
-    geometry::AngleEnclosure c = cones[static_cast<size_t>(v)];
+    exact::Enclosure c = cones[static_cast<size_t>(v)];
     if (!(c.lo > above || c.hi < below)) c = geometry::cone_angle(s, v);
     const auto want = c.lo > above   ? geometry::Curvature::kNegative
                       : c.hi < below ? geometry::Curvature::kPositive

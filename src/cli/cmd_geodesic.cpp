@@ -126,7 +126,7 @@ geodesic::Options options_of(const Common& c) {
 // names the smallest corner when it is below 0.01°; exact mode needs none.
 std::string needle_note(const geometry::Surface& s, geodesic::Mode mode) {
   if (mode != geodesic::Mode::kFast) return "";
-  const std::vector<geometry::AngleEnclosure> corners = geometry::corner_angles(s);
+  const std::vector<exact::Enclosure> corners = geometry::corner_angles(s);
   const auto& m = s.mesh();
   double least = INFINITY;
   Index at = -1;

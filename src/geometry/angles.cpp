@@ -240,12 +240,12 @@ class ScaledStar {
 };
 }  // namespace
 
-AngleEnclosure corner_angle(const Surface& s, Index h) {
+exact::Enclosure corner_angle(const Surface& s, Index h) {
   auto e = exact::atan2_sum({corner_vector(s, h)});
   return {e.lo, e.hi};
 }
 
-AngleEnclosure cone_angle(const Surface& s, Index v) {
+exact::Enclosure cone_angle(const Surface& s, Index v) {
   auto e = exact::atan2_sum(corners_at(s, v));
   return {e.lo, e.hi};
 }
@@ -441,10 +441,10 @@ Curvature classify(const Surface& s, Index v, std::optional<ScaledStar>& star, b
 }
 }  // namespace
 
-std::vector<AngleEnclosure> corner_angles(const Surface& s) {
+std::vector<exact::Enclosure> corner_angles(const Surface& s) {
   const auto& m = s.mesh();
   const Index H = m.num_halfedges();
-  std::vector<AngleEnclosure> out(static_cast<size_t>(H));
+  std::vector<exact::Enclosure> out(static_cast<size_t>(H));
   std::vector<Index> exact_ones;
   // In blocks: the boxes with the rounding upward (unprotected, one mode
   // switch per block), then libm's atan2 at the default rounding.
@@ -475,7 +475,7 @@ std::vector<AngleEnclosure> corner_angles(const Surface& s) {
     for (Index h = h0; h < h1; ++h) {
       const auto& [ylo, yhi, xlo, xhi] = box[static_cast<size_t>(h - h0)];
       if (!(ylo > 0)) continue;
-      const AngleEnclosure a{(std::max)(0.0, std::atan2(ylo, xhi) * (1 - 2e-15) - 1e-322), std::atan2(yhi, xlo) * (1 + 2e-15) + 1e-322};
+      const exact::Enclosure a{(std::max)(0.0, std::atan2(ylo, xhi) * (1 - 2e-15) - 1e-322), std::atan2(yhi, xlo) * (1 + 2e-15) + 1e-322};
       if (a.hi - a.lo <= 1e-9 * a.hi)
         out[static_cast<size_t>(h)] = a;
       else if (!m.is_boundary(h))
@@ -484,16 +484,16 @@ std::vector<AngleEnclosure> corner_angles(const Surface& s) {
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (Index h : exact_ones)
-    out[static_cast<size_t>(h)] = exact::sign(s.heron16(m.face(h))) == 0 ? AngleEnclosure{nan, nan} : corner_angle(s, h);
+    out[static_cast<size_t>(h)] = exact::sign(s.heron16(m.face(h))) == 0 ? exact::Enclosure{nan, nan} : corner_angle(s, h);
   return out;
 }
 
-AngleEnclosure smallest_corner_angle(const Surface& s, const std::vector<AngleEnclosure>& corners) {
+exact::Enclosure smallest_corner_angle(const Surface& s, const std::vector<exact::Enclosure>& corners) {
   const auto& m = s.mesh();
-  AngleEnclosure least{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  exact::Enclosure least{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   for (Index h = 0; h < m.num_halfedges(); ++h) {
     if (m.is_boundary(h)) continue;
-    const AngleEnclosure& a = corners[static_cast<size_t>(h)];
+    const exact::Enclosure& a = corners[static_cast<size_t>(h)];
     if (std::isnan(a.lo)) return {0, 0};  // a zero-area face: its corners are 0, 0 and π
     least.lo = (std::min)(least.lo, a.lo);
     least.hi = (std::min)(least.hi, a.hi);
@@ -501,7 +501,7 @@ AngleEnclosure smallest_corner_angle(const Surface& s, const std::vector<AngleEn
   return least;
 }
 
-std::array<double, 2> degrees(const AngleEnclosure& a) {
+std::array<double, 2> degrees(const exact::Enclosure& a) {
   constexpr double kDeg = 180.0 / std::numbers::pi;
   // kDeg and the product are each within half an ulp: two ulps outward cover both.
   double lo = a.lo * kDeg, hi = a.hi * kDeg;
@@ -510,7 +510,7 @@ std::array<double, 2> degrees(const AngleEnclosure& a) {
   return {a.lo == 0 ? 0.0 : lo, hi};
 }
 
-std::string degrees_text(const AngleEnclosure& a) {
+std::string degrees_text(const exact::Enclosure& a) {
   const std::array<double, 2> d = degrees(a);
   if (!std::isfinite(d[1])) return "none";
   if (d[1] == 0) return "0";
@@ -533,9 +533,9 @@ std::string degrees_text(const AngleEnclosure& a) {
   return "[" + print(d[0], FE_DOWNWARD) + ", " + print(d[1], FE_UPWARD) + "]";
 }
 
-std::vector<AngleEnclosure> cone_angles(const Surface& s, const std::vector<AngleEnclosure>& corners) {
+std::vector<exact::Enclosure> cone_angles(const Surface& s, const std::vector<exact::Enclosure>& corners) {
   const auto& m = s.mesh();
-  std::vector<AngleEnclosure> out(static_cast<size_t>(m.num_vertices()));
+  std::vector<exact::Enclosure> out(static_cast<size_t>(m.num_vertices()));
   for (Index v = 0; v < m.num_vertices(); ++v) {
     const Index start = m.vertex_halfedge(v);
     if (start == mesh::kNone) continue;

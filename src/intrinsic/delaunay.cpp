@@ -15,7 +15,7 @@
 
 namespace systole::intrinsic {
 
-geometry::AngleEnclosure min_angle(IntrinsicTriangulation& t) {
+exact::Enclosure min_angle(IntrinsicTriangulation& t) {
   // Each corner from the triangulation's intervals of its squared lengths
   // (atan2(√(4bc − x²), x), x = b + c − a, increasing in y and decreasing in
   // x, so the box's corners bound it); exactly (Arb, from the exact lengths)
@@ -25,13 +25,13 @@ geometry::AngleEnclosure min_angle(IntrinsicTriangulation& t) {
   const auto& m = t.mesh();
   struct Corner {
     Index h;
-    geometry::AngleEnclosure box;
+    exact::Enclosure box;
   };
   std::vector<std::array<double, 4>> boxes(static_cast<size_t>(m.num_halfedges()), {0, 0, 0, 0});  // y_lo, y_hi, x_lo, x_hi
   {
     CGAL::Protect_FPU_rounding<true> upward;
     auto sq = [&](Index g) {
-      const Bounds b = t.squared_length_bounds(m.edge(g));
+      const exact::Enclosure b = t.squared_length_bounds(m.edge(g));
       return I(b.lo, b.hi);
     };
     for (Index h = 0; h < m.num_halfedges(); ++h) {
@@ -48,7 +48,7 @@ geometry::AngleEnclosure min_angle(IntrinsicTriangulation& t) {
   for (Index h = 0; h < m.num_halfedges(); ++h) {
     if (m.is_boundary(h)) continue;
     const auto& [ylo, yhi, xlo, xhi] = boxes[static_cast<size_t>(h)];
-    geometry::AngleEnclosure box{0, std::numbers::pi};
+    exact::Enclosure box{0, std::numbers::pi};
     if (ylo > 0) box = {(std::max)(0.0, std::atan2(ylo, xhi) * (1 - 2e-15) - 1e-322), std::atan2(yhi, xlo) * (1 + 2e-15) + 1e-322};
     if (box.hi - box.lo <= 1e-9 * box.hi) {
       least_lo = (std::min)(least_lo, box.lo);

@@ -40,7 +40,7 @@ using Protect = CGAL::Protect_FPU_rounding<true>;
 // value, so the filter does not decay along chains of flips.
 constexpr double kWide = 1e-7;
 
-Interval iv(const Bounds& b) {
+Interval iv(const exact::Enclosure& b) {
   return Interval(b.lo, b.hi);
 }
 Interval isqrt(const Interval& x) {
@@ -153,7 +153,7 @@ std::string IntrinsicTriangulation::check_invariants() const {
     const Integer& n = n_[static_cast<size_t>(e)];
     if (n.sign() < 0) return at("edge", e) + "normal coordinate " + n.to_string() + " < 0";
     if (shared(e) && n.sign() != 0) return at("edge", e) + "an input edge with normal coordinate " + n.to_string();
-    const Bounds& b = len2_[static_cast<size_t>(e)];
+    const exact::Enclosure& b = len2_[static_cast<size_t>(e)];
     if (!(b.lo <= b.hi) || !(b.hi > 0))
       return at("edge", e) + "squared length enclosure [" + std::to_string(b.lo) + ", " + std::to_string(b.hi) + "]";
     if (per_input_) {
@@ -184,7 +184,7 @@ std::string IntrinsicTriangulation::check_invariants() const {
     // lengths from the enclosures, rounded outward by a relative 2^-50
     double lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
-      const Bounds& b = len2_[static_cast<size_t>(HalfedgeMesh::edge(s[k]))];
+      const exact::Enclosure& b = len2_[static_cast<size_t>(HalfedgeMesh::edge(s[k]))];
       lo[k] = std::sqrt((std::max)(b.lo, 0.0)) * (1 - 0x1p-50);
       hi[k] = std::sqrt(b.hi) * (1 + 0x1p-50);
     }
@@ -420,7 +420,7 @@ void IntrinsicTriangulation::flip(Index e) {
 
   // Geometry of the quad before the flip: a = ij, b = jk, c = ki, d = il, f = lj.
   const Index ids[5] = {e, mesh_.edge(mesh_.next(h)), mesh_.edge(s2), mesh_.edge(mesh_.next(t)), mesh_.edge(t2)};
-  Bounds q[5];
+  exact::Enclosure q[5];
   for (int j = 0; j < 5; ++j) q[j] = len2_[static_cast<size_t>(ids[j])];
   std::optional<Expr> exact_new;
   {
@@ -474,10 +474,10 @@ void IntrinsicTriangulation::flip(Index e) {
   recompute_after_flip(e, q);
 }
 
-void IntrinsicTriangulation::recompute_after_flip(Index e, const Bounds q[5]) {
+void IntrinsicTriangulation::recompute_after_flip(Index e, const exact::Enclosure q[5]) {
   // |kl|² = ((c - b - d + f)² + (√h_A + √h_B)²) / (4a) with the quad laid
   // out along ij; evaluated in intervals, it is a certified filter value.
-  Bounds& out = len2_[static_cast<size_t>(e)];
+  exact::Enclosure& out = len2_[static_cast<size_t>(e)];
   {
     Protect guard;
     Interval a = iv(q[0]), b = iv(q[1]), c = iv(q[2]), d = iv(q[3]), f = iv(q[4]);
@@ -491,7 +491,7 @@ void IntrinsicTriangulation::recompute_after_flip(Index e, const Bounds q[5]) {
 
 double IntrinsicTriangulation::opposite_angle(Index h) const {
   auto mid = [this](Index g) {
-    const Bounds& b = len2_[static_cast<size_t>(HalfedgeMesh::edge(g))];
+    const exact::Enclosure& b = len2_[static_cast<size_t>(HalfedgeMesh::edge(g))];
     return 0.5 * (b.lo + b.hi);
   };
   double a = mid(h), b = mid(mesh_.next(h)), c = mid(mesh_.prev(h));

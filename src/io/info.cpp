@@ -23,7 +23,7 @@ std::string list(const std::vector<Index>& v, size_t limit = 20) {
 constexpr double kDeg = 180.0 / M_PI;
 
 // Certified degrees: widen by one ulp each way for the conversion.
-void to_degrees(const geometry::AngleEnclosure& a, double out[2]) {
+void to_degrees(const exact::Enclosure& a, double out[2]) {
   out[0] = std::nextafter(a.lo * kDeg, -1e300);
   out[1] = std::nextafter(a.hi * kDeg, 1e300);
 }
@@ -34,7 +34,7 @@ GeometryReport geometry_of(const geometry::Surface& s) {
   g.area = s.total_area().decimal(12);
   // Corner angles from double intervals (exact where those do not bound a
   // corner): two expressions per corner cost far more than the intervals.
-  const std::vector<geometry::AngleEnclosure> corners = geometry::corner_angles(s);
+  const std::vector<exact::Enclosure> corners = geometry::corner_angles(s);
   bool first = true;
   for (Index f = 0; f < m.num_faces(); ++f) {
     Index h = m.face_halfedge(f);
@@ -57,10 +57,10 @@ GeometryReport geometry_of(const geometry::Surface& s) {
   if (!g.degenerate_faces.empty()) return g;  // angles at a zero-area face are undefined
   double lo = 0, hi = 0;
   const std::vector<geometry::Curvature> curvature = geometry::classify_vertices(s);
-  const std::vector<geometry::AngleEnclosure> cones = geometry::cone_angles(s, corners);
+  const std::vector<exact::Enclosure> cones = geometry::cone_angles(s, corners);
   for (Index v = 0; v < m.num_vertices(); ++v) {
     if (m.vertex_halfedge(v) == mesh::kNone) continue;
-    const geometry::AngleEnclosure& a = cones[static_cast<size_t>(v)];
+    const exact::Enclosure& a = cones[static_cast<size_t>(v)];
     if (g.min_cone_vertex == mesh::kNone || a.mid() < lo) lo = a.mid(), g.min_cone_vertex = v;
     if (g.max_cone_vertex == mesh::kNone || a.mid() > hi) hi = a.mid(), g.max_cone_vertex = v;
     switch (curvature[static_cast<size_t>(v)]) {

@@ -11,6 +11,7 @@ namespace systole::exact {
 /// Certified double bounds [lo, hi].
 struct Enclosure {
   double lo = 0, hi = 0;
+  double mid() const { return 0.5 * (lo + hi); }
 };
 
 /// Enclosure of x itself, at least `bits` of relative accuracy when possible.

@@ -12,35 +12,32 @@
 #include <string>
 #include <vector>
 
+#include "systole/exact/real_functions.hpp"
 #include "systole/geometry/surface.hpp"
 
 namespace systole::geometry {
 
-struct AngleEnclosure {
-  double lo = 0, hi = 0;  // certified bounds, radians
-  double mid() const { return 0.5 * (lo + hi); }
-};
-
+// Angles are certified enclosures (exact::Enclosure) in radians.
 /// Angle at the corner where halfedge h starts (between h and prev(h)).
-AngleEnclosure corner_angle(const Surface& s, Index h);
+exact::Enclosure corner_angle(const Surface& s, Index h);
 /// Sum of corner angles at v.
-AngleEnclosure cone_angle(const Surface& s, Index v);
+exact::Enclosure cone_angle(const Surface& s, Index v);
 /// corner_angle of every corner, by halfedge (boundary halfedges: {0, 0};
 /// corners of zero-area faces, where the angle is undefined: NaN), for
 /// reports over a whole surface: enclosed from double intervals of the
 /// squared lengths (width about 2e-12) where they bound the corner, else as
 /// corner_angle. No expression is built for the common case.
-std::vector<AngleEnclosure> corner_angles(const Surface& s);
+std::vector<exact::Enclosure> corner_angles(const Surface& s);
 /// The smallest corner angle, certified: [least lower bound, least upper
 /// bound] over corner_angles (0 when a face has zero area; +inf without faces).
-AngleEnclosure smallest_corner_angle(const Surface& s, const std::vector<AngleEnclosure>& corners);
+exact::Enclosure smallest_corner_angle(const Surface& s, const std::vector<exact::Enclosure>& corners);
 /// An enclosure in degrees, widened for the conversion.
-std::array<double, 2> degrees(const AngleEnclosure& a);
+std::array<double, 2> degrees(const exact::Enclosure& a);
 /// Degrees for people: "45" when the whole enclosure rounds to those 6
 /// significant digits, else "[lo, hi]", each rounded outward.
-std::string degrees_text(const AngleEnclosure& a);
+std::string degrees_text(const exact::Enclosure& a);
 /// cone_angle of every vertex from corner_angles (certified sums).
-std::vector<AngleEnclosure> cone_angles(const Surface& s, const std::vector<AngleEnclosure>& corners);
+std::vector<exact::Enclosure> cone_angles(const Surface& s, const std::vector<exact::Enclosure>& corners);
 
 enum class Curvature { kFlat, kPositive, kNegative };
 /// Exact classification of the cone angle at v against 2π (interior) or π

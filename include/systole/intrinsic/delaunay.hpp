@@ -23,7 +23,7 @@ struct DelaunayStats {
   std::uint64_t edges_tested = 0;
   /// Smallest corner angle before and after, certified (radians; see
   /// geometry::degrees_text).
-  geometry::AngleEnclosure min_angle_before, min_angle_after;
+  exact::Enclosure min_angle_before, min_angle_after;
   double seconds = 0;
 };
 
@@ -36,6 +36,6 @@ DelaunayStats flip_to_delaunay(IntrinsicTriangulation& t, const std::function<vo
 bool is_delaunay(IntrinsicTriangulation& t, Index* offending = nullptr);
 
 /// Smallest corner angle, certified (computes every exact length).
-geometry::AngleEnclosure min_angle(IntrinsicTriangulation& t);
+exact::Enclosure min_angle(IntrinsicTriangulation& t);
 
 }  // namespace systole::intrinsic

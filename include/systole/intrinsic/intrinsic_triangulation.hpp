@@ -31,6 +31,7 @@
 
 #include "systole/exact/expr.hpp"
 #include "systole/exact/integer.hpp"
+#include "systole/exact/real_functions.hpp"
 #include "systole/geometry/surface.hpp"
 
 namespace systole::intrinsic {
@@ -62,11 +63,6 @@ struct FlipCounts {
   bool shared = false;
 };
 FlipCounts flip_counts(const CornerCounts& A, const CornerCounts& B, bool diagonal_shared);
-
-/// Certified double enclosure [lo, hi].
-struct Bounds {
-  double lo = 0, hi = 0;
-};
 
 class IntrinsicTriangulation {
  public:
@@ -101,7 +97,7 @@ class IntrinsicTriangulation {
   bool has_crossings_per_input_edge() const { return per_input_ != nullptr; }
 
   /// Certified enclosure of the squared length of e.
-  Bounds squared_length_bounds(Index e) const { return len2_[static_cast<size_t>(e)]; }
+  exact::Enclosure squared_length_bounds(Index e) const { return len2_[static_cast<size_t>(e)]; }
   /// Exact squared length of e (made and cached on first use).
   const Expr& exact_squared_length(Index e) const;
   /// Whether the exact value is already known.
@@ -181,7 +177,7 @@ class IntrinsicTriangulation {
   /// the vertex it starts from; returns that input halfedge.
   Index walk_to_origin(Index s, std::int64_t p) const;
   void tighten(Index e);
-  void recompute_after_flip(Index e, const Bounds q[5]);
+  void recompute_after_flip(Index e, const exact::Enclosure q[5]);
   void update_per_input(Index e, const Integer& n_total);
   /// Sign of the sum of two cotangents in the quadrilateral of e: which = 0
   /// the corners opposite e (Delaunay), 1 the two corners at origin(2e),
@@ -193,7 +189,7 @@ class IntrinsicTriangulation {
   std::vector<Integer> n_;
   std::vector<char> shared_;
   std::vector<std::int32_t> round_;
-  std::vector<Bounds> len2_;
+  std::vector<exact::Enclosure> len2_;
   mutable std::vector<std::optional<Expr>> exact_;  // a cache
   std::vector<std::int32_t> in_offset_;             // CSR: input outgoing halfedges per vertex
   std::vector<Index> in_out_;
