@@ -24,6 +24,8 @@ add_library(systole
   mesh/gluing.cpp
   intrinsic/intrinsic_triangulation.cpp
   intrinsic/delaunay.cpp
+  topology/tree_cotree.cpp
+  topology/curve_topology.cpp
   intrinsic/tracing.cpp
   intrinsic/common_subdivision.cpp
   geodesic/engine_run.cpp
