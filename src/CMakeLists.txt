@@ -26,6 +26,7 @@ add_library(systole
   intrinsic/delaunay.cpp
   topology/tree_cotree.cpp
   topology/curve_topology.cpp
+  topology/graph_cycles.cpp
   intrinsic/tracing.cpp
   intrinsic/common_subdivision.cpp
   geodesic/engine_run.cpp

@@ -48,8 +48,9 @@ target_compile_definitions(systole_tests PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOL
 target_compile_options(systole_tests PRIVATE ${SYSTOLE_WARNINGS})
 # The CGAL comparison lives in its own executable: CGAL's headers are heavy,
 # and only this file pays for them (GPL CGAL packages stay out of the library).
-add_executable(systole_tests_cgal test_geodesic_cgal.cpp)
+add_executable(systole_tests_cgal test_geodesic_cgal.cpp topology/test_graph_cycles_cgal.cpp)
 target_link_libraries(systole_tests_cgal PRIVATE systole GTest::gtest GTest::gtest_main)
+target_include_directories(systole_tests_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(systole_tests_cgal PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR})
 target_compile_definitions(systole_tests_cgal PRIVATE SYSTOLE_SHARED_MESHES="${SYSTOLE_SHARED_MESHES}")
 

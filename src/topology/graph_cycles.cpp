@@ -1,0 +1,437 @@
+// Shortest nontrivial cycles of the edge graph (topology/graph_cycles.hpp).
+#include "systole/topology/graph_cycles.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <queue>
+#include <thread>
+
+#include "systole/errors.hpp"
+#include "systole/exact/predicates.hpp"
+#include "systole/exact/real_functions.hpp"
+
+namespace systole::topology {
+
+const char* to_string(Nontrivial k) { return k == Nontrivial::kNoncontractible ? "noncontractible" : "nonseparating"; }
+
+namespace {
+
+using mesh::HalfedgeMesh;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double down(double x) { return std::nextafter(x, -kInf); }
+double up(double x) { return std::nextafter(x, kInf); }
+
+// Expressions share reference counts that are not atomic: every expression
+// a worker makes, copies or drops is made under this lock.
+std::mutex g_exact;
+
+// What every basepoint's search reads: the graph, the edge lengths as
+// certified intervals, the components and the holes.
+struct Graph {
+  const geometry::Surface& s;
+  const HalfedgeMesh& m;
+  bool unweighted;
+  std::vector<double> len_lo, len_hi;  // by edge
+  std::vector<int> vcomp;              // by vertex
+  std::vector<int> hole;               // by halfedge: its boundary loop, or -1
+  int holes = 0;
+  std::vector<std::vector<Index>> hole_edges;  // by boundary loop
+  std::vector<std::vector<Index>> comp_edges, comp_faces;
+  std::vector<Expr> length;  // by edge, exact (made on first use, under the lock)
+  std::vector<char> have_length;
+
+  Graph(const geometry::Surface& surface, bool unit) : s(surface), m(surface.mesh()), unweighted(unit) {
+    const Index E = m.num_edges();
+    len_lo.resize(static_cast<size_t>(E)), len_hi.resize(static_cast<size_t>(E));
+    for (Index e = 0; e < E; ++e) {
+      if (unweighted) {
+        len_lo[static_cast<size_t>(e)] = len_hi[static_cast<size_t>(e)] = 1;
+        continue;
+      }
+      const exact::Enclosure& q = s.squared_length_bounds(e);
+      if (!(q.hi > 0)) throw UnsupportedSurface("edge " + std::to_string(e) + " has length 0: graph cycles need edges of positive length");
+      len_lo[static_cast<size_t>(e)] = (std::max)(0.0, down(std::sqrt(q.lo)));
+      len_hi[static_cast<size_t>(e)] = up(std::sqrt(q.hi));
+    }
+    vcomp.assign(static_cast<size_t>(m.num_vertices()), -1);
+    int comps = 0;
+    std::vector<Index> queue, out;
+    for (Index r = 0; r < m.num_vertices(); ++r) {
+      if (vcomp[static_cast<size_t>(r)] >= 0) continue;
+      if (m.vertex_halfedge(r) == mesh::kNone) throw UnsupportedSurface("vertex " + std::to_string(r) + " is isolated (in no face)");
+      vcomp[static_cast<size_t>(r)] = comps;
+      queue.assign(1, r);
+      for (size_t i = 0; i < queue.size(); ++i) {
+        m.outgoing(queue[i], out);
+        for (Index h : out)
+          if (vcomp[static_cast<size_t>(m.tip(h))] < 0) vcomp[static_cast<size_t>(m.tip(h))] = comps, queue.push_back(m.tip(h));
+      }
+      ++comps;
+    }
+    comp_edges.resize(static_cast<size_t>(comps)), comp_faces.resize(static_cast<size_t>(comps));
+    for (Index e = 0; e < E; ++e) comp_edges[static_cast<size_t>(vcomp[static_cast<size_t>(m.origin(2 * e))])].push_back(e);
+    for (Index f = 0; f < m.num_faces(); ++f) comp_faces[static_cast<size_t>(vcomp[static_cast<size_t>(m.origin(m.face_halfedge(f)))])].push_back(f);
+    hole.assign(static_cast<size_t>(m.num_halfedges()), -1);
+    for (Index h = 0; h < m.num_halfedges(); ++h) {
+      if (!m.is_boundary(h) || hole[static_cast<size_t>(h)] >= 0) continue;
+      hole_edges.emplace_back();
+      for (Index g = h; hole[static_cast<size_t>(g)] < 0; g = m.next(g)) hole[static_cast<size_t>(g)] = holes, hole_edges.back().push_back(HalfedgeMesh::edge(g));
+      ++holes;
+    }
+    length.resize(static_cast<size_t>(E));
+    have_length.assign(static_cast<size_t>(E), 0);
+  }
+  // (under g_exact)
+  const Expr& exact_length(Index e) {
+    Expr& x = length[static_cast<size_t>(e)];
+    if (!have_length[static_cast<size_t>(e)]) x = unweighted ? Expr(1) : s.length(e), have_length[static_cast<size_t>(e)] = 1;
+    return x;
+  }
+  // The dual node across halfedge h from face(twin h)... the node of h's side: its face, or its hole.
+  Index node_of(Index h) const { return m.is_boundary(h) ? m.num_faces() + hole[static_cast<size_t>(h)] : m.face(h); }
+};
+
+struct Candidate {
+  bool found = false;
+  double lo = kInf, hi = kInf;  // the cycle's length
+  Index basepoint = mesh::kNone, edge = mesh::kNone;
+  std::vector<Index> walk;
+  bool separating = false;
+};
+
+// One worker's arrays, reused from basepoint to basepoint.
+struct Search {
+  Graph& g;
+  Nontrivial kind;
+  std::vector<double> lo, hi;
+  std::vector<Index> parent;
+  std::vector<char> expanded;
+  std::vector<int> deg;           // by dual node
+  std::vector<char> in_core;      // by edge: its dual is in the 2-core
+  std::vector<char> bridge;       // by edge
+  std::vector<char> node_alive;   // by dual node
+  std::vector<int> disc, low;     // Tarjan, by dual node
+  std::size_t reached = 0, exact_comparisons = 0;
+  using Entry = std::pair<double, Index>;
+
+  Search(Graph& graph, Nontrivial k) : g(graph), kind(k) {
+    const size_t V = static_cast<size_t>(g.m.num_vertices()), N = static_cast<size_t>(g.m.num_faces() + g.holes);
+    lo.assign(V, kInf), hi.assign(V, kInf), parent.assign(V, mesh::kNone), expanded.assign(V, 0);
+    deg.assign(N, 0), node_alive.assign(N, 0), disc.assign(N, -1), low.assign(N, 0);
+    in_core.assign(static_cast<size_t>(g.m.num_edges()), 0), bridge.assign(static_cast<size_t>(g.m.num_edges()), 0);
+  }
+
+  // Exact length of the tree path root → v (under g_exact).
+  Expr path_length(Index v) {
+    Expr sum(0);
+    for (Index h = parent[static_cast<size_t>(v)]; h != mesh::kNone; h = parent[static_cast<size_t>(g.m.origin(h))]) sum += g.exact_length(HalfedgeMesh::edge(h));
+    return sum;
+  }
+
+  void tree(Index x, double radius) {
+    const HalfedgeMesh& m = g.m;
+    const int c = g.vcomp[static_cast<size_t>(x)];
+    for (Index e : g.comp_edges[static_cast<size_t>(c)])
+      for (Index v : {m.origin(2 * e), m.tip(2 * e)})
+        lo[static_cast<size_t>(v)] = hi[static_cast<size_t>(v)] = kInf, parent[static_cast<size_t>(v)] = mesh::kNone, expanded[static_cast<size_t>(v)] = 0;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+    lo[static_cast<size_t>(x)] = hi[static_cast<size_t>(x)] = 0;
+    heap.push({0, x});
+    std::vector<Index> out;
+    while (!heap.empty()) {
+      const auto [key, u] = heap.top();
+      heap.pop();
+      if (key != lo[static_cast<size_t>(u)]) continue;  // a stale entry
+      if (key > radius) break;
+      if (!expanded[static_cast<size_t>(u)]) ++reached;
+      expanded[static_cast<size_t>(u)] = 1;
+      m.outgoing(u, out);
+      for (Index h : out) {
+        const Index v = m.tip(h), e = HalfedgeMesh::edge(h);
+        if (parent[static_cast<size_t>(v)] == h) continue;
+        const double clo = down(lo[static_cast<size_t>(u)] + g.len_lo[static_cast<size_t>(e)]);
+        const double chi = up(hi[static_cast<size_t>(u)] + g.len_hi[static_cast<size_t>(e)]);
+        bool better = chi < lo[static_cast<size_t>(v)];
+        if (!better && clo <= hi[static_cast<size_t>(v)] && v != x) {
+          // The intervals overlap: the two paths compared exactly (ties keep the first).
+          std::lock_guard<std::mutex> lock(g_exact);
+          ++exact_comparisons;
+          const Expr a = path_length(u) + g.exact_length(e), b = path_length(v);
+          better = exact::compare(a, b) < 0;
+        }
+        if (!better) continue;
+        lo[static_cast<size_t>(v)] = clo, hi[static_cast<size_t>(v)] = chi, parent[static_cast<size_t>(v)] = h;
+        heap.push({clo, v});
+      }
+    }
+    // Beyond the radius the tree only has to span: breadth first from what it holds.
+    std::vector<Index> queue;
+    for (Index e : g.comp_edges[static_cast<size_t>(c)])
+      for (Index v : {m.origin(2 * e), m.tip(2 * e)})
+        if (lo[static_cast<size_t>(v)] < kInf && !(v == x && queue.size() > 0)) queue.push_back(v);
+    std::sort(queue.begin(), queue.end());
+    queue.erase(std::unique(queue.begin(), queue.end()), queue.end());
+    for (size_t i = 0; i < queue.size(); ++i) {
+      m.outgoing(queue[i], out);
+      for (Index h : out) {
+        const Index v = m.tip(h);
+        if (v == x || parent[static_cast<size_t>(v)] != mesh::kNone) continue;
+        parent[static_cast<size_t>(v)] = h;
+        queue.push_back(v);
+      }
+    }
+  }
+
+  bool in_tree(Index e) const {
+    const Index h = HalfedgeMesh::halfedge(e);
+    return parent[static_cast<size_t>(g.m.tip(h))] == h || parent[static_cast<size_t>(g.m.origin(h))] == HalfedgeMesh::twin(h);
+  }
+
+  // R*: the 2-core of the dual graph of the edges not in T (faces of degree
+  // one peeled off repeatedly; the holes are never peeled: a loop round one
+  // is not contractible).
+  void reduce(int c) {
+    const HalfedgeMesh& m = g.m;
+    std::vector<Index> faces = g.comp_faces[static_cast<size_t>(c)];
+    for (Index f : faces) deg[static_cast<size_t>(f)] = 0, node_alive[static_cast<size_t>(f)] = 1;
+    for (Index e : g.comp_edges[static_cast<size_t>(c)]) {
+      const bool dual = !in_tree(e);
+      in_core[static_cast<size_t>(e)] = dual;
+      if (!dual) continue;
+      ++deg[static_cast<size_t>(g.node_of(2 * e))];
+      ++deg[static_cast<size_t>(g.node_of(2 * e + 1))];
+    }
+    std::vector<Index> leaves;
+    for (Index f : faces)
+      if (deg[static_cast<size_t>(f)] == 1) leaves.push_back(f);
+    while (!leaves.empty()) {
+      const Index f = leaves.back();
+      leaves.pop_back();
+      if (!node_alive[static_cast<size_t>(f)] || deg[static_cast<size_t>(f)] != 1) continue;
+      node_alive[static_cast<size_t>(f)] = 0;
+      Index h = m.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = m.next(h)) {
+        const Index e = HalfedgeMesh::edge(h);
+        if (!in_core[static_cast<size_t>(e)]) continue;
+        in_core[static_cast<size_t>(e)] = 0;
+        --deg[static_cast<size_t>(f)];
+        const Index other = g.node_of(HalfedgeMesh::twin(h));
+        --deg[static_cast<size_t>(other)];
+        if (other < m.num_faces() && deg[static_cast<size_t>(other)] == 1) leaves.push_back(other);
+        break;
+      }
+    }
+  }
+
+  // Bridges of R* (Tarjan's low points, iteratively; parallel edges and
+  // loops are no bridges).
+  void find_bridges(int c) {
+    const HalfedgeMesh& m = g.m;
+    std::vector<Index> nodes = g.comp_faces[static_cast<size_t>(c)];
+    for (Index e : g.comp_edges[static_cast<size_t>(c)]) bridge[static_cast<size_t>(e)] = 0;
+    for (Index f : nodes) disc[static_cast<size_t>(f)] = -1;
+    for (Index e : g.comp_edges[static_cast<size_t>(c)])
+      for (Index h : {2 * e, 2 * e + 1})
+        if (m.is_boundary(h)) disc[static_cast<size_t>(g.node_of(h))] = -1;
+    // the halfedges out of a node: a face's three, a hole's boundary halfedges
+    auto around = [&](Index node, std::vector<Index>& out) {
+      out.clear();
+      if (node < m.num_faces()) {
+        Index h = m.face_halfedge(node);
+        for (int k = 0; k < 3; ++k, h = m.next(h)) out.push_back(h);
+      } else {
+        for (Index e : g.hole_edges[static_cast<size_t>(node - m.num_faces())]) out.push_back(m.is_boundary(2 * e) ? 2 * e : 2 * e + 1);
+      }
+    };
+    int clock = 0;
+    struct Frame {
+      Index node, via;  // via: the edge it was entered by
+      std::vector<Index> out;
+      size_t i = 0;
+    };
+    std::vector<Frame> stack;
+    auto start = [&](Index node, Index via) {
+      disc[static_cast<size_t>(node)] = low[static_cast<size_t>(node)] = clock++;
+      stack.push_back({node, via, {}, 0});
+      around(node, stack.back().out);
+    };
+    std::vector<Index> roots = nodes;
+    for (int hole = 0; hole < g.holes; ++hole) roots.push_back(m.num_faces() + hole);
+    for (Index r : roots) {
+      if (r < m.num_faces() ? !node_alive[static_cast<size_t>(r)] : g.vcomp[static_cast<size_t>(m.origin(2 * g.hole_edges[static_cast<size_t>(r - m.num_faces())][0]))] != c)
+        continue;
+      if (disc[static_cast<size_t>(r)] >= 0) continue;
+      start(r, mesh::kNone);
+      while (!stack.empty()) {
+        Frame& fr = stack.back();
+        if (fr.i < fr.out.size()) {
+          const Index h = fr.out[fr.i++], e = HalfedgeMesh::edge(h);
+          if (!in_core[static_cast<size_t>(e)] || e == fr.via) continue;
+          const Index to = g.node_of(HalfedgeMesh::twin(h));
+          if (disc[static_cast<size_t>(to)] >= 0) {
+            low[static_cast<size_t>(fr.node)] = (std::min)(low[static_cast<size_t>(fr.node)], disc[static_cast<size_t>(to)]);
+          } else {
+            start(to, e);
+          }
+          continue;
+        }
+        const Index node = fr.node, via = fr.via;
+        stack.pop_back();
+        if (stack.empty()) break;
+        const Index up_node = stack.back().node;
+        low[static_cast<size_t>(up_node)] = (std::min)(low[static_cast<size_t>(up_node)], low[static_cast<size_t>(node)]);
+        if (low[static_cast<size_t>(node)] > disc[static_cast<size_t>(up_node)]) bridge[static_cast<size_t>(via)] = 1;
+      }
+    }
+  }
+
+  // The simple cycle of loop(T, e): the tree paths from u and v to their
+  // lowest common ancestor w and e, as a walk from w.
+  std::vector<Index> cycle_of(Index e) {
+    const HalfedgeMesh& m = g.m;
+    const Index u = m.origin(2 * e), v = m.tip(2 * e);
+    std::vector<Index> pu, pv;  // halfedges root → u, root → v
+    for (Index h = parent[static_cast<size_t>(u)]; h != mesh::kNone; h = parent[static_cast<size_t>(m.origin(h))]) pu.push_back(h);
+    for (Index h = parent[static_cast<size_t>(v)]; h != mesh::kNone; h = parent[static_cast<size_t>(m.origin(h))]) pv.push_back(h);
+    std::reverse(pu.begin(), pu.end()), std::reverse(pv.begin(), pv.end());
+    size_t k = 0;
+    while (k < pu.size() && k < pv.size() && pu[k] == pv[k]) ++k;
+    std::vector<Index> w(pu.begin() + static_cast<std::ptrdiff_t>(k), pu.end());
+    w.push_back(2 * e);
+    for (size_t i = pv.size(); i-- > k;) w.push_back(HalfedgeMesh::twin(pv[i]));
+    return w;
+  }
+
+  Candidate at(Index x, double radius, double best_hi) {
+    const int c = g.vcomp[static_cast<size_t>(x)];
+    tree(x, radius);
+    reduce(c);
+    if (kind == Nontrivial::kNonseparating) find_bridges(c);
+    const HalfedgeMesh& m = g.m;
+    Index best = mesh::kNone;
+    double blo = kInf, bhi = kInf;
+    for (Index e : g.comp_edges[static_cast<size_t>(c)]) {
+      if (!in_core[static_cast<size_t>(e)] || (kind == Nontrivial::kNonseparating && bridge[static_cast<size_t>(e)])) continue;
+      const Index u = m.origin(2 * e), v = m.tip(2 * e);
+      if (!expanded[static_cast<size_t>(u)] || !expanded[static_cast<size_t>(v)]) continue;
+      const double slo = down(down(lo[static_cast<size_t>(u)] + g.len_lo[static_cast<size_t>(e)]) + lo[static_cast<size_t>(v)]);
+      const double shi = up(up(hi[static_cast<size_t>(u)] + g.len_hi[static_cast<size_t>(e)]) + hi[static_cast<size_t>(v)]);
+      if (slo > best_hi) continue;
+      bool better = best == mesh::kNone || shi < blo;
+      if (!better && slo <= bhi) {
+        std::lock_guard<std::mutex> lock(g_exact);
+        ++exact_comparisons;
+        const Index bu = m.origin(2 * best), bv = m.tip(2 * best);
+        const Expr a = path_length(u) + g.exact_length(e) + path_length(v);
+        const Expr b = path_length(bu) + g.exact_length(best) + path_length(bv);
+        const int s = exact::compare(a, b);
+        better = s < 0 || (s == 0 && e < best);
+      }
+      if (better) best = e, blo = slo, bhi = shi;
+    }
+    Candidate out;
+    if (best == mesh::kNone) return out;
+    out.found = true;
+    out.basepoint = x;
+    out.edge = best;
+    out.walk = cycle_of(best);
+    out.lo = 0, out.hi = 0;
+    for (Index h : out.walk) out.lo = down(out.lo + g.len_lo[static_cast<size_t>(HalfedgeMesh::edge(h))]), out.hi = up(out.hi + g.len_hi[static_cast<size_t>(HalfedgeMesh::edge(h))]);
+    if (kind == Nontrivial::kNoncontractible) {
+      if (bridge.size()) find_bridges(c);
+      out.separating = bridge[static_cast<size_t>(best)] != 0;
+    }
+    return out;
+  }
+};
+
+// Exact length of a walk (under g_exact).
+Expr walk_length(Graph& g, const std::vector<Index>& walk) {
+  Expr sum(0);
+  for (Index h : walk) sum += g.exact_length(HalfedgeMesh::edge(h));
+  return sum;
+}
+
+// a better than b: shorter (exactly), then the lower basepoint.
+bool better(Graph& g, const Candidate& a, const Candidate& b, std::size_t& exact_comparisons) {
+  if (!a.found) return false;
+  if (!b.found) return true;
+  if (a.hi < b.lo) return true;
+  if (b.hi < a.lo) return false;
+  std::lock_guard<std::mutex> lock(g_exact);
+  ++exact_comparisons;
+  const int s = exact::compare(walk_length(g, a.walk), walk_length(g, b.walk));
+  return s < 0 || (s == 0 && a.basepoint < b.basepoint);
+}
+
+}  // namespace
+
+GraphCycle shortest_graph_cycle(const geometry::Surface& s, Nontrivial kind, const GraphCycleOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const HalfedgeMesh& m = s.mesh();
+  if (m.num_edges() == 0) throw UnsupportedSurface("the surface has no edges");
+  Graph g(s, opt.unweighted);
+  std::vector<Index> basepoints = opt.basepoints;
+  if (basepoints.empty())
+    for (Index v = 0; v < m.num_vertices(); ++v) basepoints.push_back(v);
+  for (Index v : basepoints) SYSTOLE_CHECK_ARGUMENT(v >= 0 && v < m.num_vertices(), "basepoint " + std::to_string(v) + " out of range");
+  const int threads = (std::max)(1, opt.threads);
+  std::vector<Search> searches;
+  for (int t = 0; t < threads; ++t) searches.emplace_back(g, kind);
+  Candidate best;
+  std::size_t exact_comparisons = 0, done = 0;
+  // Blocks of basepoints: within a block every search prunes at half the
+  // best length of the blocks before it, so the answer (and every tie)
+  // is the same for any number of threads.
+  const size_t block = 64 * static_cast<size_t>(threads);
+  for (size_t start = 0; start < basepoints.size();) {
+    const size_t end = start == 0 ? 1 : (std::min)(basepoints.size(), start + block);  // the first alone: an early bound
+    const double radius = opt.prune && best.found ? best.hi / 2 : kInf;
+    const double best_hi = opt.prune && best.found ? best.hi : kInf;
+    std::vector<Candidate> found(end - start);
+    auto work = [&](int t) {
+      for (size_t i = start + static_cast<size_t>(t); i < end; i += static_cast<size_t>(threads))
+        found[i - start] = searches[static_cast<size_t>(t)].at(basepoints[i], radius, best_hi);
+    };
+    if (threads == 1 || end - start == 1) {
+      work(0);
+    } else {
+      std::vector<std::thread> pool;
+      for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
+      for (auto& th : pool) th.join();
+    }
+    for (Candidate& c : found)
+      if (better(g, c, best, exact_comparisons)) best = std::move(c);
+    done = end;
+    start = end;
+    if (opt.progress) opt.progress(done, basepoints.size(), best.found ? 0.5 * (best.lo + best.hi) : kInf);
+  }
+  GraphCycle out;
+  out.stats.basepoints = basepoints.size();
+  for (const Search& sr : searches) out.stats.vertices_reached += sr.reached, exact_comparisons += sr.exact_comparisons;
+  out.stats.exact_comparisons = exact_comparisons;
+  if (best.found) {
+    out.found = true;
+    out.halfedges = best.walk;
+    out.basepoint = best.basepoint;
+    out.closing_edge = best.edge;
+    out.separating = kind == Nontrivial::kNoncontractible && best.separating;
+    std::lock_guard<std::mutex> lock(g_exact);
+    out.length = walk_length(g, best.walk);
+    const exact::Enclosure e = exact::enclose(out.length, 64);
+    out.length_lower = e.lo, out.length_upper = e.hi;
+    out.length_value = out.length.to_double();
+  }
+  {
+    std::lock_guard<std::mutex> lock(g_exact);
+    g.length.clear();  // (expressions dropped under the lock)
+  }
+  out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace systole::topology
