@@ -106,6 +106,29 @@ CurveTopology::CurveTopology(const HalfedgeMesh& m) : m_(m), tc_(topology::tree_
       succ_inv_[slot(-r[i])] = -r[(i + n - 1) % n];
     }
   }
+  make_boundary_basis();
+}
+
+void CurveTopology::make_boundary_basis() {
+  // The boundary loops' classes mod 2, reduced to echelon form (pivot, row).
+  std::vector<char> seen(static_cast<size_t>(m_.num_halfedges()), 0);
+  for (Index h = 0; h < m_.num_halfedges(); ++h) {
+    if (!m_.is_boundary(h) || seen[static_cast<size_t>(h)]) continue;
+    std::vector<Index> loop;
+    for (Index g = h; !seen[static_cast<size_t>(g)]; g = m_.next(g)) seen[static_cast<size_t>(g)] = 1, loop.push_back(g);
+    std::vector<std::uint8_t> x;
+    for (std::int64_t c : homology(loop)) x.push_back(static_cast<std::uint8_t>(c & 1));
+    for (const auto& [pivot, row] : boundary_basis_)
+      if (x[pivot])
+        for (size_t k = 0; k < x.size(); ++k) x[k] ^= row[k];
+    const auto it = std::find(x.begin(), x.end(), 1);
+    if (it == x.end()) continue;
+    const size_t pivot = static_cast<size_t>(it - x.begin());
+    for (auto& [p, row] : boundary_basis_)
+      if (row[pivot])
+        for (size_t k = 0; k < x.size(); ++k) row[k] ^= x[k];
+    boundary_basis_.push_back({pivot, std::move(x)});
+  }
 }
 
 int CurveTopology::genus_at(Index v) const {
@@ -167,9 +190,13 @@ std::vector<std::int64_t> CurveTopology::homology(const std::vector<Index>& walk
 }
 
 bool CurveTopology::separating(const std::vector<Index>& walk) const {
-  for (std::int64_t c : homology(walk))
-    if (c % 2 != 0) return false;
-  return true;
+  // Null mod 2 once the holes are capped: in the span of the boundary loops' classes.
+  std::vector<std::uint8_t> x;
+  for (std::int64_t c : homology(walk)) x.push_back(static_cast<std::uint8_t>(c & 1));
+  for (const auto& [pivot, row] : boundary_basis_)
+    if (x[pivot])
+      for (size_t k = 0; k < x.size(); ++k) x[k] ^= row[k];
+  return std::all_of(x.begin(), x.end(), [](std::uint8_t b) { return b == 0; });
 }
 
 void CurveTopology::reduce_into(Word& w, std::vector<std::uint16_t>& run_r, std::vector<std::uint16_t>& run_inv, int a, int comp) const {

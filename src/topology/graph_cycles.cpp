@@ -15,15 +15,21 @@
 
 namespace systole::topology {
 
-const char* to_string(Nontrivial k) { return k == Nontrivial::kNoncontractible ? "noncontractible" : "nonseparating"; }
+const char* to_string(Nontrivial k) {
+  return k == Nontrivial::kNoncontractible ? "noncontractible" : "nonseparating";
+}
 
 namespace {
 
 using mesh::HalfedgeMesh;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double down(double x) { return std::nextafter(x, -kInf); }
-double up(double x) { return std::nextafter(x, kInf); }
+double down(double x) {
+  return std::nextafter(x, -kInf);
+}
+double up(double x) {
+  return std::nextafter(x, kInf);
+}
 
 // Expressions share reference counts that are not atomic: every expression
 // a worker makes, copies or drops is made under this lock.
@@ -74,12 +80,14 @@ struct Graph {
     }
     comp_edges.resize(static_cast<size_t>(comps)), comp_faces.resize(static_cast<size_t>(comps));
     for (Index e = 0; e < E; ++e) comp_edges[static_cast<size_t>(vcomp[static_cast<size_t>(m.origin(2 * e))])].push_back(e);
-    for (Index f = 0; f < m.num_faces(); ++f) comp_faces[static_cast<size_t>(vcomp[static_cast<size_t>(m.origin(m.face_halfedge(f)))])].push_back(f);
+    for (Index f = 0; f < m.num_faces(); ++f)
+      comp_faces[static_cast<size_t>(vcomp[static_cast<size_t>(m.origin(m.face_halfedge(f)))])].push_back(f);
     hole.assign(static_cast<size_t>(m.num_halfedges()), -1);
     for (Index h = 0; h < m.num_halfedges(); ++h) {
       if (!m.is_boundary(h) || hole[static_cast<size_t>(h)] >= 0) continue;
       hole_edges.emplace_back();
-      for (Index g = h; hole[static_cast<size_t>(g)] < 0; g = m.next(g)) hole[static_cast<size_t>(g)] = holes, hole_edges.back().push_back(HalfedgeMesh::edge(g));
+      for (Index g = h; hole[static_cast<size_t>(g)] < 0; g = m.next(g))
+        hole[static_cast<size_t>(g)] = holes, hole_edges.back().push_back(HalfedgeMesh::edge(g));
       ++holes;
     }
     length.resize(static_cast<size_t>(E));
@@ -110,11 +118,11 @@ struct Search {
   std::vector<double> lo, hi;
   std::vector<Index> parent;
   std::vector<char> expanded;
-  std::vector<int> deg;           // by dual node
-  std::vector<char> in_core;      // by edge: its dual is in the 2-core
-  std::vector<char> bridge;       // by edge
-  std::vector<char> node_alive;   // by dual node
-  std::vector<int> disc, low;     // Tarjan, by dual node
+  std::vector<int> deg;          // by dual node
+  std::vector<char> in_core;     // by edge: its dual is in the 2-core
+  std::vector<char> bridge;      // by edge
+  std::vector<char> node_alive;  // by dual node
+  std::vector<int> disc, low;    // Tarjan, by dual node
   std::size_t reached = 0, exact_comparisons = 0;
   using Entry = std::pair<double, Index>;
 
@@ -128,7 +136,8 @@ struct Search {
   // Exact length of the tree path root → v (under g_exact).
   Expr path_length(Index v) {
     Expr sum(0);
-    for (Index h = parent[static_cast<size_t>(v)]; h != mesh::kNone; h = parent[static_cast<size_t>(g.m.origin(h))]) sum += g.exact_length(HalfedgeMesh::edge(h));
+    for (Index h = parent[static_cast<size_t>(v)]; h != mesh::kNone; h = parent[static_cast<size_t>(g.m.origin(h))])
+      sum += g.exact_length(HalfedgeMesh::edge(h));
     return sum;
   }
 
@@ -137,7 +146,8 @@ struct Search {
     const int c = g.vcomp[static_cast<size_t>(x)];
     for (Index e : g.comp_edges[static_cast<size_t>(c)])
       for (Index v : {m.origin(2 * e), m.tip(2 * e)})
-        lo[static_cast<size_t>(v)] = hi[static_cast<size_t>(v)] = kInf, parent[static_cast<size_t>(v)] = mesh::kNone, expanded[static_cast<size_t>(v)] = 0;
+        lo[static_cast<size_t>(v)] = hi[static_cast<size_t>(v)] = kInf, parent[static_cast<size_t>(v)] = mesh::kNone,
+        expanded[static_cast<size_t>(v)] = 0;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
     lo[static_cast<size_t>(x)] = hi[static_cast<size_t>(x)] = 0;
     heap.push({0, x});
@@ -262,7 +272,8 @@ struct Search {
     std::vector<Index> roots = nodes;
     for (int hole = 0; hole < g.holes; ++hole) roots.push_back(m.num_faces() + hole);
     for (Index r : roots) {
-      if (r < m.num_faces() ? !node_alive[static_cast<size_t>(r)] : g.vcomp[static_cast<size_t>(m.origin(2 * g.hole_edges[static_cast<size_t>(r - m.num_faces())][0]))] != c)
+      if (r < m.num_faces() ? !node_alive[static_cast<size_t>(r)]
+                            : g.vcomp[static_cast<size_t>(m.origin(2 * g.hole_edges[static_cast<size_t>(r - m.num_faces())][0]))] != c)
         continue;
       if (disc[static_cast<size_t>(r)] >= 0) continue;
       start(r, mesh::kNone);
@@ -340,7 +351,9 @@ struct Search {
     out.edge = best;
     out.walk = cycle_of(best);
     out.lo = 0, out.hi = 0;
-    for (Index h : out.walk) out.lo = down(out.lo + g.len_lo[static_cast<size_t>(HalfedgeMesh::edge(h))]), out.hi = up(out.hi + g.len_hi[static_cast<size_t>(HalfedgeMesh::edge(h))]);
+    for (Index h : out.walk)
+      out.lo = down(out.lo + g.len_lo[static_cast<size_t>(HalfedgeMesh::edge(h))]),
+      out.hi = up(out.hi + g.len_hi[static_cast<size_t>(HalfedgeMesh::edge(h))]);
     if (kind == Nontrivial::kNoncontractible) {
       if (bridge.size()) find_bridges(c);
       out.separating = bridge[static_cast<size_t>(best)] != 0;

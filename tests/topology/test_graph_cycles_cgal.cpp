@@ -37,9 +37,11 @@ void to_cgal(const geometry::Surface& s, Twin& t) {
   }
   for (mesh::Index f = 0; f < m.num_faces(); ++f) {
     const auto c = m.face_vertices(f);
-    ASSERT_NE(t.cm.add_face(vs[static_cast<size_t>(c[0])], vs[static_cast<size_t>(c[1])], vs[static_cast<size_t>(c[2])]), CgalMesh::null_face());
+    ASSERT_NE(t.cm.add_face(vs[static_cast<size_t>(c[0])], vs[static_cast<size_t>(c[1])], vs[static_cast<size_t>(c[2])]),
+              CgalMesh::null_face());
   }
-  for (auto h : t.cm.halfedges()) t.by_ends[{static_cast<mesh::Index>(t.cm.source(h).idx()), static_cast<mesh::Index>(t.cm.target(h).idx())}] = h;
+  for (auto h : t.cm.halfedges())
+    t.by_ends[{static_cast<mesh::Index>(t.cm.source(h).idx()), static_cast<mesh::Index>(t.cm.target(h).idx())}] = h;
 }
 
 double cgal_length(const Twin& t, const SMT::Path_on_surface<CgalMesh>& p, bool unweighted) {

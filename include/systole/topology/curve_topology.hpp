@@ -45,7 +45,8 @@ class CurveTopology {
   /// Its class in H1(S; Z): one coordinate per leftover edge, in the order
   /// of tree_cotree().leftover.
   std::vector<std::int64_t> homology(const std::vector<Index>& walk) const;
-  /// Null-homologous mod 2.
+  /// Null-homologous mod 2 in the surface with its holes capped (for a
+  /// simple closed curve: cutting along it disconnects its component).
   bool separating(const std::vector<Index>& walk) const;
   /// Null-homotopic.
   bool contractible(const std::vector<Index>& walk) const;
@@ -55,6 +56,7 @@ class CurveTopology {
   // against (−) its halfedge 2e.
   using Word = std::vector<int>;
   void make_words() const;
+  void make_boundary_basis();
   void reduce_into(Word& stack, std::vector<std::uint16_t>& run_r, std::vector<std::uint16_t>& run_inv, int letter, int comp) const;
   Word reduced(const std::vector<Index>& walk) const;
   const Word& word_of_cotree(Index h) const;
@@ -67,6 +69,7 @@ class CurveTopology {
   // Dehn's algorithm: for each component's relator, the letter after each
   // letter in the relator and in its inverse (index letter + rank).
   std::vector<int> succ_, succ_inv_;
+  std::vector<std::pair<std::size_t, std::vector<std::uint8_t>>> boundary_basis_;
   mutable bool words_made_ = false;
   mutable std::vector<Word> cotree_word_;  // by face: the word of its dual-parent halfedge
 };

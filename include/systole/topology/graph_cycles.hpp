@@ -45,8 +45,8 @@ struct GraphCycle {
   bool found = false;  // false on surfaces with no nontrivial cycle (genus 0, no holes)
   /// The cycle as a closed walk of halfedges, starting at the basepoint.
   std::vector<Index> halfedges;
-  Expr length;                // exact: a sum of square roots (or the edge count)
-  double length_value = 0;    // its nearest double
+  Expr length;                                // exact: a sum of square roots (or the edge count)
+  double length_value = 0;                    // its nearest double
   double length_lower = 0, length_upper = 0;  // certified bounds
   Index basepoint = mesh::kNone;
   Index closing_edge = mesh::kNone;  // the edge e of loop(T, e)
