@@ -13,3 +13,8 @@ add_executable(bench_intrinsic bench_intrinsic.cpp)
 target_link_libraries(bench_intrinsic PRIVATE systole)
 target_include_directories(bench_intrinsic PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR})
 target_compile_definitions(bench_intrinsic PRIVATE SYSTOLE_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
+
+add_executable(bench_cycles bench_cycles.cpp)
+target_link_libraries(bench_cycles PRIVATE systole)
+target_include_directories(bench_cycles PRIVATE ${SYSTOLE_CGAL_INCLUDE_DIR})
+target_compile_definitions(bench_cycles PRIVATE SYSTOLE_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")

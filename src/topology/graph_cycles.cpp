@@ -12,6 +12,7 @@
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
 #include "systole/exact/real_functions.hpp"
+#include "systole/topology/curve_topology.hpp"
 
 namespace systole::topology {
 
@@ -31,6 +32,21 @@ double up(double x) {
   return std::nextafter(x, kInf);
 }
 
+// [lo, hi] ⊇ a + b: the rounded sum and its error (Knuth's two-sum), so an
+// exact sum (integer lengths, exact ties of a rational mesh) stays a point
+// and compares exactly without expressions.
+struct Sum {
+  double lo, hi;
+};
+Sum add(double a, double b) {
+  const double s = a + b, bb = s - a, err = (a - (s - bb)) + (b - bb);
+  if (err == 0 || !std::isfinite(s)) return {s, s};
+  return err > 0 ? Sum{s, up(s)} : Sum{down(s), s};
+}
+Sum add(Sum a, Sum b) {
+  return {add(a.lo, b.lo).lo, add(a.hi, b.hi).hi};
+}
+
 // Expressions share reference counts that are not atomic: every expression
 // a worker makes, copies or drops is made under this lock.
 std::mutex g_exact;
@@ -46,7 +62,10 @@ struct Graph {
   std::vector<int> hole;               // by halfedge: its boundary loop, or -1
   int holes = 0;
   std::vector<std::vector<Index>> hole_edges;  // by boundary loop
-  std::vector<std::vector<Index>> comp_edges, comp_faces;
+  std::vector<std::vector<Index>> comp_edges, comp_faces, comp_vertices;
+  std::vector<Index> out_start, out_he;     // every vertex's outgoing halfedges, in one array
+  std::vector<Index> node_start, node_out;  // every dual node's halfedges: a face's three, a hole's boundary ones
+  std::vector<std::vector<Index>> comp_holes;
   std::vector<Expr> length;  // by edge, exact (made on first use, under the lock)
   std::vector<char> have_length;
 
@@ -78,7 +97,15 @@ struct Graph {
       }
       ++comps;
     }
-    comp_edges.resize(static_cast<size_t>(comps)), comp_faces.resize(static_cast<size_t>(comps));
+    comp_edges.resize(static_cast<size_t>(comps)), comp_faces.resize(static_cast<size_t>(comps)),
+        comp_vertices.resize(static_cast<size_t>(comps));
+    for (Index v = 0; v < m.num_vertices(); ++v) comp_vertices[static_cast<size_t>(vcomp[static_cast<size_t>(v)])].push_back(v);
+    out_start.assign(1, 0);
+    for (Index v = 0; v < m.num_vertices(); ++v) {
+      m.outgoing(v, queue);
+      out_he.insert(out_he.end(), queue.begin(), queue.end());
+      out_start.push_back(static_cast<Index>(out_he.size()));
+    }
     for (Index e = 0; e < E; ++e) comp_edges[static_cast<size_t>(vcomp[static_cast<size_t>(m.origin(2 * e))])].push_back(e);
     for (Index f = 0; f < m.num_faces(); ++f)
       comp_faces[static_cast<size_t>(vcomp[static_cast<size_t>(m.origin(m.face_halfedge(f)))])].push_back(f);
@@ -92,6 +119,19 @@ struct Graph {
     }
     length.resize(static_cast<size_t>(E));
     have_length.assign(static_cast<size_t>(E), 0);
+    comp_holes.resize(comp_edges.size());
+    for (int k = 0; k < holes; ++k)
+      comp_holes[static_cast<size_t>(vcomp[static_cast<size_t>(m.origin(2 * hole_edges[static_cast<size_t>(k)][0]))])].push_back(k);
+    node_start.assign(1, 0);
+    for (Index f = 0; f < m.num_faces(); ++f) {
+      Index h = m.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = m.next(h)) node_out.push_back(h);
+      node_start.push_back(static_cast<Index>(node_out.size()));
+    }
+    for (int k = 0; k < holes; ++k) {
+      for (Index e : hole_edges[static_cast<size_t>(k)]) node_out.push_back(m.is_boundary(2 * e) ? 2 * e : 2 * e + 1);
+      node_start.push_back(static_cast<Index>(node_out.size()));
+    }
   }
   // (under g_exact)
   const Expr& exact_length(Index e) {
@@ -125,6 +165,12 @@ struct Search {
   std::vector<int> disc, low;    // Tarjan, by dual node
   std::size_t reached = 0, exact_comparisons = 0;
   using Entry = std::pair<double, Index>;
+  std::vector<Entry> heap;
+  std::vector<Index> touched;
+  struct Frame {
+    Index node, via, i;
+  };
+  std::vector<Frame> frames_;
 
   Search(Graph& graph, Nontrivial k) : g(graph), kind(k) {
     const size_t V = static_cast<size_t>(g.m.num_vertices()), N = static_cast<size_t>(g.m.num_faces() + g.holes);
@@ -144,29 +190,32 @@ struct Search {
   void tree(Index x, double radius) {
     const HalfedgeMesh& m = g.m;
     const int c = g.vcomp[static_cast<size_t>(x)];
-    for (Index e : g.comp_edges[static_cast<size_t>(c)])
-      for (Index v : {m.origin(2 * e), m.tip(2 * e)})
-        lo[static_cast<size_t>(v)] = hi[static_cast<size_t>(v)] = kInf, parent[static_cast<size_t>(v)] = mesh::kNone,
-        expanded[static_cast<size_t>(v)] = 0;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+    for (Index v : g.comp_vertices[static_cast<size_t>(c)])
+      lo[static_cast<size_t>(v)] = hi[static_cast<size_t>(v)] = kInf, parent[static_cast<size_t>(v)] = mesh::kNone,
+      expanded[static_cast<size_t>(v)] = 0;
+    heap.clear();
+    touched.clear();
+    auto greater = [](const Entry& a, const Entry& b) { return a > b; };
     lo[static_cast<size_t>(x)] = hi[static_cast<size_t>(x)] = 0;
-    heap.push({0, x});
-    std::vector<Index> out;
+    heap.push_back({0, x});
+    touched.push_back(x);
     while (!heap.empty()) {
-      const auto [key, u] = heap.top();
-      heap.pop();
+      std::pop_heap(heap.begin(), heap.end(), greater);
+      const auto [key, u] = heap.back();
+      heap.pop_back();
       if (key != lo[static_cast<size_t>(u)]) continue;  // a stale entry
       if (key > radius) break;
       if (!expanded[static_cast<size_t>(u)]) ++reached;
       expanded[static_cast<size_t>(u)] = 1;
-      m.outgoing(u, out);
-      for (Index h : out) {
+      for (Index k = g.out_start[static_cast<size_t>(u)]; k < g.out_start[static_cast<size_t>(u) + 1]; ++k) {
+        const Index h = g.out_he[static_cast<size_t>(k)];
         const Index v = m.tip(h), e = HalfedgeMesh::edge(h);
         if (parent[static_cast<size_t>(v)] == h) continue;
-        const double clo = down(lo[static_cast<size_t>(u)] + g.len_lo[static_cast<size_t>(e)]);
-        const double chi = up(hi[static_cast<size_t>(u)] + g.len_hi[static_cast<size_t>(e)]);
+        const double clo = add(lo[static_cast<size_t>(u)], g.len_lo[static_cast<size_t>(e)]).lo;
+        const double chi = add(hi[static_cast<size_t>(u)], g.len_hi[static_cast<size_t>(e)]).hi;
         bool better = chi < lo[static_cast<size_t>(v)];
-        if (!better && clo <= hi[static_cast<size_t>(v)] && v != x) {
+        const bool points = clo == chi && lo[static_cast<size_t>(v)] == hi[static_cast<size_t>(v)];  // (both exact: compared already)
+        if (!better && !points && clo <= hi[static_cast<size_t>(v)] && v != x) {
           // The intervals overlap: the two paths compared exactly (ties keep the first).
           std::lock_guard<std::mutex> lock(g_exact);
           ++exact_comparisons;
@@ -174,24 +223,23 @@ struct Search {
           better = exact::compare(a, b) < 0;
         }
         if (!better) continue;
+        if (lo[static_cast<size_t>(v)] == kInf) touched.push_back(v);
         lo[static_cast<size_t>(v)] = clo, hi[static_cast<size_t>(v)] = chi, parent[static_cast<size_t>(v)] = h;
-        heap.push({clo, v});
+        heap.push_back({clo, v});
+        std::push_heap(heap.begin(), heap.end(), greater);
       }
     }
-    // Beyond the radius the tree only has to span: breadth first from what it holds.
-    std::vector<Index> queue;
-    for (Index e : g.comp_edges[static_cast<size_t>(c)])
-      for (Index v : {m.origin(2 * e), m.tip(2 * e)})
-        if (lo[static_cast<size_t>(v)] < kInf && !(v == x && queue.size() > 0)) queue.push_back(v);
-    std::sort(queue.begin(), queue.end());
-    queue.erase(std::unique(queue.begin(), queue.end()), queue.end());
-    for (size_t i = 0; i < queue.size(); ++i) {
-      m.outgoing(queue[i], out);
-      for (Index h : out) {
+    // Beyond the radius the tree only has to span: breadth first from what
+    // it holds (a tree that misses a vertex would let a loop round it pass
+    // for noncontractible).
+    for (size_t i = 0; i < touched.size(); ++i) {
+      const Index u = touched[i];
+      for (Index k = g.out_start[static_cast<size_t>(u)]; k < g.out_start[static_cast<size_t>(u) + 1]; ++k) {
+        const Index h = g.out_he[static_cast<size_t>(k)];
         const Index v = m.tip(h);
         if (v == x || parent[static_cast<size_t>(v)] != mesh::kNone) continue;
         parent[static_cast<size_t>(v)] = h;
-        queue.push_back(v);
+        touched.push_back(v);
       }
     }
   }
@@ -206,7 +254,7 @@ struct Search {
   // is not contractible).
   void reduce(int c) {
     const HalfedgeMesh& m = g.m;
-    std::vector<Index> faces = g.comp_faces[static_cast<size_t>(c)];
+    const std::vector<Index>& faces = g.comp_faces[static_cast<size_t>(c)];
     for (Index f : faces) deg[static_cast<size_t>(f)] = 0, node_alive[static_cast<size_t>(f)] = 1;
     for (Index e : g.comp_edges[static_cast<size_t>(c)]) {
       const bool dual = !in_tree(e);
@@ -241,53 +289,29 @@ struct Search {
   // loops are no bridges).
   void find_bridges(int c) {
     const HalfedgeMesh& m = g.m;
-    std::vector<Index> nodes = g.comp_faces[static_cast<size_t>(c)];
     for (Index e : g.comp_edges[static_cast<size_t>(c)]) bridge[static_cast<size_t>(e)] = 0;
-    for (Index f : nodes) disc[static_cast<size_t>(f)] = -1;
-    for (Index e : g.comp_edges[static_cast<size_t>(c)])
-      for (Index h : {2 * e, 2 * e + 1})
-        if (m.is_boundary(h)) disc[static_cast<size_t>(g.node_of(h))] = -1;
-    // the halfedges out of a node: a face's three, a hole's boundary halfedges
-    auto around = [&](Index node, std::vector<Index>& out) {
-      out.clear();
-      if (node < m.num_faces()) {
-        Index h = m.face_halfedge(node);
-        for (int k = 0; k < 3; ++k, h = m.next(h)) out.push_back(h);
-      } else {
-        for (Index e : g.hole_edges[static_cast<size_t>(node - m.num_faces())]) out.push_back(m.is_boundary(2 * e) ? 2 * e : 2 * e + 1);
-      }
-    };
+    for (Index f : g.comp_faces[static_cast<size_t>(c)]) disc[static_cast<size_t>(f)] = -1;
+    for (Index hole : g.comp_holes[static_cast<size_t>(c)]) disc[static_cast<size_t>(m.num_faces() + hole)] = -1;
     int clock = 0;
-    struct Frame {
-      Index node, via;  // via: the edge it was entered by
-      std::vector<Index> out;
-      size_t i = 0;
-    };
-    std::vector<Frame> stack;
+    // (a frame: the node, the edge it was entered by, its next halfedge in Graph::node_out)
+    std::vector<Frame>& stack = frames_;
     auto start = [&](Index node, Index via) {
       disc[static_cast<size_t>(node)] = low[static_cast<size_t>(node)] = clock++;
-      stack.push_back({node, via, {}, 0});
-      around(node, stack.back().out);
+      stack.push_back({node, via, g.node_start[static_cast<size_t>(node)]});
     };
-    std::vector<Index> roots = nodes;
-    for (int hole = 0; hole < g.holes; ++hole) roots.push_back(m.num_faces() + hole);
-    for (Index r : roots) {
-      if (r < m.num_faces() ? !node_alive[static_cast<size_t>(r)]
-                            : g.vcomp[static_cast<size_t>(m.origin(2 * g.hole_edges[static_cast<size_t>(r - m.num_faces())][0]))] != c)
-        continue;
-      if (disc[static_cast<size_t>(r)] >= 0) continue;
+    auto visit = [&](Index r) {
+      if (disc[static_cast<size_t>(r)] >= 0) return;
       start(r, mesh::kNone);
       while (!stack.empty()) {
         Frame& fr = stack.back();
-        if (fr.i < fr.out.size()) {
-          const Index h = fr.out[fr.i++], e = HalfedgeMesh::edge(h);
+        if (fr.i < g.node_start[static_cast<size_t>(fr.node) + 1]) {
+          const Index h = g.node_out[static_cast<size_t>(fr.i++)], e = HalfedgeMesh::edge(h);
           if (!in_core[static_cast<size_t>(e)] || e == fr.via) continue;
           const Index to = g.node_of(HalfedgeMesh::twin(h));
-          if (disc[static_cast<size_t>(to)] >= 0) {
+          if (disc[static_cast<size_t>(to)] >= 0)
             low[static_cast<size_t>(fr.node)] = (std::min)(low[static_cast<size_t>(fr.node)], disc[static_cast<size_t>(to)]);
-          } else {
+          else
             start(to, e);
-          }
           continue;
         }
         const Index node = fr.node, via = fr.via;
@@ -297,7 +321,10 @@ struct Search {
         low[static_cast<size_t>(up_node)] = (std::min)(low[static_cast<size_t>(up_node)], low[static_cast<size_t>(node)]);
         if (low[static_cast<size_t>(node)] > disc[static_cast<size_t>(up_node)]) bridge[static_cast<size_t>(via)] = 1;
       }
-    }
+    };
+    for (Index f : g.comp_faces[static_cast<size_t>(c)])
+      if (node_alive[static_cast<size_t>(f)]) visit(f);
+    for (Index hole : g.comp_holes[static_cast<size_t>(c)]) visit(m.num_faces() + hole);
   }
 
   // The simple cycle of loop(T, e): the tree paths from u and v to their
@@ -329,11 +356,15 @@ struct Search {
       if (!in_core[static_cast<size_t>(e)] || (kind == Nontrivial::kNonseparating && bridge[static_cast<size_t>(e)])) continue;
       const Index u = m.origin(2 * e), v = m.tip(2 * e);
       if (!expanded[static_cast<size_t>(u)] || !expanded[static_cast<size_t>(v)]) continue;
-      const double slo = down(down(lo[static_cast<size_t>(u)] + g.len_lo[static_cast<size_t>(e)]) + lo[static_cast<size_t>(v)]);
-      const double shi = up(up(hi[static_cast<size_t>(u)] + g.len_hi[static_cast<size_t>(e)]) + hi[static_cast<size_t>(v)]);
+      const Sum sigma = add(add(Sum{lo[static_cast<size_t>(u)], hi[static_cast<size_t>(u)]},
+                                Sum{g.len_lo[static_cast<size_t>(e)], g.len_hi[static_cast<size_t>(e)]}),
+                            Sum{lo[static_cast<size_t>(v)], hi[static_cast<size_t>(v)]});
+      const double slo = sigma.lo, shi = sigma.hi;
       if (slo > best_hi) continue;
       bool better = best == mesh::kNone || shi < blo;
-      if (!better && slo <= bhi) {
+      if (!better && slo == shi && blo == bhi)
+        better = slo == blo && e < best;  // exact points: equal, or ordered above
+      else if (!better && slo <= bhi) {
         std::lock_guard<std::mutex> lock(g_exact);
         ++exact_comparisons;
         const Index bu = m.origin(2 * best), bv = m.tip(2 * best);
@@ -375,6 +406,7 @@ bool better(Graph& g, const Candidate& a, const Candidate& b, std::size_t& exact
   if (!b.found) return true;
   if (a.hi < b.lo) return true;
   if (b.hi < a.lo) return false;
+  if (a.lo == a.hi && b.lo == b.hi) return a.lo < b.lo || (a.lo == b.lo && a.basepoint < b.basepoint);  // exact points
   std::lock_guard<std::mutex> lock(g_exact);
   ++exact_comparisons;
   const int s = exact::compare(walk_length(g, a.walk), walk_length(g, b.walk));
@@ -432,7 +464,8 @@ GraphCycle shortest_graph_cycle(const geometry::Surface& s, Nontrivial kind, con
     out.halfedges = best.walk;
     out.basepoint = best.basepoint;
     out.closing_edge = best.edge;
-    out.separating = kind == Nontrivial::kNoncontractible && best.separating;
+    // (a nonseparating answer is so by construction; a noncontractible one may separate)
+    out.separating = kind == Nontrivial::kNoncontractible && CurveTopology(m).separating(best.walk);
     std::lock_guard<std::mutex> lock(g_exact);
     out.length = walk_length(g, best.walk);
     const exact::Enclosure e = exact::enclose(out.length, 64);
