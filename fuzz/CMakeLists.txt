@@ -15,7 +15,7 @@ endforeach()
 # The command line itself: its sources are compiled into the target.
 add_executable(fuzz_cli fuzz_cli.cpp ${PROJECT_SOURCE_DIR}/src/cli/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_support.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/out_of_memory.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_info.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_make.cpp
-  ${PROJECT_SOURCE_DIR}/src/cli/cmd_geodesic.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_delaunay.cpp)
+  ${PROJECT_SOURCE_DIR}/src/cli/cmd_geodesic.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_delaunay.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_cycles.cpp)
 target_compile_definitions(fuzz_cli PRIVATE SYSTOLE_NO_MAIN)
 target_include_directories(fuzz_cli PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
 target_link_libraries(fuzz_cli PRIVATE systole flint gmp)

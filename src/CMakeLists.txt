@@ -75,7 +75,7 @@ if(SYSTOLE_SANITIZE)
   target_link_options(systole INTERFACE -fsanitize=address,undefined)
 endif()
 
-add_executable(systole_cli cli/main.cpp cli/cli_support.cpp cli/out_of_memory.cpp cli/cmd_info.cpp cli/cmd_make.cpp cli/cmd_geodesic.cpp cli/cmd_delaunay.cpp)
+add_executable(systole_cli cli/main.cpp cli/cli_support.cpp cli/out_of_memory.cpp cli/cmd_info.cpp cli/cmd_make.cpp cli/cmd_geodesic.cpp cli/cmd_delaunay.cpp cli/cmd_cycles.cpp)
 target_link_libraries(systole_cli PRIVATE systole flint gmp)
 target_include_directories(systole_cli PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
 target_compile_options(systole_cli PRIVATE ${SYSTOLE_WARNINGS})

@@ -17,6 +17,8 @@ Runner add_distance(CLI::App& app);
 Runner add_path(CLI::App& app);
 Runner add_trace(CLI::App& app);
 Runner add_delaunay(CLI::App& app);
+Runner add_cycles(CLI::App& app);
+Runner add_check_cycle(CLI::App& app);
 
 /// The whole command line: parses argv, runs the subcommand, maps errors to
 /// exit codes (README, "Exit codes"). main() and the CLI fuzz target call it.

@@ -37,6 +37,8 @@ int systole::cli::run(int argc, char** argv) {
   reg(cli::add_path);
   reg(cli::add_trace);
   reg(cli::add_delaunay);
+  reg(cli::add_cycles);
+  reg(cli::add_check_cycle);
   // `systole help [COMMAND]`, and a named unknown command, before CLI11
   // (which would only say that a subcommand is required).
   std::string names;
