@@ -155,38 +155,58 @@ void CurveTopology::check_closed_walk(const std::vector<Index>& walk) const {
   }
 }
 
+void CurveTopology::add_class(Index h, std::vector<std::int64_t>& x) const {
+  auto below = [&](Index f, Index g) {  // face g in the dual subtree of f (g may be none)
+    return g != mesh::kNone && tin_[static_cast<size_t>(f)] <= tin_[static_cast<size_t>(g)] && tin_[static_cast<size_t>(g)] < tout_[static_cast<size_t>(f)];
+  };
+  const Index e = HalfedgeMesh::edge(h);
+  switch (tc_.part[static_cast<size_t>(e)]) {
+    case TreeCotree::kTree: break;
+    case TreeCotree::kLeftover: x[static_cast<size_t>(tc_.letter[static_cast<size_t>(e)])] += h == HalfedgeMesh::halfedge(e) ? 1 : -1; break;
+    case TreeCotree::kCotree: {
+      // [hc] = −Σ_k ([face(2e_k) below f] − [face(2e_k + 1) below f])·u_k for
+      // the child-side halfedge hc of the edge, f its face (the face
+      // relations summed over f's subtree).
+      const Index f = !m_.is_boundary(h) && tc_.dual_parent[static_cast<size_t>(m_.face(h))] == h ? m_.face(h) : m_.face(HalfedgeMesh::twin(h));
+      const int sign = tc_.dual_parent[static_cast<size_t>(f)] == h ? 1 : -1;
+      for (size_t k = 0; k < rank(); ++k) {
+        const Index l = tc_.leftover[k];
+        const int d = (below(f, m_.face(HalfedgeMesh::halfedge(l, 0))) ? 1 : 0) - (below(f, m_.face(HalfedgeMesh::halfedge(l, 1))) ? 1 : 0);
+        x[k] -= sign * d;
+      }
+      break;
+    }
+  }
+}
+
 std::vector<std::int64_t> CurveTopology::homology(const std::vector<Index>& walk) const {
   check_closed_walk(walk);
   std::vector<std::int64_t> x(rank(), 0);
-  auto below = [&](Index f, Index g) {  // face g in the dual subtree of f (g may be none)
-    return g != mesh::kNone && tin_[static_cast<size_t>(f)] <= tin_[static_cast<size_t>(g)] &&
-           tin_[static_cast<size_t>(g)] < tout_[static_cast<size_t>(f)];
-  };
-  for (Index h : walk) {
-    const Index e = HalfedgeMesh::edge(h);
-    switch (tc_.part[static_cast<size_t>(e)]) {
-      case TreeCotree::kTree: break;
-      case TreeCotree::kLeftover:
-        x[static_cast<size_t>(tc_.letter[static_cast<size_t>(e)])] += h == HalfedgeMesh::halfedge(e) ? 1 : -1;
-        break;
-      case TreeCotree::kCotree: {
-        // [hc] = −Σ_k ([face(2e_k) below f] − [face(2e_k + 1) below f])·u_k for
-        // the child-side halfedge hc of the edge, f its face (the face
-        // relations summed over f's subtree).
-        const Index f =
-            !m_.is_boundary(h) && tc_.dual_parent[static_cast<size_t>(m_.face(h))] == h ? m_.face(h) : m_.face(HalfedgeMesh::twin(h));
-        const int sign = tc_.dual_parent[static_cast<size_t>(f)] == h ? 1 : -1;
-        for (size_t k = 0; k < rank(); ++k) {
-          const Index l = tc_.leftover[k];
-          const int d =
-              (below(f, m_.face(HalfedgeMesh::halfedge(l, 0))) ? 1 : 0) - (below(f, m_.face(HalfedgeMesh::halfedge(l, 1))) ? 1 : 0);
-          x[k] -= sign * d;
-        }
-        break;
-      }
-    }
-  }
+  for (Index h : walk) add_class(h, x);
   return x;
+}
+
+std::vector<std::uint64_t> CurveTopology::edge_classes_mod2() const {
+  const size_t W = mod2_words();
+  std::vector<std::uint64_t> out(static_cast<size_t>(m_.num_edges()) * W, 0);
+  std::vector<std::int64_t> x(rank());
+  for (Index e = 0; e < m_.num_edges(); ++e) {
+    std::fill(x.begin(), x.end(), 0);
+    add_class(HalfedgeMesh::halfedge(e), x);
+    for (size_t k = 0; k < rank(); ++k)
+      if (x[k] & 1) out[static_cast<size_t>(e) * W + k / 64] |= std::uint64_t{1} << (k % 64);
+  }
+  return out;
+}
+
+bool CurveTopology::null_mod2_capped(const std::uint64_t* bits) const {
+  const size_t W = mod2_words();
+  std::vector<std::uint64_t> x(bits, bits + W);
+  for (const auto& [pivot, row] : boundary_basis_)
+    if (x[pivot / 64] >> (pivot % 64) & 1)
+      for (size_t k = 0; k < rank(); ++k)
+        if (row[k]) x[k / 64] ^= std::uint64_t{1} << (k % 64);
+  return std::all_of(x.begin(), x.end(), [](std::uint64_t w) { return w == 0; });
 }
 
 bool CurveTopology::separating(const std::vector<Index>& walk) const {

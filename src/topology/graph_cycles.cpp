@@ -2,9 +2,11 @@
 #include "systole/topology/graph_cycles.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <queue>
 #include <thread>
@@ -66,10 +68,16 @@ struct Graph {
   std::vector<Index> out_start, out_he;     // every vertex's outgoing halfedges, in one array
   std::vector<Index> node_start, node_out;  // every dual node's halfedges: a face's three, a hole's boundary ones
   std::vector<std::vector<Index>> comp_holes;
+  // Classes mod 2 of the edges against one tree-cotree of the surface: a
+  // loop's is the sum along it, so a tree's paths carry it as potentials.
+  CurveTopology topo;
+  std::size_t words;
+  std::vector<std::uint64_t> edge_bits;
   std::vector<Expr> length;  // by edge, exact (made on first use, under the lock)
   std::vector<char> have_length;
 
-  Graph(const geometry::Surface& surface, bool unit) : s(surface), m(surface.mesh()), unweighted(unit) {
+  Graph(const geometry::Surface& surface, bool unit)
+      : s(surface), m(surface.mesh()), unweighted(unit), topo(surface.mesh()), words(topo.mod2_words()), edge_bits(topo.edge_classes_mod2()) {
     const Index E = m.num_edges();
     len_lo.resize(static_cast<size_t>(E)), len_hi.resize(static_cast<size_t>(E));
     for (Index e = 0; e < E; ++e) {
@@ -139,6 +147,28 @@ struct Graph {
     if (!have_length[static_cast<size_t>(e)]) x = unweighted ? Expr(1) : s.length(e), have_length[static_cast<size_t>(e)] = 1;
     return x;
   }
+  // Sign of Σ ℓ(more) − Σ ℓ(less), exactly, with the edges both sums hold
+  // cancelled first (two ways from one root share most of their edges, and
+  // the exact test's cost grows with the radicals left). Symmetric meshes
+  // meet the same local tie at many basepoints: the signs are kept.
+  int compare_sums(std::vector<Index>& more, std::vector<Index>& less, std::size_t& count) {
+    std::sort(more.begin(), more.end()), std::sort(less.begin(), less.end());
+    std::vector<Index> a, b;
+    std::set_difference(more.begin(), more.end(), less.begin(), less.end(), std::back_inserter(a));
+    std::set_difference(less.begin(), less.end(), more.begin(), more.end(), std::back_inserter(b));
+    if (a.empty() && b.empty()) return 0;
+    std::lock_guard<std::mutex> lock(g_exact);
+    auto key = std::make_pair(a, b);
+    if (auto it = known_signs.find(key); it != known_signs.end()) return it->second;
+    ++count;
+    Expr x(0), y(0);
+    for (Index e : a) x += exact_length(e);
+    for (Index e : b) y += exact_length(e);
+    const int sign = exact::compare(x, y);
+    known_signs.emplace(std::move(key), sign);
+    return sign;
+  }
+  std::map<std::pair<std::vector<Index>, std::vector<Index>>, int> known_signs;
   // The dual node across halfedge h from face(twin h)... the node of h's side: its face, or its hole.
   Index node_of(Index h) const { return m.is_boundary(h) ? m.num_faces() + hole[static_cast<size_t>(h)] : m.face(h); }
 };
@@ -171,23 +201,37 @@ struct Search {
     Index node, via, i;
   };
   std::vector<Frame> frames_;
+  // per-basepoint marks by stamp (no clearing between basepoints)
+  std::uint32_t stamp = 0;
+  std::vector<std::uint32_t> pot_stamp, face_stamp, removed_stamp;
+  std::vector<std::uint64_t> pot, scratch;
+  std::vector<Index> chain, ball_faces, peel_queue;
+  struct Cand {
+    double lo, hi;
+    Index e;
+  };
+  std::vector<Cand> cands;
+  std::vector<Index> plus, minus;
 
   Search(Graph& graph, Nontrivial k) : g(graph), kind(k) {
     const size_t V = static_cast<size_t>(g.m.num_vertices()), N = static_cast<size_t>(g.m.num_faces() + g.holes);
     lo.assign(V, kInf), hi.assign(V, kInf), parent.assign(V, mesh::kNone), expanded.assign(V, 0);
     deg.assign(N, 0), node_alive.assign(N, 0), disc.assign(N, -1), low.assign(N, 0);
     in_core.assign(static_cast<size_t>(g.m.num_edges()), 0), bridge.assign(static_cast<size_t>(g.m.num_edges()), 0);
+    pot_stamp.assign(V, 0), face_stamp.assign(static_cast<size_t>(g.m.num_faces()), 0), removed_stamp.assign(static_cast<size_t>(g.m.num_edges()), 0);
+    pot.assign(V * g.words, 0);
   }
 
-  // Exact length of the tree path root → v (under g_exact).
-  Expr path_length(Index v) {
-    Expr sum(0);
-    for (Index h = parent[static_cast<size_t>(v)]; h != mesh::kNone; h = parent[static_cast<size_t>(g.m.origin(h))])
-      sum += g.exact_length(HalfedgeMesh::edge(h));
-    return sum;
+  // The edges of the tree path root → v, appended.
+  void path_edges(Index v, std::vector<Index>& out) {
+    for (Index h = parent[static_cast<size_t>(v)]; h != mesh::kNone; h = parent[static_cast<size_t>(g.m.origin(h))]) out.push_back(HalfedgeMesh::edge(h));
   }
+  // Sign of Σ ℓ(plus) − Σ ℓ(minus), exactly, with the edges both sums hold
+  // cancelled first (two ways from one root share most of their edges, and
+  // the exact test's cost grows with the radicals left).
+  int compare_sums(std::vector<Index>& more, std::vector<Index>& less) { return g.compare_sums(more, less, exact_comparisons); }
 
-  void tree(Index x, double radius) {
+  void grow(Index x, double radius) {
     const HalfedgeMesh& m = g.m;
     const int c = g.vcomp[static_cast<size_t>(x)];
     for (Index v : g.comp_vertices[static_cast<size_t>(c)])
@@ -217,10 +261,11 @@ struct Search {
         const bool points = clo == chi && lo[static_cast<size_t>(v)] == hi[static_cast<size_t>(v)];  // (both exact: compared already)
         if (!better && !points && clo <= hi[static_cast<size_t>(v)] && v != x) {
           // The intervals overlap: the two paths compared exactly (ties keep the first).
-          std::lock_guard<std::mutex> lock(g_exact);
-          ++exact_comparisons;
-          const Expr a = path_length(u) + g.exact_length(e), b = path_length(v);
-          better = exact::compare(a, b) < 0;
+          plus.clear(), minus.clear();
+          path_edges(u, plus);
+          plus.push_back(e);
+          path_edges(v, minus);
+          better = compare_sums(plus, minus) < 0;
         }
         if (!better) continue;
         if (lo[static_cast<size_t>(v)] == kInf) touched.push_back(v);
@@ -229,9 +274,13 @@ struct Search {
         std::push_heap(heap.begin(), heap.end(), greater);
       }
     }
-    // Beyond the radius the tree only has to span: breadth first from what
-    // it holds (a tree that misses a vertex would let a loop round it pass
-    // for noncontractible).
+  }
+
+  // Beyond the radius the tree only has to span: breadth first from what it
+  // holds (a tree that misses a vertex would let a loop round it pass for
+  // noncontractible).
+  void extend(Index x) {
+    const HalfedgeMesh& m = g.m;
     for (size_t i = 0; i < touched.size(); ++i) {
       const Index u = touched[i];
       for (Index k = g.out_start[static_cast<size_t>(u)]; k < g.out_start[static_cast<size_t>(u) + 1]; ++k) {
@@ -344,36 +393,166 @@ struct Search {
     return w;
   }
 
-  Candidate at(Index x, double radius, double best_hi) {
-    const int c = g.vcomp[static_cast<size_t>(x)];
-    tree(x, radius);
-    reduce(c);
-    if (kind == Nontrivial::kNonseparating) find_bridges(c);
+  // The class mod 2 of the tree path x → v (its potential), made on first use.
+  const std::uint64_t* potential(Index v) {
+    const size_t W = g.words;
+    if (pot_stamp[static_cast<size_t>(v)] == stamp) return &pot[static_cast<size_t>(v) * W];
+    chain.clear();
+    for (Index w = v; pot_stamp[static_cast<size_t>(w)] != stamp; w = g.m.origin(parent[static_cast<size_t>(w)])) {
+      chain.push_back(w);
+      if (parent[static_cast<size_t>(w)] == mesh::kNone) break;
+    }
+    for (size_t i = chain.size(); i-- > 0;) {
+      const Index w = chain[i], h = parent[static_cast<size_t>(w)];
+      std::uint64_t* out = &pot[static_cast<size_t>(w) * W];
+      if (h == mesh::kNone) {
+        std::fill(out, out + W, 0);
+      } else {
+        const std::uint64_t* up_pot = &pot[static_cast<size_t>(g.m.origin(h)) * W];
+        const std::uint64_t* eb = &g.edge_bits[static_cast<size_t>(HalfedgeMesh::edge(h)) * W];
+        for (size_t k = 0; k < W; ++k) out[k] = up_pot[k] ^ eb[k];
+      }
+      pot_stamp[static_cast<size_t>(w)] = stamp;
+    }
+    return &pot[static_cast<size_t>(v) * W];
+  }
+  // loop(T, e) is null mod 2 with the holes capped: separating.
+  bool loop_separating(Index e) {
+    const size_t W = g.words;
+    scratch.resize(W);
+    const std::uint64_t *a = potential(g.m.origin(2 * e)), *b = potential(g.m.tip(2 * e)), *c = &g.edge_bits[static_cast<size_t>(e) * W];
+    for (size_t k = 0; k < W; ++k) scratch[k] = a[k] ^ b[k] ^ c[k];
+    return g.topo.null_mod2_capped(scratch.data());
+  }
+
+  // Faces peeled off by the dual 2-core of the ball alone: the faces at
+  // expanded vertices, every edge not in the ball's tree counted (an edge
+  // the spanning tree may take later only lowers a degree), the faces
+  // beyond never peeled. What it peels the whole tree's R* peels too, so a
+  // loop through a peeled face is contractible.
+  void peel_ball() {
     const HalfedgeMesh& m = g.m;
+    ball_faces.clear();
+    for (Index u : touched) {
+      if (!expanded[static_cast<size_t>(u)]) continue;
+      for (Index k = g.out_start[static_cast<size_t>(u)]; k < g.out_start[static_cast<size_t>(u) + 1]; ++k) {
+        const Index h = g.out_he[static_cast<size_t>(k)];
+        if (m.is_boundary(h)) continue;
+        const Index f = m.face(h);
+        if (face_stamp[static_cast<size_t>(f)] == stamp) continue;
+        face_stamp[static_cast<size_t>(f)] = stamp;
+        ball_faces.push_back(f);
+      }
+    }
+    auto known_tree = [&](Index h) {
+      return parent[static_cast<size_t>(m.tip(h))] == h || parent[static_cast<size_t>(m.origin(h))] == HalfedgeMesh::twin(h);
+    };
+    peel_queue.clear();
+    for (Index f : ball_faces) {
+      int d = 0;
+      Index h = m.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = m.next(h)) d += known_tree(h) ? 0 : 1;
+      deg[static_cast<size_t>(f)] = d;
+      node_alive[static_cast<size_t>(f)] = 1;
+      if (d == 1) peel_queue.push_back(f);
+    }
+    while (!peel_queue.empty()) {
+      const Index f = peel_queue.back();
+      peel_queue.pop_back();
+      if (!node_alive[static_cast<size_t>(f)] || deg[static_cast<size_t>(f)] != 1) continue;
+      node_alive[static_cast<size_t>(f)] = 0;
+      Index h = m.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = m.next(h)) {
+        if (known_tree(h) || removed_stamp[static_cast<size_t>(HalfedgeMesh::edge(h))] == stamp) continue;
+        removed_stamp[static_cast<size_t>(HalfedgeMesh::edge(h))] = stamp;
+        --deg[static_cast<size_t>(f)];
+        const Index t = HalfedgeMesh::twin(h);
+        if (m.is_boundary(t)) break;
+        const Index other = m.face(t);
+        if (face_stamp[static_cast<size_t>(other)] != stamp) break;  // beyond the ball: never peeled
+        if (--deg[static_cast<size_t>(other)] == 1) peel_queue.push_back(other);
+        break;
+      }
+    }
+  }
+  bool peeled(Index e) const {
+    const HalfedgeMesh& m = g.m;
+    for (Index h : {2 * e, 2 * e + 1}) {
+      if (m.is_boundary(h)) continue;
+      const Index f = m.face(h);
+      if (face_stamp[static_cast<size_t>(f)] == stamp && !node_alive[static_cast<size_t>(f)]) return true;
+    }
+    return false;
+  }
+
+  // Whether loop(T, e) is of the kind: mod 2 classes decide nonseparating;
+  // noncontractible is decided by the ball's peeling (contractible), a
+  // nonzero class (noncontractible), or else the whole tree's R* (made once
+  // per basepoint, on demand).
+  bool of_kind(Index x, Index e, bool& whole_made) {
+    if (kind == Nontrivial::kNonseparating) return !loop_separating(e);
+    if (whole_made) return in_core[static_cast<size_t>(e)] != 0;
+    if (peeled(e)) return false;
+    if (!loop_separating(e)) return true;
+    if (!whole_made) {
+      extend(x);
+      reduce(g.vcomp[static_cast<size_t>(x)]);
+      whole_made = true;
+    }
+    return in_core[static_cast<size_t>(e)] != 0;
+  }
+
+  Candidate at(Index x, double radius, double best_hi) {
+    const HalfedgeMesh& m = g.m;
+    ++stamp;
+    grow(x, radius);
+    bool whole_made = false;
+    if (!std::isfinite(radius)) {  // every tree whole: the cut graph's classification (the brute force)
+      extend(x);
+      reduce(g.vcomp[static_cast<size_t>(x)]);
+      if (kind == Nontrivial::kNonseparating) find_bridges(g.vcomp[static_cast<size_t>(x)]);
+      whole_made = true;
+    } else {
+      peel_ball();
+    }
+    // The candidates: edges not in the tree between expanded vertices, by σ.
+    cands.clear();
+    for (Index u : touched) {
+      if (!expanded[static_cast<size_t>(u)]) continue;
+      for (Index k = g.out_start[static_cast<size_t>(u)]; k < g.out_start[static_cast<size_t>(u) + 1]; ++k) {
+        const Index h = g.out_he[static_cast<size_t>(k)];
+        if (h & 1) continue;  // each edge once, from its halfedge 2e
+        const Index v = m.tip(h), e = HalfedgeMesh::edge(h);
+        if (!expanded[static_cast<size_t>(v)] || parent[static_cast<size_t>(v)] == h || parent[static_cast<size_t>(u)] == HalfedgeMesh::twin(h)) continue;
+        const Sum sigma = add(add(Sum{lo[static_cast<size_t>(u)], hi[static_cast<size_t>(u)]}, Sum{g.len_lo[static_cast<size_t>(e)], g.len_hi[static_cast<size_t>(e)]}),
+                              Sum{lo[static_cast<size_t>(v)], hi[static_cast<size_t>(v)]});
+        if (sigma.lo > best_hi) continue;
+        cands.push_back({sigma.lo, sigma.hi, e});
+      }
+    }
+    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.lo < b.lo || (a.lo == b.lo && a.e < b.e); });
     Index best = mesh::kNone;
     double blo = kInf, bhi = kInf;
-    for (Index e : g.comp_edges[static_cast<size_t>(c)]) {
-      if (!in_core[static_cast<size_t>(e)] || (kind == Nontrivial::kNonseparating && bridge[static_cast<size_t>(e)])) continue;
-      const Index u = m.origin(2 * e), v = m.tip(2 * e);
-      if (!expanded[static_cast<size_t>(u)] || !expanded[static_cast<size_t>(v)]) continue;
-      const Sum sigma = add(add(Sum{lo[static_cast<size_t>(u)], hi[static_cast<size_t>(u)]},
-                                Sum{g.len_lo[static_cast<size_t>(e)], g.len_hi[static_cast<size_t>(e)]}),
-                            Sum{lo[static_cast<size_t>(v)], hi[static_cast<size_t>(v)]});
-      const double slo = sigma.lo, shi = sigma.hi;
-      if (slo > best_hi) continue;
-      bool better = best == mesh::kNone || shi < blo;
-      if (!better && slo == shi && blo == bhi)
-        better = slo == blo && e < best;  // exact points: equal, or ordered above
-      else if (!better && slo <= bhi) {
-        std::lock_guard<std::mutex> lock(g_exact);
-        ++exact_comparisons;
-        const Index bu = m.origin(2 * best), bv = m.tip(2 * best);
-        const Expr a = path_length(u) + g.exact_length(e) + path_length(v);
-        const Expr b = path_length(bu) + g.exact_length(best) + path_length(bv);
-        const int s = exact::compare(a, b);
-        better = s < 0 || (s == 0 && e < best);
+    for (const Cand& cd : cands) {
+      if (best != mesh::kNone && cd.lo > bhi) break;  // no later one can be shorter
+      const Index e = cd.e;
+      bool ok;
+      if (whole_made && !std::isfinite(radius))
+        ok = in_core[static_cast<size_t>(e)] && !(kind == Nontrivial::kNonseparating && bridge[static_cast<size_t>(e)]);
+      else
+        ok = of_kind(x, e, whole_made);
+      if (!ok) continue;
+      bool better = best == mesh::kNone || cd.hi < blo;
+      if (!better && cd.lo == cd.hi && blo == bhi)
+        better = cd.lo == blo && e < best;  // exact points: equal, or ordered above
+      else if (!better && cd.lo <= bhi) {
+        plus.clear(), minus.clear();
+        path_edges(m.origin(2 * e), plus), path_edges(m.tip(2 * e), plus), plus.push_back(e);
+        path_edges(m.origin(2 * best), minus), path_edges(m.tip(2 * best), minus), minus.push_back(best);
+        const int sg = compare_sums(plus, minus);
+        better = sg < 0 || (sg == 0 && e < best);
       }
-      if (better) best = e, blo = slo, bhi = shi;
+      if (better) best = e, blo = cd.lo, bhi = cd.hi;
     }
     Candidate out;
     if (best == mesh::kNone) return out;
@@ -382,12 +561,10 @@ struct Search {
     out.edge = best;
     out.walk = cycle_of(best);
     out.lo = 0, out.hi = 0;
-    for (Index h : out.walk)
-      out.lo = down(out.lo + g.len_lo[static_cast<size_t>(HalfedgeMesh::edge(h))]),
-      out.hi = up(out.hi + g.len_hi[static_cast<size_t>(HalfedgeMesh::edge(h))]);
-    if (kind == Nontrivial::kNoncontractible) {
-      if (bridge.size()) find_bridges(c);
-      out.separating = bridge[static_cast<size_t>(best)] != 0;
+    for (Index h : out.walk) {
+      const Index e = HalfedgeMesh::edge(h);
+      const Sum t = add(Sum{out.lo, out.hi}, Sum{g.len_lo[static_cast<size_t>(e)], g.len_hi[static_cast<size_t>(e)]});
+      out.lo = t.lo, out.hi = t.hi;
     }
     return out;
   }
@@ -407,9 +584,10 @@ bool better(Graph& g, const Candidate& a, const Candidate& b, std::size_t& exact
   if (a.hi < b.lo) return true;
   if (b.hi < a.lo) return false;
   if (a.lo == a.hi && b.lo == b.hi) return a.lo < b.lo || (a.lo == b.lo && a.basepoint < b.basepoint);  // exact points
-  std::lock_guard<std::mutex> lock(g_exact);
-  ++exact_comparisons;
-  const int s = exact::compare(walk_length(g, a.walk), walk_length(g, b.walk));
+  std::vector<Index> ea, eb;
+  for (Index h : a.walk) ea.push_back(HalfedgeMesh::edge(h));
+  for (Index h : b.walk) eb.push_back(HalfedgeMesh::edge(h));
+  const int s = g.compare_sums(ea, eb, exact_comparisons);
   return s < 0 || (s == 0 && a.basepoint < b.basepoint);
 }
 
@@ -465,7 +643,7 @@ GraphCycle shortest_graph_cycle(const geometry::Surface& s, Nontrivial kind, con
     out.basepoint = best.basepoint;
     out.closing_edge = best.edge;
     // (a nonseparating answer is so by construction; a noncontractible one may separate)
-    out.separating = kind == Nontrivial::kNoncontractible && CurveTopology(m).separating(best.walk);
+    out.separating = kind == Nontrivial::kNoncontractible && g.topo.separating(best.walk);
     std::lock_guard<std::mutex> lock(g_exact);
     out.length = walk_length(g, best.walk);
     const exact::Enclosure e = exact::enclose(out.length, 64);

@@ -51,10 +51,18 @@ class CurveTopology {
   /// Null-homotopic.
   bool contractible(const std::vector<Index>& walk) const;
 
+  /// For searches that sum classes along trees: every edge's class mod 2
+  /// (of its halfedge 2e; the twin's is the same), as words of 64 bits, and
+  /// whether a sum of them is null with the holes capped.
+  std::size_t mod2_words() const { return (rank() + 63) / 64; }
+  std::vector<std::uint64_t> edge_classes_mod2() const;
+  bool null_mod2_capped(const std::uint64_t* bits) const;
+
  private:
   // A word: letters ±(k + 1) for leftover edge k, traversed along (+) or
   // against (−) its halfedge 2e.
   using Word = std::vector<int>;
+  void add_class(Index h, std::vector<std::int64_t>& x) const;
   void make_words() const;
   void make_boundary_basis();
   void reduce_into(Word& stack, std::vector<std::uint16_t>& run_r, std::vector<std::uint16_t>& run_inv, int letter, int comp) const;
