@@ -201,7 +201,9 @@ std::vector<std::uint64_t> CurveTopology::edge_classes_mod2() const {
 
 bool CurveTopology::null_mod2_capped(const std::uint64_t* bits) const {
   const size_t W = mod2_words();
-  std::vector<std::uint64_t> x(bits, bits + W);
+  if (boundary_basis_.empty()) return std::all_of(bits, bits + W, [](std::uint64_t w) { return w == 0; });
+  thread_local std::vector<std::uint64_t> x;
+  x.assign(bits, bits + W);
   for (const auto& [pivot, row] : boundary_basis_)
     if (x[pivot / 64] >> (pivot % 64) & 1)
       for (size_t k = 0; k < rank(); ++k)

@@ -7,6 +7,7 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "../support/cli_run.hpp"
 
@@ -26,7 +27,17 @@ TEST(CliDocs, EveryOptionIsDocumentedWithItsCommand) {
   std::ifstream in(std::string(SYSTOLE_SOURCE_DIR) + "/docs/cli.md");
   ASSERT_TRUE(in) << "docs/cli.md is missing";
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (const std::string command : {"info", "make", "distance", "path", "trace", "delaunay"}) {
+  // every command `systole help` lists
+  const systole::test::CliRun top = run_cli("help");
+  ASSERT_EQ(top.code, 0) << top.out;
+  std::vector<std::string> commands;
+  const size_t list = top.out.find("Subcommands:");
+  ASSERT_NE(list, std::string::npos) << top.out;
+  const std::regex line("\n  ([a-z][a-z-]*) ");
+  const std::string rest = top.out.substr(list);
+  for (std::sregex_iterator it(rest.begin(), rest.end(), line), end; it != end; ++it) commands.push_back((*it)[1]);
+  EXPECT_GE(commands.size(), 8u) << top.out;
+  for (const std::string& command : commands) {
     const std::string heading = "\n## `systole " + command + "`";
     const size_t at = doc.find(heading);
     ASSERT_NE(at, std::string::npos) << "docs/cli.md has no section " << heading.substr(1);
