@@ -35,6 +35,7 @@ add_executable(systole_tests
   geodesic/test_radius_needles.cpp
   geodesic/test_winding_windows.cpp
   cli/test_docs_agree.cpp
+  cli/test_cycles_cli.cpp
   geodesic/test_delaunay_geodesics.cpp
   geodesic/test_windowed_solve.cpp
   topology/test_curve_topology.cpp
