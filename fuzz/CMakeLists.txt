@@ -21,3 +21,13 @@ target_include_directories(fuzz_cli PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTO
 target_link_libraries(fuzz_cli PRIVATE systole flint gmp)
 target_compile_options(fuzz_cli PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# Cycle files (systole check-cycle), through the same command-line sources.
+add_executable(fuzz_cycle_file fuzz_cycle_file.cpp ${PROJECT_SOURCE_DIR}/src/cli/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_support.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/out_of_memory.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_info.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_make.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/cmd_geodesic.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_delaunay.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_cycles.cpp)
+target_compile_definitions(fuzz_cycle_file PRIVATE SYSTOLE_NO_MAIN)
+target_include_directories(fuzz_cycle_file PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
+target_link_libraries(fuzz_cycle_file PRIVATE systole flint gmp)
+target_compile_options(fuzz_cycle_file PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_cycle_file PRIVATE -fsanitize=fuzzer,address,undefined)

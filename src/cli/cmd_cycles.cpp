@@ -225,7 +225,9 @@ Runner add_check_cycle(CLI::App& app) {
       if (c.contains("found") && c["found"].is_boolean() && !c["found"].get<bool>()) continue;
       std::vector<Index> walk;
       std::string problem;
-      if (c.contains("halfedges") && c["halfedges"].is_array()) {
+      if (!c.is_object()) {
+        problem = "a cycle must be an object with \"vertices\" or \"halfedges\"";
+      } else if (c.contains("halfedges") && c["halfedges"].is_array()) {
         for (const auto& h : c["halfedges"]) {
           if (!h.is_number_integer()) {
             problem = "\"halfedges\" holds a non-integer";
@@ -273,7 +275,7 @@ Runner add_check_cycle(CLI::App& app) {
         continue;
       }
       const bool contractible = topo.contractible(walk), separating = topo.separating(walk);
-      const bool unit = c.contains("weights") ? c["weights"] == "unit" : doc.contains("weights") && doc["weights"] == "unit";
+      const bool unit = c.contains("weights") ? c["weights"] == "unit" : doc.is_object() && doc.contains("weights") && doc["weights"] == "unit";
       Expr length(0);
       for (Index h : walk) length += unit ? Expr(1) : s.length(HalfedgeMesh::edge(h));
       const exact::Enclosure en = exact::enclose(length, 64);
@@ -287,7 +289,8 @@ Runner add_check_cycle(CLI::App& app) {
       std::string verdict;
       if (claim == "noncontractible" && contractible) verdict = "it is contractible, not noncontractible";
       if (claim == "nonseparating" && separating) verdict = "it is separating, not nonseparating";
-      if (c.contains("length_bounds") && c["length_bounds"].is_array() && c["length_bounds"].size() == 2) {
+      if (c.contains("length_bounds") && c["length_bounds"].is_array() && c["length_bounds"].size() == 2 && c["length_bounds"][0].is_number() &&
+          c["length_bounds"][1].is_number()) {
         const double lo = c["length_bounds"][0].get<double>(), hi = c["length_bounds"][1].get<double>();
         if (en.hi < lo || en.lo > hi) verdict += std::string(verdict.empty() ? "" : "; ") + "its length " + length.decimal(17) + " is not within the claimed bounds";
       }
