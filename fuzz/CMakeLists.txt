@@ -12,22 +12,16 @@ foreach(target off obj ply stl intrinsic expr surface_point intrinsic_delaunay g
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
 
-# The command line itself: its sources are compiled into the target.
-add_executable(fuzz_cli fuzz_cli.cpp ${PROJECT_SOURCE_DIR}/src/cli/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_support.cpp
+# The command line itself (fuzz_cli) and the cycle files check-cycle reads
+# (fuzz_cycle_file): the command-line sources are compiled into the targets.
+set(SYSTOLE_CLI_SOURCES ${PROJECT_SOURCE_DIR}/src/cli/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_support.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/out_of_memory.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_info.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_make.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/cmd_geodesic.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_delaunay.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_cycles.cpp)
-target_compile_definitions(fuzz_cli PRIVATE SYSTOLE_NO_MAIN)
-target_include_directories(fuzz_cli PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
-target_link_libraries(fuzz_cli PRIVATE systole flint gmp)
-target_compile_options(fuzz_cli PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer,address,undefined)
-
-# Cycle files (systole check-cycle), through the same command-line sources.
-add_executable(fuzz_cycle_file fuzz_cycle_file.cpp ${PROJECT_SOURCE_DIR}/src/cli/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/cli_support.cpp
-  ${PROJECT_SOURCE_DIR}/src/cli/out_of_memory.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_info.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_make.cpp
-  ${PROJECT_SOURCE_DIR}/src/cli/cmd_geodesic.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_delaunay.cpp ${PROJECT_SOURCE_DIR}/src/cli/cmd_cycles.cpp)
-target_compile_definitions(fuzz_cycle_file PRIVATE SYSTOLE_NO_MAIN)
-target_include_directories(fuzz_cycle_file PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
-target_link_libraries(fuzz_cycle_file PRIVATE systole flint gmp)
-target_compile_options(fuzz_cycle_file PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_options(fuzz_cycle_file PRIVATE -fsanitize=fuzzer,address,undefined)
+foreach(target cli cycle_file)
+  add_executable(fuzz_${target} fuzz_${target}.cpp ${SYSTOLE_CLI_SOURCES})
+  target_compile_definitions(fuzz_${target} PRIVATE SYSTOLE_NO_MAIN)
+  target_include_directories(fuzz_${target} PRIVATE ${SYSTOLE_CLI11_INCLUDE_DIR} ${SYSTOLE_JSON_INCLUDE_DIR})
+  target_link_libraries(fuzz_${target} PRIVATE systole flint gmp)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

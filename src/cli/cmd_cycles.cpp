@@ -5,9 +5,9 @@
 
 #include <chrono>
 #include <fstream>
-#include <thread>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -23,9 +23,9 @@ namespace systole::cli {
 
 namespace {
 
+using exact::Expr;
 using mesh::HalfedgeMesh;
 using mesh::Index;
-using exact::Expr;
 using topology::Nontrivial;
 
 std::vector<std::array<double, 3>> polyline_of(const geometry::Surface& s, const std::vector<Index>& walk) {
@@ -49,7 +49,9 @@ nlohmann::ordered_json homology_json(const topology::CurveTopology& t, const std
   return j;
 }
 
-std::string length_text(const Expr& x, int digits) { return x.decimal(digits); }
+std::string length_text(const Expr& x, int digits) {
+  return x.decimal(digits);
+}
 
 }  // namespace
 
@@ -65,7 +67,8 @@ Runner add_cycles(CLI::App& app) {
   sub->add_option("--kind", a->kind, "noncontractible, nonseparating or both (default both)")
       ->check(CLI::IsMember({"noncontractible", "nonseparating", "both"}));
   sub->add_flag("--unweighted", a->unweighted, "every edge of length 1 (cycles with fewest edges)");
-  sub->add_option("--threads", a->threads, "worker threads (default: every core; the answer is the same for any)")->check(CLI::Range(0, 1024));
+  sub->add_option("--threads", a->threads, "worker threads (default: every core; the answer is the same for any)")
+      ->check(CLI::Range(0, 1024));
   sub->add_flag("--no-prune", a->no_prune, "grow every basepoint's whole tree (a cross-check; the same answer)");
   sub->add_option("--digits", a->digits, "correct digits printed for lengths (default 17)")->check(CLI::Range(1, 10000));
   sub->add_option("-o,--output", a->out, "the cycle: .json (check-cycle reads it) or .obj polyline (one per kind)");
@@ -87,7 +90,8 @@ Runner add_cycles(CLI::App& app) {
       for (const std::string* o : {&a->png})
         if (!o->empty()) throw InvalidInput(*o + ": an intrinsic surface has no vertex positions to draw (nothing was computed)");
     if (!s.embedded() && !a->out.empty() && a->out.size() > 4 && a->out.substr(a->out.size() - 4) == ".obj")
-      throw InvalidInput(a->out + ": an intrinsic surface has no vertex positions for an OBJ polyline; use a .json output (nothing was computed)");
+      throw InvalidInput(a->out +
+                         ": an intrinsic surface has no vertex positions for an OBJ polyline; use a .json output (nothing was computed)");
     std::vector<Nontrivial> kinds;
     if (a->kind != "nonseparating") kinds.push_back(Nontrivial::kNoncontractible);
     if (a->kind != "noncontractible") kinds.push_back(Nontrivial::kNonseparating);
@@ -99,8 +103,8 @@ Runner add_cycles(CLI::App& app) {
     opt.progress = [&](std::size_t done, std::size_t total, double best) {
       if (!isatty(2) || std::chrono::steady_clock::now() - started < std::chrono::seconds(1)) return;
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      std::cerr << "\r  basepoints " << done << "/" << total << ", best " << best << ", about " << seconds_text(t * (static_cast<double>(total) / static_cast<double>(done) - 1))
-                << " left   " << std::flush;
+      std::cerr << "\r  basepoints " << done << "/" << total << ", best " << best << ", about "
+                << seconds_text(t * (static_cast<double>(total) / static_cast<double>(done) - 1)) << " left   " << std::flush;
     };
     exact::reset_decision_counters();
     const topology::CurveTopology topo(s.mesh());
@@ -168,16 +172,16 @@ Runner add_cycles(CLI::App& app) {
       doc["outputs"] = written;
       std::cout << doc.dump(1) << "\n";
     } else {
-      std::cout << "cycles of the edge graph of " << spec << " (genus " << topo.genus_at(0) << ", " << (a->unweighted ? "unit weights" : "exact edge lengths")
-                << ")\n";
+      std::cout << "cycles of the edge graph of " << spec << " (genus " << topo.genus_at(0) << ", "
+                << (a->unweighted ? "unit weights" : "exact edge lengths") << ")\n";
       for (size_t i = 0; i < kinds.size(); ++i) {
         const auto& c = found[i];
         if (!c.found) {
           std::cout << "  " << to_string(kinds[i]) << ": none (no " << to_string(kinds[i]) << " cycle on this surface)\n";
           continue;
         }
-        std::cout << "  " << to_string(kinds[i]) << ": length " << length_text(c.length, a->digits) << ", " << c.halfedges.size() << " edges"
-                  << (c.separating ? " (separating)" : "") << ", through vertex " << c.basepoint << "\n";
+        std::cout << "  " << to_string(kinds[i]) << ": length " << length_text(c.length, a->digits) << ", " << c.halfedges.size()
+                  << " edges" << (c.separating ? " (separating)" : "") << ", through vertex " << c.basepoint << "\n";
       }
       std::cout << "  " << cert.text() << "\n";
     }
@@ -250,8 +254,11 @@ Runner add_check_cycle(CLI::App& app) {
           int count = 0;
           for (Index h : m.outgoing(u))
             if (m.tip(h) == w) step = h, ++count;
-          if (count == 0) problem = "vertices " + std::to_string(u) + " and " + std::to_string(w) + " (steps " + std::to_string(k) + ", " + std::to_string((k + 1) % vs.size()) + ") are not joined by an edge";
-          else if (count > 1) problem = "vertices " + std::to_string(u) + " and " + std::to_string(w) + " are joined by several edges: give \"halfedges\"";
+          if (count == 0)
+            problem = "vertices " + std::to_string(u) + " and " + std::to_string(w) + " (steps " + std::to_string(k) + ", " +
+                      std::to_string((k + 1) % vs.size()) + ") are not joined by an edge";
+          else if (count > 1)
+            problem = "vertices " + std::to_string(u) + " and " + std::to_string(w) + " are joined by several edges: give \"halfedges\"";
           walk.push_back(step);
         }
       } else {
@@ -275,7 +282,8 @@ Runner add_check_cycle(CLI::App& app) {
         continue;
       }
       const bool contractible = topo.contractible(walk), separating = topo.separating(walk);
-      const bool unit = c.contains("weights") ? c["weights"] == "unit" : doc.is_object() && doc.contains("weights") && doc["weights"] == "unit";
+      const bool unit =
+          c.contains("weights") ? c["weights"] == "unit" : doc.is_object() && doc.contains("weights") && doc["weights"] == "unit";
       Expr length(0);
       for (Index h : walk) length += unit ? Expr(1) : s.length(HalfedgeMesh::edge(h));
       const exact::Enclosure en = exact::enclose(length, 64);
@@ -289,10 +297,11 @@ Runner add_check_cycle(CLI::App& app) {
       std::string verdict;
       if (claim == "noncontractible" && contractible) verdict = "it is contractible, not noncontractible";
       if (claim == "nonseparating" && separating) verdict = "it is separating, not nonseparating";
-      if (c.contains("length_bounds") && c["length_bounds"].is_array() && c["length_bounds"].size() == 2 && c["length_bounds"][0].is_number() &&
-          c["length_bounds"][1].is_number()) {
+      if (c.contains("length_bounds") && c["length_bounds"].is_array() && c["length_bounds"].size() == 2 &&
+          c["length_bounds"][0].is_number() && c["length_bounds"][1].is_number()) {
         const double lo = c["length_bounds"][0].get<double>(), hi = c["length_bounds"][1].get<double>();
-        if (en.hi < lo || en.lo > hi) verdict += std::string(verdict.empty() ? "" : "; ") + "its length " + length.decimal(17) + " is not within the claimed bounds";
+        if (en.hi < lo || en.lo > hi)
+          verdict += std::string(verdict.empty() ? "" : "; ") + "its length " + length.decimal(17) + " is not within the claimed bounds";
       }
       if (!verdict.empty()) {
         r["valid"] = false;
@@ -316,7 +325,8 @@ Runner add_check_cycle(CLI::App& app) {
           std::cout << "invalid: " << r["problem"].get<std::string>() << "\n";
           continue;
         }
-        std::cout << "closed walk of " << r["edges"].get<size_t>() << " edges, " << (r["contractible"].get<bool>() ? "contractible" : "noncontractible") << ", "
+        std::cout << "closed walk of " << r["edges"].get<size_t>() << " edges, "
+                  << (r["contractible"].get<bool>() ? "contractible" : "noncontractible") << ", "
                   << (r["separating"].get<bool>() ? "separating" : "nonseparating") << ", length " << r["length"].get<std::string>()
                   << (r["valid"].get<bool>() ? "" : " — " + r["problem"].get<std::string>()) << "\n";
       }

@@ -157,17 +157,21 @@ void CurveTopology::check_closed_walk(const std::vector<Index>& walk) const {
 
 void CurveTopology::add_class(Index h, std::vector<std::int64_t>& x) const {
   auto below = [&](Index f, Index g) {  // face g in the dual subtree of f (g may be none)
-    return g != mesh::kNone && tin_[static_cast<size_t>(f)] <= tin_[static_cast<size_t>(g)] && tin_[static_cast<size_t>(g)] < tout_[static_cast<size_t>(f)];
+    return g != mesh::kNone && tin_[static_cast<size_t>(f)] <= tin_[static_cast<size_t>(g)] &&
+           tin_[static_cast<size_t>(g)] < tout_[static_cast<size_t>(f)];
   };
   const Index e = HalfedgeMesh::edge(h);
   switch (tc_.part[static_cast<size_t>(e)]) {
     case TreeCotree::kTree: break;
-    case TreeCotree::kLeftover: x[static_cast<size_t>(tc_.letter[static_cast<size_t>(e)])] += h == HalfedgeMesh::halfedge(e) ? 1 : -1; break;
+    case TreeCotree::kLeftover:
+      x[static_cast<size_t>(tc_.letter[static_cast<size_t>(e)])] += h == HalfedgeMesh::halfedge(e) ? 1 : -1;
+      break;
     case TreeCotree::kCotree: {
       // [hc] = −Σ_k ([face(2e_k) below f] − [face(2e_k + 1) below f])·u_k for
       // the child-side halfedge hc of the edge, f its face (the face
       // relations summed over f's subtree).
-      const Index f = !m_.is_boundary(h) && tc_.dual_parent[static_cast<size_t>(m_.face(h))] == h ? m_.face(h) : m_.face(HalfedgeMesh::twin(h));
+      const Index f =
+          !m_.is_boundary(h) && tc_.dual_parent[static_cast<size_t>(m_.face(h))] == h ? m_.face(h) : m_.face(HalfedgeMesh::twin(h));
       const int sign = tc_.dual_parent[static_cast<size_t>(f)] == h ? 1 : -1;
       for (size_t k = 0; k < rank(); ++k) {
         const Index l = tc_.leftover[k];
@@ -250,6 +254,27 @@ void CurveTopology::reduce_into(Word& w, std::vector<std::uint16_t>& run_r, std:
   }
 }
 
+// Appends the word of halfedge h (its loop through the tree) to w, reduced.
+void CurveTopology::append_word(Index h, Word& w, std::vector<std::uint16_t>& ra, std::vector<std::uint16_t>& rb, int comp) const {
+  const Index e = HalfedgeMesh::edge(h);
+  switch (tc_.part[static_cast<size_t>(e)]) {
+    case TreeCotree::kTree: break;
+    case TreeCotree::kLeftover: {
+      const int k = tc_.letter[static_cast<size_t>(e)] + 1;
+      reduce_into(w, ra, rb, h == HalfedgeMesh::halfedge(e) ? k : -k, comp);
+      break;
+    }
+    case TreeCotree::kCotree:
+      if (m_.face(h) != mesh::kNone && tc_.dual_parent[static_cast<size_t>(m_.face(h))] == h) {
+        for (int a : word_of_cotree(h)) reduce_into(w, ra, rb, a, comp);
+      } else {
+        const Word& c = word_of_cotree(HalfedgeMesh::twin(h));
+        for (size_t j = c.size(); j-- > 0;) reduce_into(w, ra, rb, -c[j], comp);
+      }
+      break;
+  }
+}
+
 const CurveTopology::Word& CurveTopology::word_of_cotree(Index hc) const {
   return cotree_word_[static_cast<size_t>(m_.face(hc))];
 }
@@ -266,25 +291,7 @@ void CurveTopology::make_words() const {
     const int comp = component_[static_cast<size_t>(m_.origin(hc))];
     Word w;
     ra.clear(), rb.clear();
-    for (Index x : {HalfedgeMesh::twin(m_.prev(hc)), HalfedgeMesh::twin(m_.next(hc))}) {
-      const Index e = HalfedgeMesh::edge(x);
-      switch (tc_.part[static_cast<size_t>(e)]) {
-        case TreeCotree::kTree: break;
-        case TreeCotree::kLeftover: {
-          const int k = tc_.letter[static_cast<size_t>(e)] + 1;
-          reduce_into(w, ra, rb, x == HalfedgeMesh::halfedge(e) ? k : -k, comp);
-          break;
-        }
-        case TreeCotree::kCotree:
-          if (m_.face(x) != mesh::kNone && tc_.dual_parent[static_cast<size_t>(m_.face(x))] == x) {
-            for (int a : word_of_cotree(x)) reduce_into(w, ra, rb, a, comp);
-          } else {
-            const Word& c = word_of_cotree(HalfedgeMesh::twin(x));
-            for (size_t j = c.size(); j-- > 0;) reduce_into(w, ra, rb, -c[j], comp);
-          }
-          break;
-      }
-    }
+    for (Index x : {HalfedgeMesh::twin(m_.prev(hc)), HalfedgeMesh::twin(m_.next(hc))}) append_word(x, w, ra, rb, comp);
     cotree_word_[static_cast<size_t>(f)] = std::move(w);
   }
   words_made_ = true;
@@ -295,25 +302,7 @@ CurveTopology::Word CurveTopology::reduced(const std::vector<Index>& walk) const
   const int comp = component_[static_cast<size_t>(m_.origin(walk[0]))];
   Word w;
   std::vector<std::uint16_t> ra, rb;
-  for (Index h : walk) {
-    const Index e = HalfedgeMesh::edge(h);
-    switch (tc_.part[static_cast<size_t>(e)]) {
-      case TreeCotree::kTree: break;
-      case TreeCotree::kLeftover: {
-        const int k = tc_.letter[static_cast<size_t>(e)] + 1;
-        reduce_into(w, ra, rb, h == HalfedgeMesh::halfedge(e) ? k : -k, comp);
-        break;
-      }
-      case TreeCotree::kCotree:
-        if (m_.face(h) != mesh::kNone && tc_.dual_parent[static_cast<size_t>(m_.face(h))] == h) {
-          for (int a : word_of_cotree(h)) reduce_into(w, ra, rb, a, comp);
-        } else {
-          const Word& c = word_of_cotree(HalfedgeMesh::twin(h));
-          for (size_t j = c.size(); j-- > 0;) reduce_into(w, ra, rb, -c[j], comp);
-        }
-        break;
-    }
-  }
+  for (Index h : walk) append_word(h, w, ra, rb, comp);
   return w;
 }
 

@@ -2,9 +2,9 @@
 #include "systole/topology/graph_cycles.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -77,7 +77,12 @@ struct Graph {
   std::vector<char> have_length;
 
   Graph(const geometry::Surface& surface, bool unit)
-      : s(surface), m(surface.mesh()), unweighted(unit), topo(surface.mesh()), words(topo.mod2_words()), edge_bits(topo.edge_classes_mod2()) {
+      : s(surface),
+        m(surface.mesh()),
+        unweighted(unit),
+        topo(surface.mesh()),
+        words(topo.mod2_words()),
+        edge_bits(topo.edge_classes_mod2()) {
     const Index E = m.num_edges();
     len_lo.resize(static_cast<size_t>(E)), len_hi.resize(static_cast<size_t>(E));
     for (Index e = 0; e < E; ++e) {
@@ -218,13 +223,15 @@ struct Search {
     lo.assign(V, kInf), hi.assign(V, kInf), parent.assign(V, mesh::kNone), expanded.assign(V, 0);
     deg.assign(N, 0), node_alive.assign(N, 0), disc.assign(N, -1), low.assign(N, 0);
     in_core.assign(static_cast<size_t>(g.m.num_edges()), 0), bridge.assign(static_cast<size_t>(g.m.num_edges()), 0);
-    pot_stamp.assign(V, 0), face_stamp.assign(static_cast<size_t>(g.m.num_faces()), 0), removed_stamp.assign(static_cast<size_t>(g.m.num_edges()), 0);
+    pot_stamp.assign(V, 0), face_stamp.assign(static_cast<size_t>(g.m.num_faces()), 0),
+        removed_stamp.assign(static_cast<size_t>(g.m.num_edges()), 0);
     pot.assign(V * g.words, 0);
   }
 
   // The edges of the tree path root → v, appended.
   void path_edges(Index v, std::vector<Index>& out) {
-    for (Index h = parent[static_cast<size_t>(v)]; h != mesh::kNone; h = parent[static_cast<size_t>(g.m.origin(h))]) out.push_back(HalfedgeMesh::edge(h));
+    for (Index h = parent[static_cast<size_t>(v)]; h != mesh::kNone; h = parent[static_cast<size_t>(g.m.origin(h))])
+      out.push_back(HalfedgeMesh::edge(h));
   }
   // Sign of Σ ℓ(plus) − Σ ℓ(minus), exactly, with the edges both sums hold
   // cancelled first (two ways from one root share most of their edges, and
@@ -523,8 +530,11 @@ struct Search {
         const Index h = g.out_he[static_cast<size_t>(k)];
         if (h & 1) continue;  // each edge once, from its halfedge 2e
         const Index v = m.tip(h), e = HalfedgeMesh::edge(h);
-        if (!expanded[static_cast<size_t>(v)] || parent[static_cast<size_t>(v)] == h || parent[static_cast<size_t>(u)] == HalfedgeMesh::twin(h)) continue;
-        const Sum sigma = add(add(Sum{lo[static_cast<size_t>(u)], hi[static_cast<size_t>(u)]}, Sum{g.len_lo[static_cast<size_t>(e)], g.len_hi[static_cast<size_t>(e)]}),
+        if (!expanded[static_cast<size_t>(v)] || parent[static_cast<size_t>(v)] == h ||
+            parent[static_cast<size_t>(u)] == HalfedgeMesh::twin(h))
+          continue;
+        const Sum sigma = add(add(Sum{lo[static_cast<size_t>(u)], hi[static_cast<size_t>(u)]},
+                                  Sum{g.len_lo[static_cast<size_t>(e)], g.len_hi[static_cast<size_t>(e)]}),
                               Sum{lo[static_cast<size_t>(v)], hi[static_cast<size_t>(v)]});
         if (sigma.lo > best_hi) continue;
         cands.push_back({sigma.lo, sigma.hi, e});

@@ -14,7 +14,9 @@ using systole::test::run_cli;
 using systole::test::slurp;
 
 namespace {
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
 }  // namespace
 
 TEST(CliCycles, TheDefaultSurfaceGivesTheOctagonSide) {

@@ -66,6 +66,7 @@ class CurveTopology {
   void make_words() const;
   void make_boundary_basis();
   void reduce_into(Word& stack, std::vector<std::uint16_t>& run_r, std::vector<std::uint16_t>& run_inv, int letter, int comp) const;
+  void append_word(Index h, Word& w, std::vector<std::uint16_t>& ra, std::vector<std::uint16_t>& rb, int comp) const;
   Word reduced(const std::vector<Index>& walk) const;
   const Word& word_of_cotree(Index h) const;
 
