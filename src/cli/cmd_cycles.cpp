@@ -109,7 +109,11 @@ Runner add_cycles(CLI::App& app) {
     exact::reset_decision_counters();
     const topology::CurveTopology topo(s.mesh());
     std::vector<topology::GraphCycle> found;
-    for (Nontrivial k : kinds) found.push_back(topology::shortest_graph_cycle(s, k, opt));
+    try {
+      for (Nontrivial k : kinds) found.push_back(topology::shortest_graph_cycle(s, k, opt));
+    } catch (const UnsupportedSurface& e) {
+      throw UnsupportedSurface(spec + ": " + e.what() + " (nothing was written)");
+    }
     if (isatty(2)) std::cerr << "\r" << std::string(70, ' ') << "\r";
     Certification cert;
     cert.probabilistic = exact::decision_counters().probabilistic();

@@ -100,8 +100,11 @@ struct Graph {
     std::vector<Index> queue, out;
     for (Index r = 0; r < m.num_vertices(); ++r) {
       if (vcomp[static_cast<size_t>(r)] >= 0) continue;
-      if (m.vertex_halfedge(r) == mesh::kNone) throw UnsupportedSurface("vertex " + std::to_string(r) + " is isolated (in no face)");
       vcomp[static_cast<size_t>(r)] = comps;
+      if (m.vertex_halfedge(r) == mesh::kNone) {  // an isolated vertex: a component with no cycle
+        ++comps;
+        continue;
+      }
       queue.assign(1, r);
       for (size_t i = 0; i < queue.size(); ++i) {
         m.outgoing(queue[i], out);
@@ -612,6 +615,12 @@ GraphCycle shortest_graph_cycle(const geometry::Surface& s, Nontrivial kind, con
   if (basepoints.empty())
     for (Index v = 0; v < m.num_vertices(); ++v) basepoints.push_back(v);
   for (Index v : basepoints) SYSTOLE_CHECK_ARGUMENT(v >= 0 && v < m.num_vertices(), "basepoint " + std::to_string(v) + " out of range");
+  // (isolated vertices lie on no cycle)
+  basepoints.erase(std::remove_if(basepoints.begin(), basepoints.end(), [&](Index v) { return m.vertex_halfedge(v) == mesh::kNone; }), basepoints.end());
+  if (basepoints.empty()) {
+    GraphCycle none;
+    return none;
+  }
   const int threads = (std::max)(1, opt.threads);
   std::vector<Search> searches;
   for (int t = 0; t < threads; ++t) searches.emplace_back(g, kind);

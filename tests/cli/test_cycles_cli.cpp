@@ -80,6 +80,20 @@ TEST(CliCycles, CheckCycleRefusesWhatIsNotACycleOfItsKind) {
   EXPECT_EQ(run_cli("check-cycle " + surface + " " + (dir / "absent.json").string()).code, 3);
 }
 
+TEST(CliCycles, NonmanifoldSurfacesAreRefusedAndIsolatedVerticesIgnored) {
+  const fs::path dir = systole::test::temp_dir("cycles-bad-surfaces");
+  const fs::path nm = dir / "nonmanifold.off", iso = dir / "isolated.off";
+  write(nm, "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  write(iso, "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n3 0 1 2\n");
+  const auto r = run_cli("cycles " + nm.string() + " -o " + (dir / "c.json").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("nonmanifold"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "c.json"));
+  const auto i = run_cli("cycles " + iso.string());
+  EXPECT_EQ(i.code, 0) << i.out;
+  EXPECT_NE(i.out.find("noncontractible: none"), std::string::npos) << i.out;
+}
+
 TEST(CliCycles, BadArgumentsAreUsageErrors) {
   const fs::path dir = systole::test::temp_dir("cycles-usage");
   EXPECT_EQ(run_cli("cycles builtin:torus --kind shortest").code, 2);

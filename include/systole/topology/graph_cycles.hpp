@@ -61,8 +61,8 @@ struct GraphCycle {
 
 /// The shortest cycle of the kind on the surface's edge graph. Ties between
 /// equal lengths (decided exactly) go to the lowest basepoint, then the
-/// lowest closing edge. Throws UnsupportedSurface on a surface with
-/// isolated vertices or no edges.
+/// lowest closing edge. Isolated vertices lie on no cycle. Throws
+/// UnsupportedSurface on a surface with no edges or an edge of length 0.
 GraphCycle shortest_graph_cycle(const geometry::Surface& s, Nontrivial kind, const GraphCycleOptions& opt = {});
 
 }  // namespace systole::topology
