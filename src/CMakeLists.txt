@@ -27,6 +27,7 @@ add_library(systole
   topology/tree_cotree.cpp
   topology/curve_topology.cpp
   topology/graph_cycles.cpp
+  topology/geodesic_cycles.cpp
   intrinsic/tracing.cpp
   intrinsic/common_subdivision.cpp
   geodesic/engine_run.cpp

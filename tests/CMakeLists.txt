@@ -40,6 +40,7 @@ add_executable(systole_tests
   geodesic/test_windowed_solve.cpp
   topology/test_curve_topology.cpp
   topology/test_graph_cycles.cpp
+  topology/test_geodesic_cycles.cpp
 )
 target_include_directories(systole_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The engine's intervals rely on the FPU rounding mode (as in src/).

@@ -254,8 +254,21 @@ class Engine {
   // the origin's own shortest path, then the straight segment. Its length is
   // σ + |Q − image| / |h| (the frame is scaled by |h|).
   Path window_path(std::int32_t r, const Expr& qx, const Expr& qy);
+  // Edge walks homotopic (ends fixed) to the shortest path from the source
+  // to vertex v, and to the path through window record r up to
+  // origin(h_r): each straight stretch replaced by the left side of the
+  // strip of faces it crosses (a left child keeps that side's vertex, a
+  // right child steps along twin(prev(h)) to the apex). Vertex sources only.
+  std::vector<Index> walk_to_vertex(Index v);
+  std::vector<Index> walk_to_window(std::int32_t r);
+  // A point of frame(h) in the frame of g, a halfedge of the same face.
+  void to_sibling_frame(Index h, Index g, const Expr& x, const Expr& y, Expr& X, Expr& Y);
+  void exact_apex(Index h, Expr& cx, Expr& cy) { geo_exact_.apex_of(h, cx, cy); }
+  const Expr& exact_squared_length(Index h) { return exact_sq(h); }
 
  private:
+  // The walk of record r's chain from its root's vertex z to origin(h_r); z.
+  std::vector<Index> chain_walk(std::int32_t r, Index& z);
   // ---- data access -----------------------------------------------------------
   const Expr& exact_sq(Index h) const { return sq_exact_[static_cast<size_t>(HalfedgeMesh::edge(h))]; }
   // Exact mode: an enclosure of √h_f from the squared lengths' intervals,

@@ -48,6 +48,75 @@ auto Engine<N>::window_path(std::int32_t r, const Expr& qx, const Expr& qy) -> P
 }
 
 template <class N>
+auto Engine<N>::chain_walk(std::int32_t r, Index& z) -> std::vector<Index> {
+  std::vector<std::int32_t> chain;
+  for (std::int32_t k = r; k >= 0; k = hist_[static_cast<size_t>(k)].parent) chain.push_back(k);
+  std::reverse(chain.begin(), chain.end());
+  const std::int32_t origin = root_rec(chain[0]).origin;
+  SYSTOLE_CHECK_ARGUMENT(origin >= 0, "window record " + std::to_string(r) + " comes from a point source: walks start at vertices");
+  z = origin;
+  std::vector<Index> w;
+  const Index h1 = hist_[static_cast<size_t>(chain[0])].h;
+  w.push_back(HalfedgeMesh::twin(m_.next(HalfedgeMesh::twin(h1))));  // z to origin(h1), in the face before
+  for (size_t i = 1; i < chain.size(); ++i)
+    if (hist_[static_cast<size_t>(chain[i])].side == kRight) w.push_back(HalfedgeMesh::twin(m_.prev(hist_[static_cast<size_t>(chain[i - 1])].h)));
+  return w;
+}
+
+template <class N>
+auto Engine<N>::walk_to_vertex(Index v) -> std::vector<Index> {
+  std::vector<std::vector<Index>> pieces;  // last first
+  for (int guard = 0; guard < 10 * (m_.num_vertices() + 2); ++guard) {
+    const Provenance how = prov_[static_cast<size_t>(v)];
+    if (how.kind == Provenance::kSource || how.kind == Provenance::kNone) break;
+    SYSTOLE_CHECK_ARGUMENT(how.kind != Provenance::kFromPoint, "vertex " + std::to_string(v) + " is reached from a point source: walks start at vertices");
+    if (how.kind == Provenance::kFromVertex) {
+      pieces.push_back({HalfedgeMesh::twin(arrive_edge_[static_cast<size_t>(v)])});
+      v = how.a;
+      continue;
+    }
+    Index z;
+    std::vector<Index> w = chain_walk(how.a, z);
+    w.push_back(HalfedgeMesh::twin(m_.prev(hist_[static_cast<size_t>(how.a)].h)));  // to the apex, v
+    pieces.push_back(std::move(w));
+    v = z;
+  }
+  std::vector<Index> out;
+  for (size_t i = pieces.size(); i-- > 0;) out.insert(out.end(), pieces[i].begin(), pieces[i].end());
+  return out;
+}
+
+template <class N>
+auto Engine<N>::walk_to_window(std::int32_t r) -> std::vector<Index> {
+  Index z;
+  std::vector<Index> tail = chain_walk(r, z);
+  std::vector<Index> out = walk_to_vertex(z);
+  out.insert(out.end(), tail.begin(), tail.end());
+  return out;
+}
+
+template <class N>
+auto Engine<N>::to_sibling_frame(Index h, Index g, const Expr& x, const Expr& y, Expr& X, Expr& Y) -> void {
+  if (g == h) {
+    X = x, Y = y;
+    return;
+  }
+  ToNearest n;
+  Expr cx, cy, a, b;
+  geo_exact_.apex_of(h, cx, cy);
+  const Expr& L2 = exact_sq(h);
+  // into frame(twin(prev h)) or frame(twin(next h)), then turned by π into g's own
+  if (g == m_.prev(h))
+    geo_exact_.map_left(cx, cy, L2, x, y, a, b);
+  else {
+    SYSTOLE_CHECK_ARGUMENT(g == m_.next(h), "halfedges " + std::to_string(h) + " and " + std::to_string(g) + " are not of one face");
+    geo_exact_.map_right(cx, cy, L2, x, y, a, b);
+  }
+  X = exact_sq(g) - a;
+  Y = -b;
+}
+
+template <class N>
 auto Engine<N>::vertex_point(Index v) -> PathPoint {
   PathPoint p;
   p.kind = SurfacePoint::Kind::kVertex;
@@ -213,6 +282,10 @@ auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void {
   template auto Engine<N>::vertex_path(Index v)->Path;                                                                                     \
   template auto Engine<N>::query_path(size_t i)->Path;                                                                                     \
   template auto Engine<N>::window_path(std::int32_t r, const Expr& qx, const Expr& qy)->Path;                                              \
+  template auto Engine<N>::chain_walk(std::int32_t r, Index& z)->std::vector<Index>; \
+  template auto Engine<N>::walk_to_vertex(Index v)->std::vector<Index>; \
+  template auto Engine<N>::walk_to_window(std::int32_t r)->std::vector<Index>; \
+  template auto Engine<N>::to_sibling_frame(Index h, Index g, const Expr& x, const Expr& y, Expr& X, Expr& Y)->void; \
   template auto Engine<N>::vertex_point(Index v)->PathPoint;                                                                               \
   template auto Engine<N>::source_point(std::int32_t si)->PathPoint;                                                                       \
   template auto Engine<N>::end_point(const SurfacePoint& sp)->PathPoint;                                                                   \

@@ -55,4 +55,21 @@ Path WindowedSolve::vertex_path(mesh::Index v) {
   return engine_->vertex_path(v);
 }
 
+std::vector<mesh::Index> WindowedSolve::walk_to_window(std::int32_t record) { return engine_->walk_to_window(record); }
+std::vector<mesh::Index> WindowedSolve::walk_to_vertex(mesh::Index v) { return engine_->walk_to_vertex(v); }
+
+void WindowedSolve::to_sibling_frame(mesh::Index h, mesh::Index g, const Expr& x, const Expr& y, Expr& X, Expr& Y) {
+  engine_->to_sibling_frame(h, g, x, y, X, Y);
+}
+
+void WindowedSolve::apex(mesh::Index h, Expr& cx, Expr& cy) {
+  ToNearest n;
+  engine_->exact_apex(h, cx, cy);
+}
+
+Expr WindowedSolve::squared_length(mesh::Index h) {
+  ToNearest n;
+  return engine_->exact_squared_length(h);
+}
+
 }  // namespace systole::geodesic::engine

@@ -57,6 +57,16 @@ class WindowedSolve {
   /// frame, with its exact length.
   Path path_to(std::int32_t record, const Expr& qx, const Expr& qy);
   /// The vertex's exact distance (it must be reached) and shortest path.
+  /// Edge walks homotopic (ends fixed) to the path through the window up
+  /// to origin(its halfedge), and to the vertex's shortest path (both from
+  /// the source vertex): what the topology toolkit classifies.
+  std::vector<mesh::Index> walk_to_window(std::int32_t record);
+  std::vector<mesh::Index> walk_to_vertex(mesh::Index v);
+  /// A point of frame(h) in the frame of g, a halfedge of the same face;
+  /// the apex of h's face and |h|² in frame(h).
+  void to_sibling_frame(mesh::Index h, mesh::Index g, const Expr& x, const Expr& y, Expr& X, Expr& Y);
+  void apex(mesh::Index h, Expr& cx, Expr& cy);
+  Expr squared_length(mesh::Index h);
   bool reached(mesh::Index v) const;
   Expr vertex_distance(mesh::Index v);
   Path vertex_path(mesh::Index v);
