@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include <flint/flint.h>
+
 #include "expr_node.hpp"
 #include "systole/errors.hpp"
 #include "systole/exact/predicates.hpp"
@@ -158,6 +160,7 @@ NodePool& pool() {
 }
 }  // namespace
 
+
 void* Node::operator new(std::size_t size) {
   NodePool& g_pool = pool();
   if (size == sizeof(Node) && !g_pool.free.empty()) {
@@ -226,6 +229,18 @@ std::vector<const Node*> topological_order(const Node* root) {
 }
 
 }  // namespace detail
+
+void release_thread_memory() {
+  // A worker's pool of freed nodes and FLINT's caches die with the thread
+  // otherwise (the nodes it made and still live are freed into the pool of
+  // whichever thread drops them last).
+  if (detail::g_pool_ptr) {
+    for (void* p : detail::g_pool_ptr->free) ::operator delete(p);
+    delete detail::g_pool_ptr;
+    detail::g_pool_ptr = nullptr;
+  }
+  flint_cleanup();
+}
 
 using detail::Node;
 using detail::Op;

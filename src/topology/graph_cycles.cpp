@@ -643,7 +643,12 @@ GraphCycle shortest_graph_cycle(const geometry::Surface& s, Nontrivial kind, con
       work(0);
     } else {
       std::vector<std::thread> pool;
-      for (int t = 0; t < threads; ++t) pool.emplace_back(work, t);
+      for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&work, t] {
+          work(t);
+          std::lock_guard<std::mutex> lock(g_exact);
+          exact::release_thread_memory();
+        });
       for (auto& th : pool) th.join();
     }
     for (Candidate& c : found)

@@ -81,6 +81,12 @@ class Expr {
 
 /// √x (namespace-scope declaration so exact::sqrt can be named).
 Expr sqrt(const Expr& x);
+
+/// For a worker thread about to end: frees its pool of freed expression
+/// nodes and FLINT's per-thread caches (no expression may be made or dropped
+/// on the thread after it).
+void release_thread_memory();
+
 /// The enclosure [lo, hi] that sqrt(Expr(q)) caches, for a rational q >= 0,
 /// without making expression nodes (a rational root's when q is a square,
 /// else the outward-rounded root of q's enclosure).
