@@ -160,7 +160,6 @@ NodePool& pool() {
 }
 }  // namespace
 
-
 void* Node::operator new(std::size_t size) {
   NodePool& g_pool = pool();
   if (size == sizeof(Node) && !g_pool.free.empty()) {

@@ -59,7 +59,8 @@ auto Engine<N>::chain_walk(std::int32_t r, Index& z) -> std::vector<Index> {
   const Index h1 = hist_[static_cast<size_t>(chain[0])].h;
   w.push_back(HalfedgeMesh::twin(m_.next(HalfedgeMesh::twin(h1))));  // z to origin(h1), in the face before
   for (size_t i = 1; i < chain.size(); ++i)
-    if (hist_[static_cast<size_t>(chain[i])].side == kRight) w.push_back(HalfedgeMesh::twin(m_.prev(hist_[static_cast<size_t>(chain[i - 1])].h)));
+    if (hist_[static_cast<size_t>(chain[i])].side == kRight)
+      w.push_back(HalfedgeMesh::twin(m_.prev(hist_[static_cast<size_t>(chain[i - 1])].h)));
   return w;
 }
 
@@ -69,7 +70,8 @@ auto Engine<N>::walk_to_vertex(Index v) -> std::vector<Index> {
   for (int guard = 0; guard < 10 * (m_.num_vertices() + 2); ++guard) {
     const Provenance how = prov_[static_cast<size_t>(v)];
     if (how.kind == Provenance::kSource || how.kind == Provenance::kNone) break;
-    SYSTOLE_CHECK_ARGUMENT(how.kind != Provenance::kFromPoint, "vertex " + std::to_string(v) + " is reached from a point source: walks start at vertices");
+    SYSTOLE_CHECK_ARGUMENT(how.kind != Provenance::kFromPoint,
+                           "vertex " + std::to_string(v) + " is reached from a point source: walks start at vertices");
     if (how.kind == Provenance::kFromVertex) {
       pieces.push_back({HalfedgeMesh::twin(arrive_edge_[static_cast<size_t>(v)])});
       v = how.a;
@@ -282,10 +284,10 @@ auto Engine<N>::snap_crossings_at_vertices(Path& path) -> void {
   template auto Engine<N>::vertex_path(Index v)->Path;                                                                                     \
   template auto Engine<N>::query_path(size_t i)->Path;                                                                                     \
   template auto Engine<N>::window_path(std::int32_t r, const Expr& qx, const Expr& qy)->Path;                                              \
-  template auto Engine<N>::chain_walk(std::int32_t r, Index& z)->std::vector<Index>; \
-  template auto Engine<N>::walk_to_vertex(Index v)->std::vector<Index>; \
-  template auto Engine<N>::walk_to_window(std::int32_t r)->std::vector<Index>; \
-  template auto Engine<N>::to_sibling_frame(Index h, Index g, const Expr& x, const Expr& y, Expr& X, Expr& Y)->void; \
+  template auto Engine<N>::chain_walk(std::int32_t r, Index& z)->std::vector<Index>;                                                       \
+  template auto Engine<N>::walk_to_vertex(Index v)->std::vector<Index>;                                                                    \
+  template auto Engine<N>::walk_to_window(std::int32_t r)->std::vector<Index>;                                                             \
+  template auto Engine<N>::to_sibling_frame(Index h, Index g, const Expr& x, const Expr& y, Expr& X, Expr& Y)->void;                       \
   template auto Engine<N>::vertex_point(Index v)->PathPoint;                                                                               \
   template auto Engine<N>::source_point(std::int32_t si)->PathPoint;                                                                       \
   template auto Engine<N>::end_point(const SurfacePoint& sp)->PathPoint;                                                                   \

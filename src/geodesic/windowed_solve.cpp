@@ -55,8 +55,12 @@ Path WindowedSolve::vertex_path(mesh::Index v) {
   return engine_->vertex_path(v);
 }
 
-std::vector<mesh::Index> WindowedSolve::walk_to_window(std::int32_t record) { return engine_->walk_to_window(record); }
-std::vector<mesh::Index> WindowedSolve::walk_to_vertex(mesh::Index v) { return engine_->walk_to_vertex(v); }
+std::vector<mesh::Index> WindowedSolve::walk_to_window(std::int32_t record) {
+  return engine_->walk_to_window(record);
+}
+std::vector<mesh::Index> WindowedSolve::walk_to_vertex(mesh::Index v) {
+  return engine_->walk_to_vertex(v);
+}
 
 void WindowedSolve::to_sibling_frame(mesh::Index h, mesh::Index g, const Expr& x, const Expr& y, Expr& X, Expr& Y) {
   engine_->to_sibling_frame(h, g, x, y, X, Y);

@@ -24,14 +24,18 @@ using mesh::HalfedgeMesh;
 // halfedges, or straight from a corner (the basepoint or a pseudo-source).
 // Geometry in the frame of the face's first halfedge g0 (scaled by |g0|).
 struct Entry {
-  Index h;                // the window's halfedge, or the corner's (origin = the corner vertex)
-  std::int32_t record;    // -1 for a corner
-  Expr sx, sy, sigma;     // the image and its distance
+  Index h;                  // the window's halfedge, or the corner's (origin = the corner vertex)
+  std::int32_t record;      // -1 for a corner
+  Expr sx, sy, sigma;       // the image and its distance
   Expr p0x, p0y, p1x, p1y;  // a window's interval ends (its cone's rays pass through them)
 };
 
-int sgn(const Expr& x) { return exact::sign(x); }
-Expr cross(const Expr& ax, const Expr& ay, const Expr& bx, const Expr& by) { return ax * by - ay * bx; }
+int sgn(const Expr& x) {
+  return exact::sign(x);
+}
+Expr cross(const Expr& ax, const Expr& ay, const Expr& bx, const Expr& by) {
+  return ax * by - ay * bx;
+}
 
 // y lies in the closed cone of the rays from S through P0 and P1.
 bool in_cone(const Entry& e, const Expr& yx, const Expr& yy) {
@@ -41,6 +45,26 @@ bool in_cone(const Entry& e, const Expr& yx, const Expr& yy) {
   if (turn == 0) return sgn(cross(ux, uy, wx, wy)) == 0;
   return sgn(cross(ux, uy, wx, wy)) * turn >= 0 && sgn(cross(vx, vy, wx, wy)) * turn <= 0;
 }
+
+// The candidates' tests meet true ties by the thousand (an antipode exactly
+// on an edge or on a window's boundary ray) in values with nested radicals
+// (the distance between two images): Calcium's algebraic-number route can
+// take minutes on one, and the field test seconds once its terms multiply.
+// For the search they get small limits, then the modular test (reported as
+// probabilistic decisions); what is still undecided is counted.
+class CandidateFilter {
+ public:
+  CandidateFilter() : saved_(exact::filter_options()) {
+    exact::FilterOptions& f = exact::filter_options();
+    f.calcium_max_radicals = 0, f.calcium_max_nested = 0;
+  }
+  ~CandidateFilter() { exact::filter_options() = saved_; }
+  CandidateFilter(const CandidateFilter&) = delete;
+  CandidateFilter& operator=(const CandidateFilter&) = delete;
+
+ private:
+  exact::FilterOptions saved_;
+};
 
 }  // namespace
 
@@ -52,13 +76,15 @@ GeodesicCycle shortest_geodesic_cycle(const geometry::Surface& s, Nontrivial kin
   if (!best.graph.found) return best;  // no nontrivial cycle at all: none as a geodesic either
   const geodesic::GeodesicSolver solver(s);
   const CurveTopology topo(m);
+  const CandidateFilter filter;
   std::vector<Index> basepoints = opt.basepoints;
   if (basepoints.empty()) {
     const std::vector<geometry::Curvature> k = geometry::classify_vertices(s);
     for (Index v = 0; v < m.num_vertices(); ++v) {
       if (m.vertex_halfedge(v) == mesh::kNone) continue;
       const bool boundary = m.is_boundary_vertex(v);
-      if (k[static_cast<size_t>(v)] == geometry::Curvature::kNegative || (!boundary && k[static_cast<size_t>(v)] == geometry::Curvature::kFlat))
+      if (k[static_cast<size_t>(v)] == geometry::Curvature::kNegative ||
+          (!boundary && k[static_cast<size_t>(v)] == geometry::Curvature::kFlat))
         basepoints.push_back(v);
     }
   }
@@ -124,16 +150,33 @@ GeodesicCycle shortest_geodesic_cycle(const geometry::Surface& s, Nontrivial kin
           const double lo = A.sigma.lo() + B.sigma.lo() + std::sqrt((std::max)(0.0, d2.lo()));
           if (!(lo <= bound_hi)) continue;
           ++best.stats.pairs;
-          if (sgn(d2) == 0) continue;  // one image: no curve between them
-          const Expr D = exact::sqrt(d2), gap = B.sigma - A.sigma;
-          if (sgn(D - gap) < 0 || sgn(D + gap) < 0) continue;  // |σ_B − σ_A| > D: one way is shorter all along
-          const Expr t = (D + gap) / (2 * D);
-          const Expr yx = A.sx + t * dx, yy = A.sy + t * dy;
-          // y in the closed face: left of O→B, B→C and C→O
-          if (sgn(yy) < 0 || sgn(cross(cx - L0, cy, yx - L0, yy)) < 0 || sgn(cross(-cx, -cy, yx - cx, yy - cy)) < 0) continue;
-          if (!in_cone(A, yx, yy) || !in_cone(B, yx, yy)) continue;
+          // (a test no exact method settles within its limits leaves the pair
+          // undecided: counted, and the answer then is not certified)
+          bool valid = false;
+          Expr D, yx, yy;
+          try {
+            if (sgn(d2) == 0) continue;  // one image: no curve between them
+            D = exact::sqrt(d2);
+            const Expr gap = B.sigma - A.sigma;
+            if (sgn(D - gap) < 0 || sgn(D + gap) < 0) continue;  // |σ_B − σ_A| > D: one way is shorter all along
+            const Expr t = (D + gap) / (2 * D);
+            yx = A.sx + t * dx, yy = A.sy + t * dy;
+            // y in the closed face: left of O→B, B→C and C→O
+            if (sgn(yy) < 0 || sgn(cross(cx - L0, cy, yx - L0, yy)) < 0 || sgn(cross(-cx, -cy, yx - cx, yy - cy)) < 0) continue;
+            valid = in_cone(A, yx, yy) && in_cone(B, yx, yy);
+          } catch (const NumericLimit&) {
+            ++best.stats.undecided;
+            continue;
+          }
+          if (!valid) continue;
           const Expr L = A.sigma + B.sigma + D;
-          const int vs = exact::compare(L, bound);
+          int vs;
+          try {
+            vs = exact::compare(L, bound);
+          } catch (const NumericLimit&) {
+            ++best.stats.undecided;
+            continue;
+          }
           if (vs > 0 || (vs == 0 && have_geodesic)) continue;
           // its class, from an edge walk homotopic to it
           std::vector<Index> walk = A.record >= 0 ? ws.walk_to_window(A.record) : ws.walk_to_vertex(m.origin(A.h));

@@ -42,5 +42,21 @@ TEST(GeodesicCycles, GluedOctagonItsSide) {
   expect_systole(surf("polygon"), exact::sqrt(Expr(2) - exact::sqrt(Expr(2))), "glued octagon");
 }
 
+// A mesh in space with saddles: never longer than the edge graph's cycle, of
+// its kind by the toolkit, and the two halves' lengths add up.
+TEST(GeodesicCycles, ThreeTorusMeshIsShorterThanItsGraphCycle) {
+  SYSTOLE_REQUIRE_SHARED("3torus.off");
+  const geometry::Surface s = io::load_surface(test::shared_mesh("3torus.off"));
+  const GeodesicCycle c = topology::shortest_geodesic_cycle(s, Nontrivial::kNoncontractible);
+  ASSERT_TRUE(c.found);
+  EXPECT_LT(exact::compare(c.length, c.graph.length), 0) << c.length_value << " against the graph's " << c.graph.length_value;
+  EXPECT_EQ(c.stats.undecided, 0u);
+  const topology::CurveTopology t(s.mesh());
+  EXPECT_FALSE(t.contractible(c.walk));
+  ASSERT_TRUE(c.half_a.reachable() && c.half_b.reachable());
+  // each half is no longer than the half of the curve it starts (they stop before the antipode)
+  EXPECT_LE(c.half_a.length_value + c.half_b.length_value, c.length_value * (1 + 1e-12));
+}
+
 }  // namespace
 }  // namespace systole::test

@@ -54,6 +54,7 @@ struct GeodesicCycle {
   GraphCycle graph;
   struct Stats {
     std::size_t basepoints = 0, windows = 0, pairs = 0, curves_classified = 0;
+    std::size_t undecided = 0;  // pairs no exact test settled (skipped: the answer is then not certified)
     double seconds = 0;
   } stats;
 };
