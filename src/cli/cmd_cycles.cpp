@@ -17,6 +17,7 @@
 #include "systole/io/render.hpp"
 #include "systole/io/writers.hpp"
 #include "systole/topology/curve_topology.hpp"
+#include "systole/topology/geodesic_cycles.hpp"
 #include "systole/topology/graph_cycles.hpp"
 
 namespace systole::cli {
@@ -53,13 +54,95 @@ std::string length_text(const Expr& x, int digits) {
   return x.decimal(digits);
 }
 
+// systole cycles --geodesic: the closed geodesics of each kind.
+template <class Args>
+int run_geodesic(const Args& a, const std::string& spec, const geometry::Surface& s, const std::vector<Nontrivial>& kinds,
+                 io::OutputFiles& outs) {
+  if (!a.png.empty() || (!a.out.empty() && !(a.out.size() >= 5 && a.out.substr(a.out.size() - 5) == ".json")))
+    throw UsageError("--geodesic writes its cycles as JSON only (-o CYCLES.json); nothing was computed");
+  if (a.unweighted) throw UsageError("--geodesic and --unweighted do not go together: geodesics have lengths; nothing was computed");
+  exact::reset_decision_counters();
+  const topology::CurveTopology topo(s.mesh());
+  topology::GeodesicCycleOptions opt;
+  const auto started = std::chrono::steady_clock::now();
+  opt.progress = [&](std::size_t done, std::size_t total, double best) {
+    if (!isatty(2) || std::chrono::steady_clock::now() - started < std::chrono::seconds(1)) return;
+    std::cerr << "\r  basepoints " << done << "/" << total << ", best " << best << "   " << std::flush;
+  };
+  std::vector<topology::GeodesicCycle> found;
+  try {
+    for (Nontrivial k : kinds) found.push_back(topology::shortest_geodesic_cycle(s, k, opt));
+  } catch (const UnsupportedSurface& e) {
+    throw UnsupportedSurface(spec + ": " + e.what() + " (nothing was written)");
+  }
+  if (isatty(2)) std::cerr << "\r" << std::string(60, ' ') << "\r";
+  Certification cert;
+  cert.probabilistic = exact::decision_counters().probabilistic();
+  for (const auto& c : found) cert.undecided += c.stats.undecided;
+  nlohmann::ordered_json doc;
+  doc["format"] = "systole-cycles";
+  doc["version"] = 1;
+  doc["file"] = spec;
+  doc["on"] = "surface";
+  doc["genus"] = topo.genus_at(0);
+  doc["certification"] = cert.json();
+  auto list = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    const auto& c = found[i];
+    nlohmann::ordered_json j;
+    j["kind"] = to_string(kinds[i]);
+    j["found"] = c.found;
+    if (c.found) {
+      j["length"] = c.length.decimal(a.digits);
+      const std::string ex = c.length.to_string();
+      if (ex.size() <= 20000) j["length_exact"] = ex;
+      j["length_bounds"] = {c.length_lower, c.length_upper};
+      j["basepoint"] = c.basepoint;
+      if (c.antipode_face != mesh::kNone)
+        j["antipode"] = {{"face", c.antipode_face},
+                         {"barycentric",
+                          {c.antipode_barycentric[0].decimal(a.digits), c.antipode_barycentric[1].decimal(a.digits),
+                           c.antipode_barycentric[2].decimal(a.digits)}}};
+      j["separating"] = c.separating;
+      j["homotopic_walk"] = c.walk;
+      j["graph_length"] = c.graph.length.decimal(a.digits);
+      j["stats"] = {{"basepoints", c.stats.basepoints}, {"windows", c.stats.windows},
+                    {"pairs", c.stats.pairs},           {"curves_classified", c.stats.curves_classified},
+                    {"undecided", c.stats.undecided},   {"seconds", c.stats.seconds}};
+    }
+    list.push_back(j);
+  }
+  doc["cycles"] = list;
+  if (!a.out.empty()) outs.stage(a.out, doc.dump(1) + "\n");
+  if (a.json) {
+    std::cout << doc.dump(1) << "\n";
+  } else {
+    std::cout << "closed geodesics of " << spec << " (genus " << topo.genus_at(0) << ")\n";
+    for (size_t i = 0; i < kinds.size(); ++i) {
+      const auto& c = found[i];
+      if (!c.found) {
+        std::cout << "  " << to_string(kinds[i]) << ": none (no " << to_string(kinds[i]) << " closed curve on this surface)\n";
+        continue;
+      }
+      const std::string ex = c.length.to_string();
+      std::cout << "  " << to_string(kinds[i]) << ": length " << c.length.decimal(a.digits) << (ex.size() <= 80 ? " = " + ex : "")
+                << (c.separating ? " (separating)" : "") << ", through vertex " << c.basepoint
+                << " (the edge graph's: " << c.graph.length.decimal(a.digits) << ")\n";
+    }
+    std::cout << "  " << cert.text() << "\n";
+  }
+  outs.commit();
+  if (!a.json && !a.out.empty()) std::cout << "  wrote " << a.out << "\n";
+  return 0;
+}
+
 }  // namespace
 
 Runner add_cycles(CLI::App& app) {
   auto* sub = app.add_subcommand("cycles", "Shortest noncontractible and nonseparating cycles of the edge graph, lengths exact");
   struct Args {
     std::string file, kind = "both", out, png;
-    bool unweighted = false, json = false, no_prune = false;
+    bool unweighted = false, json = false, no_prune = false, geodesic = false;
     int threads = 0, digits = 17;
   };
   auto a = std::make_shared<Args>();
@@ -67,6 +150,9 @@ Runner add_cycles(CLI::App& app) {
   sub->add_option("--kind", a->kind, "noncontractible, nonseparating or both (default both)")
       ->check(CLI::IsMember({"noncontractible", "nonseparating", "both"}));
   sub->add_flag("--unweighted", a->unweighted, "every edge of length 1 (cycles with fewest edges)");
+  sub->add_flag("--geodesic", a->geodesic,
+                "closed geodesics anywhere on the surface, exactly, instead of cycles of the edge graph (JSON output only; "
+                "can be slow on meshes with many exact ties, see docs/topology.md)");
   sub->add_option("--threads", a->threads, "worker threads (default: every core; the answer is the same for any)")
       ->check(CLI::Range(0, 1024));
   sub->add_flag("--no-prune", a->no_prune, "grow every basepoint's whole tree (a cross-check; the same answer)");
@@ -95,6 +181,7 @@ Runner add_cycles(CLI::App& app) {
     std::vector<Nontrivial> kinds;
     if (a->kind != "nonseparating") kinds.push_back(Nontrivial::kNoncontractible);
     if (a->kind != "noncontractible") kinds.push_back(Nontrivial::kNonseparating);
+    if (a->geodesic) return run_geodesic(*a, spec, s, kinds, outs);
     topology::GraphCycleOptions opt;
     opt.unweighted = a->unweighted;
     opt.prune = !a->no_prune;
@@ -233,8 +320,17 @@ Runner add_check_cycle(CLI::App& app) {
       if (c.contains("found") && c["found"].is_boolean() && !c["found"].get<bool>()) continue;
       std::vector<Index> walk;
       std::string problem;
+      const bool geodesic = c.is_object() && c.contains("homotopic_walk") && c["homotopic_walk"].is_array();
       if (!c.is_object()) {
         problem = "a cycle must be an object with \"vertices\" or \"halfedges\"";
+      } else if (geodesic) {
+        for (const auto& h : c["homotopic_walk"]) {
+          if (!h.is_number_integer()) {
+            problem = "\"homotopic_walk\" holds a non-integer";
+            break;
+          }
+          walk.push_back(h.get<Index>());
+        }
       } else if (c.contains("halfedges") && c["halfedges"].is_array()) {
         for (const auto& h : c["halfedges"]) {
           if (!h.is_number_integer()) {
@@ -301,7 +397,11 @@ Runner add_check_cycle(CLI::App& app) {
       std::string verdict;
       if (claim == "noncontractible" && contractible) verdict = "it is contractible, not noncontractible";
       if (claim == "nonseparating" && separating) verdict = "it is separating, not nonseparating";
-      if (c.contains("length_bounds") && c["length_bounds"].is_array() && c["length_bounds"].size() == 2 &&
+      if (geodesic) {
+        r["length"] = "not recomputed: a closed geodesic's walk only gives its class";
+        r.erase("length_bounds");
+      }
+      if (!geodesic && c.contains("length_bounds") && c["length_bounds"].is_array() && c["length_bounds"].size() == 2 &&
           c["length_bounds"][0].is_number() && c["length_bounds"][1].is_number()) {
         const double lo = c["length_bounds"][0].get<double>(), hi = c["length_bounds"][1].get<double>();
         if (en.hi < lo || en.lo > hi)

@@ -94,6 +94,21 @@ TEST(CliCycles, NonmanifoldSurfacesAreRefusedAndIsolatedVerticesIgnored) {
   EXPECT_NE(i.out.find("noncontractible: none"), std::string::npos) << i.out;
 }
 
+TEST(CliCycles, ClosedGeodesicsOfASkewedFlatTorus) {
+  const fs::path dir = systole::test::temp_dir("cycles-geodesic");
+  const std::string out = (dir / "g.json").string(), torus = "\"builtin:flat-torus:basis=1,0;7/10,2/5\"";
+  const auto r = run_cli("cycles " + torus + " --geodesic -o " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  // the shortest lattice vector (3/10, -2/5): 1/2, shorter than any edge
+  EXPECT_NE(r.out.find("noncontractible: length 0.50000000000000000 = 1/2"), std::string::npos) << r.out;
+  const auto check = run_cli("check-cycle " + torus + " " + out);
+  EXPECT_EQ(check.code, 0) << check.out;
+  EXPECT_NE(check.out.find("noncontractible, nonseparating"), std::string::npos) << check.out;
+  // pictures and OBJ polylines are not written for closed geodesics yet: refused before any work
+  EXPECT_EQ(run_cli("cycles builtin:torus --geodesic --png " + (dir / "g.png").string()).code, 2);
+  EXPECT_FALSE(fs::exists(dir / "g.png"));
+}
+
 TEST(CliCycles, BadArgumentsAreUsageErrors) {
   const fs::path dir = systole::test::temp_dir("cycles-usage");
   EXPECT_EQ(run_cli("cycles builtin:torus --kind shortest").code, 2);
