@@ -1,5 +1,7 @@
 #include "cli_support.hpp"
 
+#include "systole/geometry/surface_point.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -69,6 +71,21 @@ std::string seconds_text(double s) {
   else
     std::snprintf(buf, sizeof buf, "%.0f µs", s * 1e6);
   return buf;
+}
+
+std::array<double, 3> position_of(const geometry::Surface& s, const geodesic::PathPoint& q) {
+  using mesh::Index;
+  auto P = [&](Index v) {
+    auto& x = s.positions()[static_cast<size_t>(v)];
+    return std::array<double, 3>{exact::to_double(x[0]), exact::to_double(x[1]), exact::to_double(x[2])};
+  };
+  if (q.kind == geometry::SurfacePoint::Kind::kEdge) {
+    Index h = mesh::HalfedgeMesh::halfedge(q.element);
+    auto a = P(s.mesh().origin(h)), b = P(s.mesh().tip(h));
+    return {a[0] + q.t_value * (b[0] - a[0]), a[1] + q.t_value * (b[1] - a[1]), a[2] + q.t_value * (b[2] - a[2])};
+  }
+  geometry::Point3 p = geometry::position(q.where, s);
+  return {exact::to_double(p[0]), exact::to_double(p[1]), exact::to_double(p[2])};
 }
 
 }  // namespace systole::cli

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "systole/geodesic/distance.hpp"
 #include "systole/io/input.hpp"
 #include "systole/io/output_files.hpp"
 
@@ -39,6 +40,9 @@ struct Certification {
 /// --require-certified, such a run is exit 4 (after its outputs are written,
 /// so nothing computed is lost). Returns the exit code.
 int finish(const Certification& c, bool require_certified);
+
+/// Where a path point lies in space (embedded surfaces), in doubles.
+std::array<double, 3> position_of(const geometry::Surface& s, const geodesic::PathPoint& q);
 
 /// "0.12 s", "3.4 ms", "98 µs": a duration as people read it.
 std::string seconds_text(double seconds);

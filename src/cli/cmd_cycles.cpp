@@ -58,8 +58,6 @@ std::string length_text(const Expr& x, int digits) {
 template <class Args>
 int run_geodesic(const Args& a, const std::string& spec, const geometry::Surface& s, const std::vector<Nontrivial>& kinds,
                  io::OutputFiles& outs) {
-  if (!a.png.empty() || (!a.out.empty() && !(a.out.size() >= 5 && a.out.substr(a.out.size() - 5) == ".json")))
-    throw UsageError("--geodesic writes its cycles as JSON only (-o CYCLES.json); nothing was computed");
   if (a.unweighted) throw UsageError("--geodesic and --unweighted do not go together: geodesics have lengths; nothing was computed");
   exact::reset_decision_counters();
   const topology::CurveTopology topo(s.mesh());
@@ -113,7 +111,39 @@ int run_geodesic(const Args& a, const std::string& spec, const geometry::Surface
     list.push_back(j);
   }
   doc["cycles"] = list;
-  if (!a.out.empty()) outs.stage(a.out, doc.dump(1) + "\n");
+  // the curves as polylines: one half, the antipode, the other half back
+  auto polyline = [&](const topology::GeodesicCycle& c) {
+    std::vector<std::array<double, 3>> line;
+    for (const auto& q : c.half_a.points) line.push_back(position_of(s, q));
+    if (c.antipode_face != mesh::kNone) {
+      const auto corners = s.mesh().face_vertices(c.antipode_face);
+      std::array<double, 3> y{0, 0, 0};
+      for (int k = 0; k < 3; ++k) {
+        const auto& p = s.positions()[static_cast<size_t>(corners[static_cast<size_t>(k)])];
+        const double w = c.antipode_barycentric[static_cast<size_t>(k)].to_double();
+        for (int d = 0; d < 3; ++d) y[static_cast<size_t>(d)] += w * exact::to_double(p[static_cast<size_t>(d)]);
+      }
+      line.push_back(y);
+    }
+    for (size_t i = c.half_b.points.size(); i-- > 0;) line.push_back(position_of(s, c.half_b.points[i]));
+    return line;
+  };
+  if (!a.out.empty()) {
+    if (a.out.size() >= 5 && a.out.substr(a.out.size() - 5) == ".json") {
+      outs.stage(a.out, doc.dump(1) + "\n");
+    } else {
+      io::MeshOutput m;
+      for (const auto& c : found)
+        if (c.found && c.half_a.reachable()) m.polylines.push_back(polyline(c));
+      outs.stage(a.out, io::mesh_bytes(a.out, m));
+    }
+  }
+  if (!a.png.empty()) {
+    io::MeshOutput m = io::mesh_output(s);
+    for (const auto& c : found)
+      if (c.found && c.half_a.reachable()) m.polylines.push_back(polyline(c));
+    outs.stage(a.png, io::png_bytes({m.positions, m.triangles, {}, m.polylines}));
+  }
   if (a.json) {
     std::cout << doc.dump(1) << "\n";
   } else {
@@ -132,7 +162,9 @@ int run_geodesic(const Args& a, const std::string& spec, const geometry::Surface
     std::cout << "  " << cert.text() << "\n";
   }
   outs.commit();
-  if (!a.json && !a.out.empty()) std::cout << "  wrote " << a.out << "\n";
+  if (!a.json)
+    for (const std::string* o : {&a.out, &a.png})
+      if (!o->empty()) std::cout << "  wrote " << *o << "\n";
   return 0;
 }
 
@@ -151,8 +183,8 @@ Runner add_cycles(CLI::App& app) {
       ->check(CLI::IsMember({"noncontractible", "nonseparating", "both"}));
   sub->add_flag("--unweighted", a->unweighted, "every edge of length 1 (cycles with fewest edges)");
   sub->add_flag("--geodesic", a->geodesic,
-                "closed geodesics anywhere on the surface, exactly, instead of cycles of the edge graph (JSON output only; "
-                "can be slow on meshes with many exact ties, see docs/topology.md)");
+                "closed geodesics anywhere on the surface, exactly, instead of cycles of the edge graph "
+                "(can be slow on meshes with many exact ties, see docs/topology.md)");
   sub->add_option("--threads", a->threads, "worker threads (default: every core; the answer is the same for any)")
       ->check(CLI::Range(0, 1024));
   sub->add_flag("--no-prune", a->no_prune, "grow every basepoint's whole tree (a cross-check; the same answer)");

@@ -104,9 +104,9 @@ TEST(CliCycles, ClosedGeodesicsOfASkewedFlatTorus) {
   const auto check = run_cli("check-cycle " + torus + " " + out);
   EXPECT_EQ(check.code, 0) << check.out;
   EXPECT_NE(check.out.find("noncontractible, nonseparating"), std::string::npos) << check.out;
-  // pictures and OBJ polylines are not written for closed geodesics yet: refused before any work
-  EXPECT_EQ(run_cli("cycles builtin:torus --geodesic --png " + (dir / "g.png").string()).code, 2);
-  EXPECT_FALSE(fs::exists(dir / "g.png"));
+  // an intrinsic surface has no positions for a polyline: refused before any work
+  EXPECT_EQ(run_cli("cycles " + torus + " --geodesic -o " + (dir / "g.obj").string()).code, 3);
+  EXPECT_FALSE(fs::exists(dir / "g.obj"));
 }
 
 TEST(CliCycles, BadArgumentsAreUsageErrors) {
