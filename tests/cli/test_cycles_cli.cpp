@@ -28,6 +28,19 @@ TEST(CliCycles, TheDefaultSurfaceGivesTheOctagonSide) {
   EXPECT_NE(r.out.find("certified"), std::string::npos) << r.out;
 }
 
+// The README's first command: the built-in octagon's exact systole, as a closed geodesic.
+TEST(CliCycles, TheReadmeCommandPrintsTheOctagonsSystole) {
+  const auto r = run_cli("cycles --geodesic --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out.substr(0, r.out.rfind('}') + 1));
+  ASSERT_EQ(j["cycles"].size(), 2u);
+  for (const auto& c : j["cycles"]) {
+    EXPECT_EQ(c["length"], "0.76536686473017954") << r.out;
+    EXPECT_TRUE(c["homotopic_walk"].is_array());
+  }
+  EXPECT_TRUE(j["certification"]["certified"].get<bool>()) << r.out;
+}
+
 TEST(CliCycles, NoneOnASphere) {
   const auto r = run_cli("cycles builtin:icosphere --json");
   ASSERT_EQ(r.code, 0) << r.out;
