@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -54,6 +55,32 @@ std::string length_text(const Expr& x, int digits) {
   return x.decimal(digits);
 }
 
+// Progress on stderr for runs over a second: basepoints done, the best
+// length so far, the time left at the pace so far.
+std::function<void(std::size_t, std::size_t, double)> basepoint_progress() {
+  const auto started = std::chrono::steady_clock::now();
+  return [started](std::size_t done, std::size_t total, double best) {
+    if (!isatty(2) || std::chrono::steady_clock::now() - started < std::chrono::seconds(1) || done == 0) return;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::cerr << "\r  basepoints " << done << "/" << total << ", best " << best << ", about "
+              << seconds_text(t * (static_cast<double>(total) / static_cast<double>(done) - 1)) << " left   " << std::flush;
+  };
+}
+
+// Each kind's answer; a surface the search refuses is named in the message,
+// and the progress line is cleared.
+template <class Result, class Solve>
+std::vector<Result> solve_each_kind(const std::string& spec, const std::vector<Nontrivial>& kinds, Solve&& solve) {
+  std::vector<Result> found;
+  try {
+    for (Nontrivial k : kinds) found.push_back(solve(k));
+  } catch (const UnsupportedSurface& e) {
+    throw UnsupportedSurface(spec + ": " + e.what() + " (nothing was written)");
+  }
+  if (isatty(2)) std::cerr << "\r" << std::string(70, ' ') << "\r";
+  return found;
+}
+
 // systole cycles --geodesic: the closed geodesics of each kind.
 template <class Args>
 int run_geodesic(const Args& a, const std::string& spec, const geometry::Surface& s, const std::vector<Nontrivial>& kinds,
@@ -62,18 +89,9 @@ int run_geodesic(const Args& a, const std::string& spec, const geometry::Surface
   exact::reset_decision_counters();
   const topology::CurveTopology topo(s.mesh());
   topology::GeodesicCycleOptions opt;
-  const auto started = std::chrono::steady_clock::now();
-  opt.progress = [&](std::size_t done, std::size_t total, double best) {
-    if (!isatty(2) || std::chrono::steady_clock::now() - started < std::chrono::seconds(1)) return;
-    std::cerr << "\r  basepoints " << done << "/" << total << ", best " << best << "   " << std::flush;
-  };
-  std::vector<topology::GeodesicCycle> found;
-  try {
-    for (Nontrivial k : kinds) found.push_back(topology::shortest_geodesic_cycle(s, k, opt));
-  } catch (const UnsupportedSurface& e) {
-    throw UnsupportedSurface(spec + ": " + e.what() + " (nothing was written)");
-  }
-  if (isatty(2)) std::cerr << "\r" << std::string(60, ' ') << "\r";
+  opt.progress = basepoint_progress();
+  const std::vector<topology::GeodesicCycle> found =
+      solve_each_kind<topology::GeodesicCycle>(spec, kinds, [&](Nontrivial k) { return topology::shortest_geodesic_cycle(s, k, opt); });
   Certification cert;
   cert.probabilistic = exact::decision_counters().probabilistic();
   for (const auto& c : found) cert.undecided += c.stats.undecided;
@@ -218,22 +236,11 @@ Runner add_cycles(CLI::App& app) {
     opt.unweighted = a->unweighted;
     opt.prune = !a->no_prune;
     opt.threads = a->threads > 0 ? a->threads : static_cast<int>((std::max)(1u, std::thread::hardware_concurrency()));
-    const auto started = std::chrono::steady_clock::now();
-    opt.progress = [&](std::size_t done, std::size_t total, double best) {
-      if (!isatty(2) || std::chrono::steady_clock::now() - started < std::chrono::seconds(1)) return;
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      std::cerr << "\r  basepoints " << done << "/" << total << ", best " << best << ", about "
-                << seconds_text(t * (static_cast<double>(total) / static_cast<double>(done) - 1)) << " left   " << std::flush;
-    };
+    opt.progress = basepoint_progress();
     exact::reset_decision_counters();
     const topology::CurveTopology topo(s.mesh());
-    std::vector<topology::GraphCycle> found;
-    try {
-      for (Nontrivial k : kinds) found.push_back(topology::shortest_graph_cycle(s, k, opt));
-    } catch (const UnsupportedSurface& e) {
-      throw UnsupportedSurface(spec + ": " + e.what() + " (nothing was written)");
-    }
-    if (isatty(2)) std::cerr << "\r" << std::string(70, ' ') << "\r";
+    const std::vector<topology::GraphCycle> found =
+        solve_each_kind<topology::GraphCycle>(spec, kinds, [&](Nontrivial k) { return topology::shortest_graph_cycle(s, k, opt); });
     Certification cert;
     cert.probabilistic = exact::decision_counters().probabilistic();
     auto cycle_json = [&](const topology::GraphCycle& c, Nontrivial k) {
@@ -355,18 +362,11 @@ Runner add_check_cycle(CLI::App& app) {
       const bool geodesic = c.is_object() && c.contains("homotopic_walk") && c["homotopic_walk"].is_array();
       if (!c.is_object()) {
         problem = "a cycle must be an object with \"vertices\" or \"halfedges\"";
-      } else if (geodesic) {
-        for (const auto& h : c["homotopic_walk"]) {
+      } else if (geodesic || (c.contains("halfedges") && c["halfedges"].is_array())) {
+        const char* key = geodesic ? "homotopic_walk" : "halfedges";
+        for (const auto& h : c[key]) {
           if (!h.is_number_integer()) {
-            problem = "\"homotopic_walk\" holds a non-integer";
-            break;
-          }
-          walk.push_back(h.get<Index>());
-        }
-      } else if (c.contains("halfedges") && c["halfedges"].is_array()) {
-        for (const auto& h : c["halfedges"]) {
-          if (!h.is_number_integer()) {
-            problem = "\"halfedges\" holds a non-integer";
+            problem = std::string("\"") + key + "\" holds a non-integer";
             break;
           }
           walk.push_back(h.get<Index>());
