@@ -133,14 +133,8 @@ GeodesicCycle shortest_geodesic_cycle(const geometry::Surface& s, Nontrivial kin
         Entry e{c, -1, k == 0 ? Expr(0) : k == 1 ? L0 : cx, k == 2 ? cy : Expr(0), ws.vertex_distance(w), {}, {}, {}, {}};
         entries[static_cast<size_t>(f)].push_back(std::move(e));
       }
-    }
-    for (Index f = 0; f < m.num_faces(); ++f) {
+      // the pairs of the face's entries (its windows, then its corners)
       const std::vector<Entry>& E = entries[static_cast<size_t>(f)];
-      if (E.size() < 2) continue;
-      const Index g0 = m.face_halfedge(f);
-      Expr cx, cy;
-      ws.apex(g0, cx, cy);
-      const Expr L0 = ws.squared_length(g0);
       for (size_t i = 0; i < E.size(); ++i)
         for (size_t j = i + 1; j < E.size(); ++j) {
           const Entry &A = E[i], &B = E[j];

@@ -211,7 +211,7 @@ struct Search {
   std::vector<Frame> frames_;
   // per-basepoint marks by stamp (no clearing between basepoints)
   std::uint32_t stamp = 0;
-  std::vector<std::uint32_t> pot_stamp, face_stamp, removed_stamp;
+  std::vector<std::uint32_t> pot_stamp, face_stamp;
   std::vector<std::uint64_t> pot, scratch;
   std::vector<Index> chain, ball_faces, peel_queue;
   struct Cand {
@@ -226,8 +226,7 @@ struct Search {
     lo.assign(V, kInf), hi.assign(V, kInf), parent.assign(V, mesh::kNone), expanded.assign(V, 0);
     deg.assign(N, 0), node_alive.assign(N, 0), disc.assign(N, -1), low.assign(N, 0);
     in_core.assign(static_cast<size_t>(g.m.num_edges()), 0), bridge.assign(static_cast<size_t>(g.m.num_edges()), 0);
-    pot_stamp.assign(V, 0), face_stamp.assign(static_cast<size_t>(g.m.num_faces()), 0),
-        removed_stamp.assign(static_cast<size_t>(g.m.num_edges()), 0);
+    pot_stamp.assign(V, 0), face_stamp.assign(static_cast<size_t>(g.m.num_faces()), 0);
     pot.assign(V * g.words, 0);
   }
 
@@ -322,12 +321,21 @@ struct Search {
       ++deg[static_cast<size_t>(g.node_of(2 * e))];
       ++deg[static_cast<size_t>(g.node_of(2 * e + 1))];
     }
-    std::vector<Index> leaves;
+    peel_queue.clear();
     for (Index f : faces)
-      if (deg[static_cast<size_t>(f)] == 1) leaves.push_back(f);
-    while (!leaves.empty()) {
-      const Index f = leaves.back();
-      leaves.pop_back();
+      if (deg[static_cast<size_t>(f)] == 1) peel_queue.push_back(f);
+    peel([&](Index node) { return node < m.num_faces(); });
+  }
+
+  // Peels the queued faces of degree one off the dual graph of the edges
+  // with in_core set, and every face that falls to degree one after them,
+  // among the nodes `peelable` allows (clearing in_core on the edges taken).
+  template <class Peelable>
+  void peel(Peelable&& peelable) {
+    const HalfedgeMesh& m = g.m;
+    while (!peel_queue.empty()) {
+      const Index f = peel_queue.back();
+      peel_queue.pop_back();
       if (!node_alive[static_cast<size_t>(f)] || deg[static_cast<size_t>(f)] != 1) continue;
       node_alive[static_cast<size_t>(f)] = 0;
       Index h = m.face_halfedge(f);
@@ -337,8 +345,8 @@ struct Search {
         in_core[static_cast<size_t>(e)] = 0;
         --deg[static_cast<size_t>(f)];
         const Index other = g.node_of(HalfedgeMesh::twin(h));
-        --deg[static_cast<size_t>(other)];
-        if (other < m.num_faces() && deg[static_cast<size_t>(other)] == 1) leaves.push_back(other);
+        if (!peelable(other)) break;
+        if (--deg[static_cast<size_t>(other)] == 1) peel_queue.push_back(other);
         break;
       }
     }
@@ -457,33 +465,21 @@ struct Search {
     auto known_tree = [&](Index h) {
       return parent[static_cast<size_t>(m.tip(h))] == h || parent[static_cast<size_t>(m.origin(h))] == HalfedgeMesh::twin(h);
     };
+    for (Index f : ball_faces) {
+      Index h = m.face_halfedge(f);
+      for (int k = 0; k < 3; ++k, h = m.next(h)) in_core[static_cast<size_t>(HalfedgeMesh::edge(h))] = !known_tree(h);
+    }
     peel_queue.clear();
     for (Index f : ball_faces) {
       int d = 0;
       Index h = m.face_halfedge(f);
-      for (int k = 0; k < 3; ++k, h = m.next(h)) d += known_tree(h) ? 0 : 1;
+      for (int k = 0; k < 3; ++k, h = m.next(h)) d += in_core[static_cast<size_t>(HalfedgeMesh::edge(h))] ? 1 : 0;
       deg[static_cast<size_t>(f)] = d;
       node_alive[static_cast<size_t>(f)] = 1;
       if (d == 1) peel_queue.push_back(f);
     }
-    while (!peel_queue.empty()) {
-      const Index f = peel_queue.back();
-      peel_queue.pop_back();
-      if (!node_alive[static_cast<size_t>(f)] || deg[static_cast<size_t>(f)] != 1) continue;
-      node_alive[static_cast<size_t>(f)] = 0;
-      Index h = m.face_halfedge(f);
-      for (int k = 0; k < 3; ++k, h = m.next(h)) {
-        if (known_tree(h) || removed_stamp[static_cast<size_t>(HalfedgeMesh::edge(h))] == stamp) continue;
-        removed_stamp[static_cast<size_t>(HalfedgeMesh::edge(h))] = stamp;
-        --deg[static_cast<size_t>(f)];
-        const Index t = HalfedgeMesh::twin(h);
-        if (m.is_boundary(t)) break;
-        const Index other = m.face(t);
-        if (face_stamp[static_cast<size_t>(other)] != stamp) break;  // beyond the ball: never peeled
-        if (--deg[static_cast<size_t>(other)] == 1) peel_queue.push_back(other);
-        break;
-      }
-    }
+    // (the holes and the faces beyond the ball are never peeled)
+    peel([&](Index node) { return node < m.num_faces() && face_stamp[static_cast<size_t>(node)] == stamp; });
   }
   bool peeled(Index e) const {
     const HalfedgeMesh& m = g.m;
@@ -616,7 +612,8 @@ GraphCycle shortest_graph_cycle(const geometry::Surface& s, Nontrivial kind, con
     for (Index v = 0; v < m.num_vertices(); ++v) basepoints.push_back(v);
   for (Index v : basepoints) SYSTOLE_CHECK_ARGUMENT(v >= 0 && v < m.num_vertices(), "basepoint " + std::to_string(v) + " out of range");
   // (isolated vertices lie on no cycle)
-  basepoints.erase(std::remove_if(basepoints.begin(), basepoints.end(), [&](Index v) { return m.vertex_halfedge(v) == mesh::kNone; }), basepoints.end());
+  basepoints.erase(std::remove_if(basepoints.begin(), basepoints.end(), [&](Index v) { return m.vertex_halfedge(v) == mesh::kNone; }),
+                   basepoints.end());
   if (basepoints.empty()) {
     GraphCycle none;
     return none;
